@@ -17,6 +17,11 @@
 @i chapters/demo-project.w
 @i chapters/speed-and-error.w
 @i chapters/hard-cases.w
+@i chapters/application.w
+@i chapters/editor.w
+@i chapters/panels.w
+@i chapters/graph-view.w
+@i chapters/render-view.w
 
 % One bibliography for the whole thesis; each part of the story brings its own entries.
 \begin{thebibliography}{99}
@@ -37,6 +42,11 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-model.w
 @i chapters/appendix-render.w
 @i chapters/appendix-speed.w
+@i chapters/appendix-application.w
+@i chapters/appendix-editor.w
+@i chapters/appendix-panels.w
+@i chapters/appendix-graph-view.w
+@i chapters/appendix-render-view.w
 
 \chapter{Indices}
 \label{chap:indices}

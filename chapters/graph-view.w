@@ -1,0 +1,1 @@
+% Placeholder: this chapter is being written (issue 9).
