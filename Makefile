@@ -65,8 +65,10 @@ pdf: setup tangle $(THESIS_INPUTS)
 	    echo "pdf: $(BUILD)/thesis.pdf after $$pass passes"; exit 0; fi; \
 	done; echo "pdf: references did not settle after 5 passes"; exit 1
 
+# The tests of the chapters are tangled into build/tests; tests/ holds the harness and the
+# nuweb tool's tests. The harness starts an X server for the window tests where there is none.
 test: setup check-tangle
-	PYTHONPATH=$(BUILD) $(PYTHON) -m pytest -q tests
+	PYTHONPATH=$(BUILD):tests $(PYTHON) -m pytest -q -p harness tests $(BUILD)/tests
 	NUWEB='$(NUWEB)' sh $(SHARED)/nuweb-conformance/run.sh
 
 RENDER_DEMO := PYTHONPATH=$(BUILD) $(PYTHON) -m qde.render $(BUILD)/qde/projects/demo.json --size 640x360 \

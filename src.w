@@ -30,6 +30,7 @@
 \InputIfFileExists{chapters/bib-render.tex}{}{}
 \InputIfFileExists{chapters/bib-speed.tex}{}{}
 \InputIfFileExists{chapters/bib-hard.tex}{}{}
+\InputIfFileExists{chapters/bib-editor.tex}{}{}
 \end{thebibliography}
 
 \appendix

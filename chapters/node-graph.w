@@ -56,6 +56,8 @@ class NodeGraph:
 
     @<Connect two ports@>
 
+    @<Say why a connection would be refused@>
+
     @<Disconnect two ports@>
 
     @<Set a parameter value@>
@@ -168,11 +170,16 @@ def sink(self):
 
 Adding a node checks its values against the definition, starting from the
 defaults.  A new node gets the id \texttt{n1}, \texttt{n2}, and so on; a
-project file brings its own ids, which must be new to the graph.
+project file brings its own ids, which must be new to the graph.  A node
+goes after the others unless an \texttt{index} in their order is given:
+the editor's undo puts a removed node back where it stood, so that undoing
+gives the very document of before (chapter~\ref{chap:application}).
 
 @d Add a node
-@{def add_node(self, definition, values=None, position=(0.0, 0.0), node_id=None):
-    """Add and return a node of definition, with values for some parameters."""
+@{def add_node(self, definition, values=None, position=(0.0, 0.0), node_id=None,
+             index=None):
+    """Add and return a node of definition, with values for some parameters, at index
+    in the order of the nodes (default: last)."""
     if node_id is None:
         while f"n{self._next_number}" in self._nodes:
             self._next_number += 1
@@ -183,7 +190,10 @@ project file brings its own ids, which must be new to the graph.
     for name, value in (values or {}).items():
         checked[name] = self._checked_value(node_id, definition, name, value)
     position = self._checked_position(node_id, position)
-    node = self._nodes[node_id] = Node(node_id, definition, checked, position)
+    node = Node(node_id, definition, checked, position)
+    order = list(self._nodes.items())
+    order.insert(len(order) if index is None else index, (node_id, node))
+    self._nodes = dict(order)
     self.changed.emit(GraphChange("added", node_id))
     return node@| add_node @}
 
@@ -213,16 +223,35 @@ and announces all of it as one change.
     self.changed.emit(GraphChange("removed", node_id, broken))@| remove_node @}
 
 Connecting two ports is where the graph's rules are enforced.  Each rule is
-one refusal, and all of them run before anything is recorded.
+one refusal, and all of them run before anything is recorded.  Like a node,
+a connection goes last unless an \texttt{index} is given.
 
 @d Connect two ports
-@{def connect(self, source, target, input):
-    """Feed the output of node source into the port called input of node target."""
+@{def connect(self, source, target, input, index=None):
+    """Feed the output of node source into the port called input of node target,
+    at index in the order of the connections (default: last)."""
+    self._check_connection(source, target, input)
+    @<Record the connection and tell the observers@>
+
+def _check_connection(self, source, target, input):
     @<Refuse a connection to an unknown node or port@>
     @<Refuse a connection whose types do not match@>
     @<Refuse a second connection to a port that takes one@>
-    @<Refuse a connection that would close a cycle@>
-    @<Record the connection and tell the observers@>@}
+    @<Refuse a connection that would close a cycle@>@}
+
+The editor shows a connection that the graph would refuse while the user
+is still dragging it, with the reason in the status bar.  It asks the same
+checks, without recording anything: the reason is the message that
+\texttt{connect} would raise, so the two can never disagree.
+
+@d Say why a connection would be refused
+@{def refusal(self, source, target, input):
+    """Why connect(source, target, input) would be refused; None if it would not."""
+    try:
+        self._check_connection(source, target, input)
+    except GraphError as error:
+        return str(error)
+    return None@| refusal @}
 
 @d Refuse a connection to an unknown node or port
 @{giver, taker = self.node(source), self.node(target)
@@ -259,7 +288,7 @@ node.
 
 @d Record the connection and tell the observers
 @{connection = Connection(source, target, input)
-self._connections.append(connection)
+self._connections.insert(len(self._connections) if index is None else index, connection)
 self.changed.emit(GraphChange("connected", target, (connection,)))
 return connection@}
 

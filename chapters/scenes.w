@@ -62,6 +62,8 @@ changes is a method of its own, shown after the scene itself.
 
     @<Delete a scene and its descendants@>
 
+    @<Put a deleted scene back into the tree@>
+
     @<Move a scene to another place in the tree@>
 
     @<Check that a scene belongs to this scene graph@>@| SceneGraph @}
@@ -158,6 +160,31 @@ cannot be deleted; without it a project would have no scene to start with.
 Moving a scene reorders it among its siblings or hangs it below another
 parent.  A scene cannot move below itself or one of its own descendants,
 which would cut the tree in two, and the root stays where it is.
+
+A deleted scene is not destroyed: it keeps its graph, its children and the
+link to its old parent.  The editor's undo puts it back with
+\texttt{restore}, at the place it had, so that every reference to it, and to
+the scenes below it, is valid again.  Its name must still be free (a scene
+made since may have taken it).
+
+@d Put a deleted scene back into the tree
+@{def restore(self, scene, parent, index):
+    """Put a deleted scene, with the scenes below it, back at index below parent."""
+    parent = self._own(parent)
+    try:
+        self._own(scene)
+    except SceneError:
+        pass
+    else:
+        raise SceneError(f"scene {scene.name!r} is part of the project already")
+    waiting = [scene]
+    while waiting:
+        below = waiting.pop()
+        self._free_name(below.name)
+        waiting.extend(below._children)
+    scene._parent = parent
+    parent._children.insert(index, scene)
+    self.changed.emit(SceneChange("created", scene))@| restore @}
 
 @d Move a scene to another place in the tree
 @{def move(self, scene, index, parent=None):
@@ -285,25 +312,32 @@ or a test.
     write_document(path, project_document(project), ProjectError)@| save_project @}
 
 Writing the document is a walk over the tree.  Tuples become JSON lists on
-their way out.
+their way out.  The nodes and connections of a graph are written by a
+function of their own, which can also write a part of a graph: the nodes
+with the given ids and the connections between them.  The editor's
+clipboard holds such a part (chapter~\ref{chap:application}).
 
 @d Write the document of a project
 @{def project_document(project):
     """The project as a JSON value."""
-    scenes = []
-    for scene in project.scenes:
-        graph = scene.graph
-        scenes.append({
-            "name": scene.name,
-            "parent": scene.parent.name if scene.parent else None,
-            "nodes": [{"id": node.id, "type": node.definition.id,
-                       "position": list(node.position),
-                       "inputs": {name: list(v) if isinstance(v, tuple) else v
-                                  for name, v in node.values.items()}}
-                      for node in graph.nodes],
-            "connections": [{"from": c.source, "to": c.target, "input": c.input}
-                            for c in graph.connections]})
-    return {"version": 1, "scenes": scenes}@| project_document @}
+    scenes = [{"name": scene.name, "parent": scene.parent.name if scene.parent else None,
+               **graph_document(scene.graph)} for scene in project.scenes]
+    return {"version": 1, "scenes": scenes}
+
+
+def graph_document(graph, node_ids=None):
+    """The nodes of graph (those of node_ids, if given) and the connections between
+    them, as the JSON value of a project file's scene."""
+    nodes = [node for node in graph.nodes if node_ids is None or node.id in node_ids]
+    kept = {node.id for node in nodes}
+    return {
+        "nodes": [{"id": node.id, "type": node.definition.id,
+                   "position": list(node.position),
+                   "inputs": {name: list(v) if isinstance(v, tuple) else v
+                              for name, v in node.values.items()}}
+                  for node in nodes],
+        "connections": [{"from": c.source, "to": c.target, "input": c.input}
+                        for c in graph.connections if {c.source, c.target} <= kept]}@| project_document graph_document @}
 
 Reading is the same walk in reverse, with a check at every step.  The first
 scene is the root; every other one names a parent that came before it.  The
@@ -333,11 +367,11 @@ that caused it.
                 scene = scenes.create(name.text(), scenes.find(parent.text()))
             except SceneError as error:
                 item.fail(str(error))
-        _read_graph(item, scene.graph, library)
+        read_graph(item, scene.graph, library)
     return scenes
 
 
-@<Read the nodes and connections of a scene@>@| read_project @}
+@<Read the nodes and connections of a scene@>@| read_project read_graph @}
 
 A node's type must be in the library, and its inputs must be parameters of
 that type.  Each value goes through the parameter's \texttt{check} at its own
@@ -347,7 +381,8 @@ place, so the message reads
 \end{quote}
 
 @d Read the nodes and connections of a scene
-@{def _read_graph(item, graph, library):
+@{def read_graph(item, graph, library):
+    """Add the nodes and connections of a located scene document to graph."""
     for located in item.field("nodes", []).items():
         located.only("id", "type", "position", "inputs")
         kind = located.field("type")

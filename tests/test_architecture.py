@@ -70,3 +70,10 @@ def test_the_rule_catches_an_upward_import(tmp_path):
     upward.write_text("import qde.render.context\n")
     assert layer_of("qde.foundation.signals", upward) < layer_of("qde.render.context", Path("x"))
     assert list(imported_modules(upward)) == ["qde.render.context"]
+
+
+def test_only_the_qt_door_imports_qt():
+    """The editor reaches Qt through qde.editor.qt alone, so a move to PyQt6 touches one file."""
+    wrong = [f"{name} imports {t}" for name, path in modules() if name != "qde.editor.qt"
+             for t in imported_modules(path) if t.split(".")[0] in ("PyQt5", "PyQt6")]
+    assert not wrong, "\n".join(wrong)
