@@ -1,4 +1,48 @@
 \section{The editor package}
 
+The package \texttt{qde.editor} is the user-interface layer.  Its modules
+import Qt only through \texttt{qde.editor.qt} (section~\ref{sec:qt-door}).
+
 @o qde/editor/__init__.py
 @{"""QDE's editor: the user-interface layer (Qt, through qde.editor.qt only)."""@}
+
+@d Imports of the main window module
+@{import functools
+from pathlib import Path
+
+import OpenGL
+from OpenGL import GL
+
+import qde
+from qde.app import Document, Recovery, commands
+from qde.compiler import compile_scene
+from qde.editor.graph_view import GraphView
+from qde.editor.parameters import ParameterView
+from qde.editor.qt import QT_BINDING, QActionGroup, Qt, QtCore, QtGui, QtWidgets
+from qde.editor.render_view import RenderView
+from qde.editor.scene_tree import SceneTree
+from qde.editor.timeline import Timeline
+from qde.model import GraphError, ProjectError
+from qde.render import VIEW_KINDS, Renderer, ShaderError@}
+
+@d Imports of the time line module
+@{from qde.editor.qt import QShortcut, Qt, QtCore, QtGui, QtWidgets, Signal@}
+
+@d Imports of the editor command
+@{import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import qde.render  # noqa: F401  (chooses PyOpenGL's platform before OpenGL is imported)
+from qde.app import Recovery
+from qde.editor.display import VirtualDisplay
+from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
+from qde.editor.window import MainWindow@}
+
+@d Imports of the display module
+@{import os
+import shutil
+import subprocess@}

@@ -1,9 +1,30 @@
 \chapter{The editor}
 \label{chap:editor}
 
-The editor is the face of QDE that a user sees first.  This chapter is
-being written; it begins with the one module through which the user
-interface reaches Qt.
+The editor is the face of QDE that a user sees first, and where scenes are
+built.  Its window follows the mock-up of the 2017 design: five panels, the
+\emph{scene graph} (1), the \emph{node graph} (2), the \emph{parameter
+view} (3), the \emph{render view} (4) and the \emph{time line} (5).  Each is
+a dock that the user can move, float, close and bring back, and the window
+remembers where the user put them.  The picture below is the real window,
+taken by \texttt{make pdf} under a virtual X server, with the demo project
+open.
+
+\begin{center}
+\includegraphics[width=\textwidth]{editor.png}\\
+\small The editor with the demo project: scene graph (left), node graph
+(centre), render view and parameters (right), time line (bottom).
+\end{center}
+
+The window itself holds little: it puts the panels in their places, gives
+them the open document of the application layer
+(chapter~\ref{chap:application}), and offers what every desktop program
+offers: menus with the usual shortcuts, files opened and saved safely, a
+title that says whether there is unsaved work, and an autosave that brings
+the work back after a crash.  Each panel is a chapter of its own: the scene
+tree and the parameter view (chapter~\ref{chap:panels}), the node graph
+(chapter~\ref{chap:graph-view}) and the render view
+(chapter~\ref{chap:render-view}).
 
 \section{Qt behind one door}
 \label{sec:qt-door}
@@ -47,3 +68,723 @@ the first widget is made.
     form.setVersion(3, 3)
     form.setProfile(QtGui.QSurfaceFormat.OpenGLContextProfile.CoreProfile)
     QtGui.QSurfaceFormat.setDefaultFormat(form)@| use_gl33_core QT_BINDING @}
+
+\section{The main window}
+\label{sec:main-window}
+
+The main window is made once per run of the editor; the documents come and
+go in it.  When the user opens a file, the panels that show a document (the
+scene tree, the node graph and the parameter view) are made anew for the new
+document, while the render view, which owns a GL context and its compiled
+programs, stays and is told which scene to show.  The window keeps the
+places of its panels, its size and the recently opened files in
+\texttt{QSettings}, and it writes recovery files through a
+\texttt{Recovery} of the application layer; both are given to it, so that
+a test can give it its own.
+
+@o qde/editor/window.py
+@{"""The editor's main window: five dockable panels around one open document."""
+
+@<Imports of the main window module@>
+
+AUTOSAVE_SECONDS = 30
+RECENT_FILES = 8
+
+
+class MainWindow(QtWidgets.QMainWindow):
+    """The editor: scene tree, node graph, parameters, render view and time line."""
+
+    def __init__(self, settings, recovery, document=None):
+        super().__init__()
+        self.settings, self.recovery = settings, recovery
+        self.document = None
+        self.setDockNestingEnabled(True)
+        @<Make the render view and the time line, which outlive documents@>
+        @<Make the menus and their actions@>
+        @<Make the status bar@>
+        @<Save a recovery file every thirty seconds of changes@>
+        self.set_document(document or Document.new())
+        self._default_state = self.saveState()
+        @<Restore the layout of the last session@>
+
+    @<Show a document in the panels@>
+
+    @<Make an action of a menu@>
+
+    @<Keep the title and the Edit menu up to date@>
+
+    @<Open, save and export files@>
+
+    @<Ask the user, in one replaceable place@>
+
+    @<Offer to restore the work of a crashed editor@>
+
+    @<Remember the layout and the recent files@>
+
+    @<Show the About box with the versions in use@>@| MainWindow AUTOSAVE_SECONDS RECENT_FILES @}
+
+\subsection{The panels}
+
+Each panel lives in a \texttt{QDockWidget} with an object name, by which
+\texttt{saveState} remembers its place.  The default layout puts the scene
+tree on the left, the node graph in the middle, the render view and the
+parameters on the right, one above the other, and the time line along the
+bottom.  The window has no central widget: every panel is a dock, so
+every panel can move.
+
+@d Make the render view and the time line, which outlive documents
+@{self.setCentralWidget(None)
+self.docks = {}
+self.render_view = RenderView()
+self.timeline = Timeline()
+self.scene_tree = self.graph_view = self.parameters = None
+for key, title, area in (("scenes", "Scene Graph", Qt.DockWidgetArea.LeftDockWidgetArea),
+                         ("graph", "Node Graph", Qt.DockWidgetArea.LeftDockWidgetArea),
+                         ("render", "Render View", Qt.DockWidgetArea.RightDockWidgetArea),
+                         ("parameters", "Parameters", Qt.DockWidgetArea.RightDockWidgetArea),
+                         ("timeline", "Time Line", Qt.DockWidgetArea.BottomDockWidgetArea)):
+    dock = self.docks[key] = QtWidgets.QDockWidget(title, self)
+    dock.setObjectName(f"{key}-dock")
+    self.addDockWidget(area, dock)
+self.splitDockWidget(self.docks["scenes"], self.docks["graph"], Qt.Orientation.Horizontal)
+self.splitDockWidget(self.docks["render"], self.docks["parameters"], Qt.Orientation.Vertical)
+self.docks["render"].setWidget(self.render_view)
+self.docks["timeline"].setWidget(self.timeline)
+self.resizeDocks([self.docks["scenes"], self.docks["graph"], self.docks["render"]],
+                 [220, 700, 560], Qt.Orientation.Horizontal)
+self.resize(1500, 900)
+self.render_view.frame_drawn.connect(self._show_frame_rate)
+self.render_view.compile_failed.connect(self._show_compile_error)
+self.render_view.compile_succeeded.connect(self._clear_compile_errors)
+self.timeline.time_changed.connect(self.render_view.set_time)@}
+
+A new document gets new panels.  The window connects what the panels say
+to the status bar, the render view's compile errors to the node graph, and
+the document's changes to the title, the Edit menu and the render view.
+The render view follows the scene being edited.
+
+@d Show a document in the panels
+@{def set_document(self, document):
+    """Show document in every panel; the one shown before is dropped."""
+    self.document = document
+    self.scene_tree = SceneTree(document)
+    self.graph_view = GraphView(document)
+    self.parameters = ParameterView(document)
+    for key, panel in (("scenes", self.scene_tree), ("graph", self.graph_view),
+                       ("parameters", self.parameters)):
+        old = self.docks[key].widget()
+        self.docks[key].setWidget(panel)
+        if old is not None:
+            old.deleteLater()
+        panel.status_message.connect(self.say)
+    document.state_changed.connect(self._show_state)
+    document.scene_changed.connect(self.render_view.show_scene)
+    self.render_view.show_scene(document.scene)
+    self._show_state()
+
+def say(self, message):
+    """Show message in the status bar for a while."""
+    self.statusBar().showMessage(message, 8000)@| set_document say @}
+
+The status bar says what is happening: messages of the panels on the left,
+and on the right the frame rate the render view really reaches and the
+resolution of what it shows, marked as a preview while it refines.  A node
+whose shader part fails to compile is marked in the node graph, and the
+message stays in the status bar; the render view keeps the last good
+picture (chapter~\ref{chap:render-view}).
+
+@d Make the status bar
+@{self.frame_rate = QtWidgets.QLabel("")
+self.statusBar().addPermanentWidget(self.frame_rate)@}
+
+@d Report frames and compile errors in the status bar and the node graph
+@{def _show_frame_rate(self, fps, width, height, preview):
+    state = "preview" if preview else "refined"
+    self.frame_rate.setText(f"{fps:.1f} fps · {width}×{height} {state}")
+
+def _show_compile_error(self, node_id, message):
+    if node_id:
+        self.graph_view.mark_error(node_id, message)
+    self.say(f"Compile error: {message.splitlines()[0] if message else ''}")
+
+def _clear_compile_errors(self):
+    self.graph_view.clear_errors()@}
+
+\subsection{Menus and shortcuts}
+
+The menus are the four of every desktop program, with Qt's standard key
+sequences, so that the shortcuts are those the user's platform expects.
+Redo answers to all three sequences that users bring along:
+Ctrl+Shift+Z, Ctrl+Y and the platform's own.  The Edit menu's node
+commands act on the node graph; where another panel has the keyboard and
+the key means something there (Del in the scene tree, Ctrl+C in a text
+field), that panel claims the key first, by Qt's shortcut-override rule.
+An action is made by one small function, which keeps the table of menus
+readable.
+
+@d Make the menus and their actions
+@{keys = QtGui.QKeySequence.StandardKey
+menu = self.menuBar().addMenu("&File")
+self._action(menu, "&New", self.new_document, keys.New)
+self._action(menu, "&Open…", self.open_dialog, keys.Open)
+self.recent_menu = menu.addMenu("Open &Recent")
+self._action(menu, "&Save", self.save, keys.Save)
+self._action(menu, "Save &As…", self.save_as, keys.SaveAs)
+self._action(menu, "&Export Image…", self.export_dialog, "Ctrl+E")
+menu.addSeparator()
+self._action(menu, "&Quit", self.close, keys.Quit)
+menu = self.menuBar().addMenu("&Edit")
+self.undo_action = self._action(menu, "&Undo", lambda: self.document.undo(), keys.Undo)
+self.redo_action = self._action(menu, "&Redo", lambda: self.document.redo(), keys.Redo,
+                                "Ctrl+Shift+Z", "Ctrl+Y")
+menu.addSeparator()
+for text, method, key in (("Cu&t", "cut", keys.Cut), ("&Copy", "copy", keys.Copy),
+                          ("&Paste", "paste", keys.Paste),
+                          ("&Delete", "delete_selection", keys.Delete),
+                          ("D&uplicate", "duplicate", "Ctrl+D"),
+                          ("Select &All", "select_all", keys.SelectAll)):
+    self._action(menu, text, functools.partial(self._on_graph, method), key)
+@<Make the View and Help menus@>@}
+
+@d Make the View and Help menus
+@{menu = self.menuBar().addMenu("&View")
+for dock in self.docks.values():
+    menu.addAction(dock.toggleViewAction())
+self._action(menu, "Reset &Layout", self.reset_layout)
+menu.addSeparator()
+kinds = menu.addMenu("&Debug View")
+group = QActionGroup(self)
+for kind in VIEW_KINDS:
+    action = self._action(kinds, kind.capitalize(),
+                          functools.partial(self.render_view.set_view_kind, kind))
+    action.setCheckable(True)
+    action.setChecked(kind == "shaded")
+    group.addAction(action)
+self._action(menu, "Set Scene &Camera from View", self.set_camera_from_view)
+self._action(menu, "Reset View Camera", self.render_view.reset_camera)
+self._action(self.menuBar().addMenu("&Help"), "&About QDE", self.about)@}
+
+@d Make an action of a menu
+@{def _action(self, menu, text, slot, *keys):
+    """Add an action called text to menu, calling slot, with the shortcuts keys."""
+    action = menu.addAction(text)
+    action.triggered.connect(lambda checked=False: slot())
+    action.setShortcuts([QtGui.QKeySequence(key) for key in keys])
+    return action
+
+
+def _on_graph(self, method):
+    if method == "cut":
+        self.graph_view.copy()
+        method = "delete_selection"
+    getattr(self.graph_view, method)()@}
+
+The window title names the file and carries Qt's modified mark, an
+asterisk while there is unsaved work.  The Undo and Redo entries name the
+command they would undo or redo, and are greyed out when there is none.
+
+@d Keep the title and the Edit menu up to date
+@{def _show_state(self):
+    document = self.document
+    self.setWindowTitle(f"{document.name}[*] — QDE")
+    self.setWindowModified(document.modified)
+    for action, verb, text in ((self.undo_action, "Undo", document.history.undo_text),
+                               (self.redo_action, "Redo", document.history.redo_text)):
+        action.setText(f"&{verb} {text}".rstrip())
+        action.setEnabled(bool(text))
+
+
+@<Report frames and compile errors in the status bar and the node graph@>@}
+
+\subsection{Files}
+
+Every way of leaving the present document, a new one, another file, the
+end of the editor, first asks what to do with unsaved work: save it,
+discard it, or stay.  A file that cannot be opened is reported with the
+loader's message, which names the file and the field
+(chapter~\ref{chap:scenes}), and the editor goes on with the document it
+had.  A save that fails says why and leaves the old file as it was (the
+project file is written atomically); the document stays modified.
+
+@d Open, save and export files
+@{def new_document(self):
+    """Start a new document, after asking about unsaved work."""
+    if self.may_leave_document():
+        self.set_document(Document.new())
+
+def open_dialog(self):
+    path = self.ask_path("Open Project", save=False)
+    if path:
+        self.open_file(path)
+
+def open_file(self, path):
+    """Open the project file at path; a bad one is reported and nothing changes."""
+    if not self.may_leave_document():
+        return False
+    try:
+        document = Document.open(path)
+    except ProjectError as error:
+        self.tell("Cannot open the project", str(error))
+        self._forget_recent(path)
+        return False
+    self.set_document(document)
+    self._remember_recent(path)
+    return True
+
+@<Save the document, under its own name or another@>
+
+@<Export the scene as a picture@>@| open_file @}
+
+@d Save the document, under its own name or another
+@{def save(self):
+    """Save to the document's file (asking for one if it has none); True when saved."""
+    if self.document.path is None:
+        return self.save_as()
+    return self._save_to(self.document.path)
+
+def save_as(self):
+    path = self.ask_path("Save Project As", save=True)
+    return bool(path) and self._save_to(path)
+
+def _save_to(self, path):
+    try:
+        self.document.save(path)
+    except ProjectError as error:
+        self.tell("Cannot save the project", str(error))
+        return False
+    self.recovery.discard()
+    self._remember_recent(path)
+    self.say(f"Saved {path}")
+    return True
+
+def may_leave_document(self):
+    """True when the present document may be left: saved, discarded or unchanged."""
+    if not self.document.modified:
+        return True
+    answer = self.ask_save_changes()
+    return answer == "discard" or (answer == "save" and self.save())@| save save_as @}
+
+An exported picture is the scene through its own camera, not the editor's
+view camera, rendered in full at the size the user asks for, with the
+parameters compiled in as constants (section~\ref{sec:constant-parameters}),
+as the command line renders it.  It is drawn in the render view's GL
+context and written atomically, like every file QDE writes.
+
+@d Export the scene as a picture
+@{def export_dialog(self):
+    path = self.ask_path("Export Image", save=True, kind="PNG images (*.png)")
+    size = path and self.ask_size()
+    if size:
+        self.export_image(path, *size)
+
+def export_image(self, path, width, height):
+    """Render the current scene through its camera at width x height into a PNG."""
+    self.render_view.makeCurrent()
+    renderer = Renderer(constant_parameters=True)
+    try:
+        renderer.set_scene(compile_scene(self.document.scene))
+        frame = renderer.render(width, height)
+    except (ShaderError, ValueError) as error:
+        self.tell("Cannot export the image", str(error))
+        return False
+    finally:
+        renderer.delete()
+        self.render_view.doneCurrent()
+    try:
+        frame.save_png(path)
+    except OSError as error:
+        self.tell("Cannot export the image", f"{path}: {error.strerror or error}")
+        return False
+    self.say(f"Exported {path} ({width}×{height})")
+    return True@| export_image @}
+
+\subsection{Questions to the user}
+
+The window asks the user four kinds of question: a file name, a size, what
+to do with unsaved changes and whether to restore a crashed session; and
+it tells of errors.  Each goes through one method, so that the tests, which
+drive the window as a user would, can answer a question without a modal
+dialog blocking the test.
+
+@d Ask the user, in one replaceable place
+@{def ask_path(self, title, save, kind="QDE projects (*.json)"):
+    """A file name chosen by the user, or '' when cancelled."""
+    ask = (QtWidgets.QFileDialog.getSaveFileName if save
+           else QtWidgets.QFileDialog.getOpenFileName)
+    return ask(self, title, str(self.document.path or Path.cwd()), kind)[0]
+
+def ask_size(self):
+    """(width, height) for an exported image, or None when cancelled."""
+    text, ok = QtWidgets.QInputDialog.getText(self, "Export Image", "Size (width×height):",
+                                              text="1280x720")
+    width, _, height = text.lower().replace("×", "x").partition("x")
+    if ok and width.isdigit() and height.isdigit() and int(width) * int(height) > 0:
+        return int(width), int(height)
+    if ok:
+        self.tell("Cannot export the image", f"expected a size such as 1280x720, got {text!r}")
+    return None
+
+def ask_save_changes(self):
+    """'save', 'discard' or 'cancel' for the unsaved changes of the document."""
+    buttons = QtWidgets.QMessageBox.StandardButton
+    answer = QtWidgets.QMessageBox.question(
+        self, "Unsaved changes", f"{self.document.name} has unsaved changes. Save them?",
+        buttons.Save | buttons.Discard | buttons.Cancel, buttons.Save)
+    return {buttons.Save: "save", buttons.Discard: "discard"}.get(answer, "cancel")
+
+def ask_restore(self, path):
+    """True when the user wants the work in the recovery file at path back."""
+    buttons = QtWidgets.QMessageBox.StandardButton
+    return QtWidgets.QMessageBox.question(
+        self, "Restore unsaved work", "QDE did not exit cleanly last time. Restore the "
+        "unsaved work it kept?", buttons.Yes | buttons.No, buttons.Yes) == buttons.Yes
+
+def tell(self, title, message):
+    """Show an error message; it is also left in the status bar."""
+    self.say(message)
+    QtWidgets.QMessageBox.warning(self, title, message)@| ask_save_changes tell @}
+
+\subsection{Autosave and recovery}
+
+Every thirty seconds the window hands the document to its
+\texttt{Recovery} (section~\ref{sec:recovery}), which writes a recovery
+file only if something changed since the last one and removes it once the
+work is saved.  A failed autosave is said in the status bar and does not
+interrupt the user.  When the editor starts, it looks for the recovery
+files of editors that did not exit cleanly and offers the newest; whatever
+the user answers, the files are then removed, so that the question comes
+once.
+
+@d Save a recovery file every thirty seconds of changes
+@{self.autosave_timer = QtCore.QTimer(self)
+self.autosave_timer.setInterval(AUTOSAVE_SECONDS * 1000)
+self.autosave_timer.timeout.connect(self.autosave)
+self.autosave_timer.start()@}
+
+@d Offer to restore the work of a crashed editor
+@{def autosave(self):
+    """Write the recovery file if the document changed since the last autosave."""
+    try:
+        self.recovery.autosave(self.document)
+    except ProjectError as error:
+        self.say(f"Autosave failed: {error}")
+
+def offer_recovery(self):
+    """Offer the work that a crashed editor left; True when it was restored."""
+    orphans = self.recovery.orphans()
+    restored = False
+    if orphans and self.ask_restore(orphans[0]):
+        try:
+            self.set_document(Recovery.restore(orphans[0]))
+            restored = True
+        except ProjectError as error:
+            self.tell("Cannot restore the work", str(error))
+    for orphan in orphans:
+        orphan.unlink(missing_ok=True)
+    return restored@| offer_recovery autosave @}
+
+\subsection{Layout, recent files and closing}
+
+The layout of the docks and the size of the window are saved when the
+window closes and restored when it opens; View, Reset Layout goes back to
+the layout of the code.  The recent files are a list in the settings, newest
+first, and the Open Recent menu is made from it each time it changes.  A
+file that cannot be opened any more leaves the list.
+
+@d Restore the layout of the last session
+@{self.restoreGeometry(self.settings.value("geometry", QtCore.QByteArray()))
+self.restoreState(self.settings.value("state", QtCore.QByteArray()))
+self._show_recent()@}
+
+@d Remember the layout and the recent files
+@{def reset_layout(self):
+    self.restoreState(self._default_state)
+    for dock in self.docks.values():
+        dock.show()
+
+def closeEvent(self, event):
+    """Close after asking about unsaved work; keep the layout, drop the recovery file."""
+    if not self.may_leave_document():
+        event.ignore()
+        return
+    self.settings.setValue("geometry", self.saveGeometry())
+    self.settings.setValue("state", self.saveState())
+    self.settings.sync()
+    self.recovery.discard()
+    event.accept()
+
+def recent_files(self):
+    """The recently opened project files, newest first."""
+    return [str(path) for path in self.settings.value("recent", [], list)]
+
+def _remember_recent(self, path):
+    path = str(Path(path).resolve())
+    paths = [path] + [p for p in self.recent_files() if p != path]
+    self.settings.setValue("recent", paths[:RECENT_FILES])
+    self._show_recent()
+
+def _forget_recent(self, path):
+    path = str(Path(path).resolve())
+    self.settings.setValue("recent", [p for p in self.recent_files() if p != path])
+    self._show_recent()
+
+def _show_recent(self):
+    self.recent_menu.clear()
+    for path in self.recent_files():
+        action = self.recent_menu.addAction(path)
+        action.triggered.connect(functools.partial(self.open_file, path))
+    self.recent_menu.setEnabled(bool(self.recent_files()))@| recent_files closeEvent @}
+
+\subsection{The camera and the About box}
+
+The render view's camera is the editor's, for looking around; it changes
+nothing in the project.  ``Set Scene Camera from View'' makes it the
+scene's camera, as one undoable command of the application layer
+(section~\ref{sec:graph-commands}).
+
+@d Show the About box with the versions in use
+@{def set_camera_from_view(self):
+    """Make the render view's camera the scene's camera (undoable)."""
+    try:
+        self.document.do(commands.set_camera(self.document.scene,
+                                             self.render_view.view_camera(),
+                                             self.document.project.library))
+    except GraphError as error:
+        self.say(str(error))
+
+def about(self):
+    QtWidgets.QMessageBox.about(self, "About QDE", self.versions())
+
+def versions(self):
+    """QDE's version and those of Qt, PyQt, PyOpenGL and the GL driver in use."""
+    self.render_view.makeCurrent()
+    renderer = GL.glGetString(GL.GL_RENDERER) or b"(no GL context yet)"
+    version = GL.glGetString(GL.GL_VERSION) or b""
+    self.render_view.doneCurrent()
+    return (f"QDE {qde.__version__}: signed distance scenes, compiled to GLSL "
+            f"and rendered by sphere tracing.\n\n"
+            f"Qt {QtCore.QT_VERSION_STR}, {QT_BINDING} {QtCore.PYQT_VERSION_STR}, "
+            f"PyOpenGL {OpenGL.__version__}\n"
+            f"OpenGL: {renderer.decode()} ({version.decode()})")@| versions @}
+
+\section{The time line}
+\label{sec:timeline}
+
+The time line is where the scenes of a project will follow one another and
+where parameters will get their keys; that is the subject of the next
+step of QDE.  For now its dock holds what every later version will keep:
+the current time, a play and pause button (Space), a way back to the
+start (Home), and a scrubber.  While it plays, the time advances with the
+wall clock, not by a fixed step per frame, so that a slow frame does not
+slow the animation down; each new time goes to the render view, which
+passes it to the shader as \texttt{render\_time}.
+
+@o qde/editor/timeline.py
+@{"""The time line dock: the current time, play and pause (grows with animation)."""
+
+@<Imports of the time line module@>
+
+SCRUB_SECONDS = 10.0
+
+
+class Timeline(QtWidgets.QWidget):
+    """The current time with a play/pause button and a scrubber; emits time_changed."""
+
+    time_changed = Signal(float)
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.time = 0.0
+        @<Lay out the controls of the time line@>
+        self._clock = QtCore.QElapsedTimer()
+        self._ticker = QtCore.QTimer(self)
+        self._ticker.setInterval(16)
+        self._ticker.timeout.connect(self._advance)
+
+    @<Play, pause and set the time@>@| Timeline SCRUB_SECONDS @}
+
+@d Lay out the controls of the time line
+@{self.play_button = QtWidgets.QPushButton("Play")
+self.play_button.setCheckable(True)
+self.play_button.toggled.connect(self.set_playing)
+self.scrubber = QtWidgets.QSlider(Qt.Orientation.Horizontal)
+self.scrubber.setRange(0, int(SCRUB_SECONDS * 100))
+self.scrubber.valueChanged.connect(lambda value: self.set_time(value / 100.0))
+self.label = QtWidgets.QLabel()
+layout = QtWidgets.QHBoxLayout(self)
+for widget in (self.play_button, self.scrubber, self.label):
+    layout.addWidget(widget)
+for key, slot in (("Space", self.play_button.toggle), ("Home", lambda: self.set_time(0.0))):
+    QShortcut(QtGui.QKeySequence(key), self).activated.connect(slot)
+self._show_time()@}
+
+@d Play, pause and set the time
+@{def set_playing(self, playing):
+    """Start or stop playing from the current time."""
+    self.play_button.setChecked(playing)
+    self.play_button.setText("Pause" if playing else "Play")
+    if playing:
+        self._clock.start()
+        self._ticker.start()
+    else:
+        self._ticker.stop()
+
+def set_time(self, seconds):
+    """Go to the time seconds and tell the render view."""
+    if seconds != self.time:
+        self.time = seconds
+        self._show_time()
+        self.time_changed.emit(seconds)
+
+def _advance(self):
+    elapsed = self._clock.restart() / 1000.0
+    self.set_time(self.time + elapsed)
+
+def _show_time(self):
+    self.label.setText(f"{self.time:7.2f} s")
+    self.scrubber.blockSignals(True)
+    self.scrubber.setValue(int(round(self.time * 100)) % (self.scrubber.maximum() + 1))
+    self.scrubber.blockSignals(False)@| set_playing set_time @}
+
+\section{Starting the editor}
+\label{sec:editor-start}
+
+\begin{verbatim}
+python -m qde.editor [PROJECT.json] [--screenshot PNG]
+\end{verbatim}
+
+starts the editor, on the project if one is named and on a new document
+otherwise, and then offers to restore the work of a crashed editor.  A
+project that cannot be opened is reported in a message box and on the
+terminal, in one line, and the editor starts with a new document.
+
+With \texttt{--screenshot} the editor opens the project, waits until the
+render view has refined its picture, writes a picture of the whole window
+and exits.  This is how \texttt{make pdf} takes the picture at the start of
+this chapter, and how \texttt{make run} shows the editor on a machine with
+no display: there, the editor starts a virtual X server of its own, Xvfb,
+for as long as it runs.  Without \texttt{--screenshot} and without a
+display it says so in one line and exits with status~1.  The screenshot
+run uses settings of its own, so that it neither reads nor changes the
+user's layout.
+
+@o qde/editor/__main__.py
+@{"""python -m qde.editor [PROJECT.json] [--screenshot PNG]: start QDE's editor."""
+
+@<Imports of the editor command@>
+
+
+@<Parse the editor command's arguments@>
+
+
+def main(argv=None):
+    """Start the editor; with --screenshot, write a picture of the window and exit."""
+    arguments = _parser().parse_args(argv)
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        if arguments.screenshot is None:
+            print("qde.editor: no display (neither DISPLAY nor WAYLAND_DISPLAY is set)",
+                  file=sys.stderr)
+            return 1
+        server = VirtualDisplay()
+    else:
+        server = None
+    try:
+        return _run(arguments)
+    finally:
+        if server is not None:
+            server.stop()
+
+
+@<Run the editor's window until it closes or has taken its picture@>
+
+
+if __name__ == "__main__":
+    sys.exit(main())@}
+
+@d Parse the editor command's arguments
+@{def _parser():
+    parser = argparse.ArgumentParser(prog="python -m qde.editor", description=main.__doc__)
+    parser.add_argument("project", type=Path, nargs="?", help="a project file (JSON)")
+    parser.add_argument("--screenshot", type=Path, metavar="PNG",
+                        help="write a picture of the window to PNG once the view is "
+                             "refined, then exit")
+    return parser@}
+
+@d Run the editor's window until it closes or has taken its picture
+@{def _run(arguments):
+    use_gl33_core()
+    application = QtWidgets.QApplication(sys.argv[:1])
+    application.setApplicationName("QDE")
+    application.setOrganizationName("QDE")
+    if arguments.screenshot is not None:
+        folder = tempfile.TemporaryDirectory()
+        settings = QtCore.QSettings(f"{folder.name}/editor.ini",
+                                    QtCore.QSettings.Format.IniFormat)
+        recovery = Recovery(folder.name)
+    else:
+        settings = QtCore.QSettings()
+        data = QtCore.QStandardPaths.StandardLocation.AppDataLocation
+        recovery = Recovery(Path(QtCore.QStandardPaths.writableLocation(data)) / "recovery")
+    window = MainWindow(settings, recovery)
+    window.show()
+    if arguments.project is not None and not window.open_file(arguments.project):
+        print(f"qde.editor: {window.statusBar().currentMessage()}", file=sys.stderr)
+        if arguments.screenshot is not None:
+            return 1
+    if arguments.screenshot is not None:
+        return _take_screenshot(application, window, arguments.screenshot)
+    window.offer_recovery()
+    return application.exec()
+
+
+def _take_screenshot(application, window, path):
+    deadline = time.monotonic() + 120
+    while not window.render_view.is_refined() and time.monotonic() < deadline:
+        application.processEvents(QtCore.QEventLoop.ProcessEventsFlag.AllEvents, 50)
+    for _ in range(10):
+        application.processEvents()
+    partial = path.with_name(path.name + ".partial.png")
+    if not window.grab().save(str(partial)):
+        print(f"qde.editor: {path}: cannot be written", file=sys.stderr)
+        return 1
+    os.replace(partial, path)
+    window.close()
+    return 0@}
+
+The virtual X server is started with \texttt{-displayfd}, by which Xvfb
+itself chooses a free display number and tells it through a pipe, so two
+servers started at once never collide.  The test harness uses the same
+class.
+
+@o qde/editor/display.py
+@{"""A virtual X server (Xvfb) for a run with no display."""
+
+@<Imports of the display module@>
+
+
+class VirtualDisplay:
+    """Xvfb on a free display, made the DISPLAY of this process until stop()."""
+
+    def __init__(self, size="1600x1000x24"):
+        if shutil.which("Xvfb") is None:
+            raise SystemExit("qde.editor: no display, and Xvfb is not installed "
+                             "(make setup installs it)")
+        read, write = os.pipe()
+        self._server = subprocess.Popen(
+            ["Xvfb", "-displayfd", str(write), "-screen", "0", size, "-nolisten", "tcp"],
+            pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(write)
+        number = b""
+        while not number.endswith(b"\n"):
+            chunk = os.read(read, 16)
+            if not chunk:
+                raise SystemExit("qde.editor: Xvfb did not start")
+            number += chunk
+        os.close(read)
+        os.environ["DISPLAY"] = f":{number.decode().strip()}"
+        os.environ.setdefault("QT_QPA_PLATFORM", "xcb")
+
+    def stop(self):
+        """End the server."""
+        self._server.terminate()
+        self._server.wait(timeout=10)@| VirtualDisplay @}
