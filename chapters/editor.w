@@ -739,7 +739,7 @@ if __name__ == "__main__":
 
 def _take_screenshot(application, window, path):
     deadline = time.monotonic() + 120
-    while not window.render_view.is_refined() and time.monotonic() < deadline:
+    while not window.render_view.is_refined and time.monotonic() < deadline:
         application.processEvents(QtCore.QEventLoop.ProcessEventsFlag.AllEvents, 50)
     for _ in range(10):
         application.processEvents()
