@@ -150,9 +150,12 @@ self.splitDockWidget(self.docks["scenes"], self.docks["graph"], Qt.Orientation.H
 self.splitDockWidget(self.docks["render"], self.docks["parameters"], Qt.Orientation.Vertical)
 self.docks["render"].setWidget(self.render_view)
 self.docks["timeline"].setWidget(self.timeline)
-self.resizeDocks([self.docks["scenes"], self.docks["graph"], self.docks["render"]],
-                 [220, 700, 560], Qt.Orientation.Horizontal)
+self.render_view.setMinimumSize(320, 180)
 self.resize(1500, 900)
+self.resizeDocks([self.docks["scenes"], self.docks["graph"], self.docks["render"]],
+                 [220, 700, 580], Qt.Orientation.Horizontal)
+self.resizeDocks([self.docks["render"], self.docks["parameters"]], [440, 360],
+                 Qt.Orientation.Vertical)
 self.render_view.frame_drawn.connect(self._show_frame_rate)
 self.render_view.compile_failed.connect(self._show_compile_error)
 self.render_view.compile_succeeded.connect(self._clear_compile_errors)
@@ -614,6 +617,8 @@ self.label = QtWidgets.QLabel()
 layout = QtWidgets.QHBoxLayout(self)
 for widget in (self.play_button, self.scrubber, self.label):
     layout.addWidget(widget)
+self.setSizePolicy(QtWidgets.QSizePolicy.Policy.Preferred,
+                   QtWidgets.QSizePolicy.Policy.Fixed)
 for key, slot in (("Space", self.play_button.toggle), ("Home", lambda: self.set_time(0.0))):
     QShortcut(QtGui.QKeySequence(key), self).activated.connect(slot)
 self._show_time()@}
