@@ -3,7 +3,7 @@
 #   make tangle  write the code of src.w and chapters/*.w into build/ (unchanged files are not rewritten)
 #   make pdf     weave and typeset the thesis: build/thesis.pdf
 #   make test    setup, tangle, check the tangled code, pytest, the nuweb conformance corpus
-#   make run     setup, tangle, start QDE
+#   make run     setup, tangle, start the editor on the demo (no display: a screenshot instead)
 #   make bench   the benchmarks; CSV files in build/bench/
 #   make clean   remove build/
 
@@ -51,8 +51,8 @@ check-tangle: tangle
 	  echo "check-tangle: indentation-only lines in tangled Python (a fragment ends in a newline)"; exit 1; fi
 
 # What the thesis shows: the demo picture and the measurements of the benchmarks it quotes.
-THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/bench/render.csv $(BUILD)/bench/speed_error.csv \
-	$(BUILD)/bench/hard_cases.csv
+THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/bench/render.csv \
+	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle $(THESIS_INPUTS)
@@ -74,28 +74,41 @@ test: setup check-tangle
 RENDER_DEMO := PYTHONPATH=$(BUILD) $(PYTHON) -m qde.render $(BUILD)/qde/projects/demo.json --size 640x360 \
 	-o $(BUILD)/demo.png
 
+EDITOR := PYTHONPATH=$(BUILD) $(PYTHON) -m qde.editor $(BUILD)/qde/projects/demo.json
+
+# With a display the editor opens on the demo; without one it says so, takes a picture of
+# its window under a virtual X server of its own, renders the demo, and exits 0.
 run: setup tangle
-	@echo "run: the editor does not exist yet; rendering the demo project headlessly instead"
-	$(RENDER_DEMO)
-	@echo "run: wrote $(BUILD)/demo.png"
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then $(EDITOR); else \
+	  echo "run: no display (DISPLAY and WAYLAND_DISPLAY are unset): writing $(BUILD)/editor.png and $(BUILD)/demo.png instead"; \
+	  $(EDITOR) --screenshot $(BUILD)/editor.png && $(RENDER_DEMO) && \
+	  echo "run: wrote $(BUILD)/editor.png and $(BUILD)/demo.png"; fi
 
 # The tangled code: measurements and pictures are made again when it changed (tangling keeps
 # the modification time of unchanged files).
 PACKAGE_FILES = $(shell find $(BUILD)/qde -type f \( -name '*.py' -o -name '*.glsl' -o -name '*.json' \) 2>/dev/null)
 
-# The thesis shows the demo as QDE renders it.
+# The thesis shows the demo as QDE renders it, and the editor's window with the demo open.
 $(BUILD)/demo.png: $(PACKAGE_FILES)
 	$(RENDER_DEMO)
 
+$(BUILD)/editor.png: $(PACKAGE_FILES)
+	$(EDITOR) --screenshot $@
+
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
-BENCHMARKS := qde.bench.compile qde.bench.render qde.bench.speed_error qde.bench.hard_cases
+BENCHMARKS := qde.bench.compile qde.bench.render qde.bench.speed_error qde.bench.hard_cases \
+	qde.editor.benchmark
 
 bench: setup tangle
 	@mkdir -p $(BUILD)/bench
 	$(PYTHON) tools/bench_nuweb.py
 	@for b in $(BENCHMARKS); do echo "bench: $$b"; PYTHONPATH=$(BUILD) $(PYTHON) -m $$b || exit 1; done
 
-# The thesis shows the renderer's measurements; they are made when missing or older than the code.
+# The thesis shows the measurements; they are made when missing or older than the code.
+$(BUILD)/bench/editor.csv: $(PACKAGE_FILES)
+	@mkdir -p $(BUILD)/bench
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.editor.benchmark
+
 $(BUILD)/bench/%.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.$*

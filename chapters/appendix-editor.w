@@ -46,3 +46,23 @@ from qde.editor.window import MainWindow@}
 @{import os
 import shutil
 import subprocess@}
+
+@d Imports of the editor benchmark
+@{import csv
+import math
+import os
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy
+
+import qde
+import qde.render  # noqa: F401  (chooses PyOpenGL's platform before OpenGL is imported)
+from qde.app import Recovery, commands
+from qde.bench.machine import processor
+from qde.editor.display import VirtualDisplay
+from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
+from qde.editor.window import MainWindow@}

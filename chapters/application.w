@@ -245,7 +245,10 @@ order, then the connections, so that each lands where it was.
 
 A connection made by a command is the latest of the graph's connections, so
 undoing it and doing it again keeps the order.  A connection broken by a
-command goes back to its place.
+command goes back to its place.  Within a batch (below), a node that an
+earlier step adds has no id yet when the batch is made; such a node is
+named by the \texttt{AddNode} command that adds it, and its id is looked up
+when the connection is made.
 
 @d Connect and disconnect two ports
 @{class Connect(Command):
@@ -253,13 +256,19 @@ command goes back to its place.
 
     def __init__(self, scene, source, target, input):
         self.scene, self.source, self.target, self.input = scene, source, target, input
-        self.text = f"Connect {source} to {target}.{input}"
+        self.text = f"Connect {_named(source)} to {_named(target)}.{input}"
 
     def do(self):
-        self.connection = self.scene.graph.connect(self.source, self.target, self.input)
+        source, target = (n.node_id if isinstance(n, AddNode) else n
+                          for n in (self.source, self.target))
+        self.connection = self.scene.graph.connect(source, target, self.input)
 
     def undo(self):
         self.scene.graph.disconnect(self.connection)
+
+
+def _named(node):
+    return node.definition.name if isinstance(node, AddNode) else node
 
 
 class Disconnect(Command):
@@ -474,19 +483,7 @@ without one gets a camera node, connected to its output.
                       for name, value in values.items()])
     x, y = output.position
     adding = AddNode(scene, library["camera"], (x - 220.0, y + 120.0), values)
-    return Batch("Set Camera from View", [adding, _ConnectAdded(scene, adding, output.id)])
-
-
-class _ConnectAdded(Connect):
-    """Connect the node that an AddNode of the same batch has added."""
-
-    def __init__(self, scene, adding, target):
-        super().__init__(scene, None, target, "camera")
-        self._adding = adding
-
-    def do(self):
-        self.source = self._adding.node_id
-        super().do()@| set_camera @}
+    return Batch("Set Camera from View", [adding, Connect(scene, adding, output.id, "camera")])@| set_camera @}
 
 \section{The commands of the scene tree}
 

@@ -793,3 +793,211 @@ class VirtualDisplay:
         """End the server."""
         self._server.terminate()
         self._server.wait(timeout=10)@| VirtualDisplay @}
+
+\section{How responsive the editor is}
+\label{sec:editor-speed}
+\input{bench/editor_numbers.tex}
+
+An editor is judged by how quickly it answers.  The benchmark
+\texttt{qde.editor.benchmark}, run by \texttt{make bench}, opens the demo
+in the real window (under a virtual X server where there is no display)
+and measures three things a user feels:
+
+\begin{description}
+\item[\texttt{value\_edit\_first\_frame}] the time from a parameter edit,
+  one command of the application layer as the parameter view sends it, to
+  the moment the render view has drawn the first frame that shows it (a
+  preview at reduced resolution), from a refined view;
+\item[\texttt{topology\_edit\_frame}] the same for a change of the graph's
+  shape: a sphere added and joined to the scene by a new union (one
+  command of six steps), and its undo, which compiles a new program each;
+\item[\texttt{drag\_longest\_stall}] the longest time the user-interface
+  thread did not come back to its event loop while a parameter was dragged
+  for ten seconds, sixty steps a second, measured by a timer that ticks
+  every five milliseconds.
+\end{description}
+
+The goals are those of the issue that asked for the editor: 50~ms, 300~ms
+and 100~ms.  On \editorMachine{}, with the render view at
+\editorViewSize{} pixels, the medians (95th percentiles) of
+\editorEdits{} edits and \editorDrags{} drags were:
+
+\begin{center}
+\begin{tabular}{@@{}lrrl@@{}}
+\toprule
+Measure & Median (ms) & 95th pct.\ (ms) & Goal \\
+\midrule
+value edit to first frame & \editorAt{value_edit_first_frame}{median} &
+  \editorAt{value_edit_first_frame}{p95} & \editorVerdict{value_edit_first_frame} \\
+topology edit to frame & \editorAt{topology_edit_frame}{median} &
+  \editorAt{topology_edit_frame}{p95} & \editorVerdict{topology_edit_frame} \\
+longest stall in a drag & \editorAt{drag_longest_stall}{median} &
+  \editorAt{drag_longest_stall}{p95} & \editorVerdict{drag_longest_stall} \\
+\bottomrule
+\end{tabular}
+\end{center}
+
+A value edit recompiles nothing: the render view uploads the new uniforms
+and draws a preview.  A topology edit compiles a new GLSL program, and on
+llvmpipe that compilation, not QDE's Python, is most of its time
+(chapter~\ref{chap:compiler} measures the driver's compile times); it
+blocks the user-interface thread while it runs, which is where the editor
+still falls short of a drag's smoothness.
+
+@o qde/editor/benchmark.py
+@{"""How responsive the editor is: edits to frames on screen, stalls during a drag
+(build/bench/editor.csv and editor_numbers.tex)."""
+
+@<Imports of the editor benchmark@>
+
+DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
+OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "editor.csv"
+EDITS, DRAGS, DRAG_SECONDS = 20, 3, 10.0
+GOALS_MS = {"value_edit_first_frame": 50.0, "topology_edit_frame": 300.0,
+            "drag_longest_stall": 100.0}
+
+
+def main():
+    """Measure the editor on the demo; write the table and the numbers for the text."""
+    server = None
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        server = VirtualDisplay()
+    try:
+        rows, size, renderer = _measure()
+    finally:
+        if server is not None:
+            server.stop()
+    machine = f"{processor()}, {os.cpu_count()} cores, {renderer}"
+    print(f"machine: {machine}")
+    @<Write the rows and numbers of the editor benchmark@>
+
+
+@<Open the demo in a window and wait for events@>
+
+
+@<Time an edit until the render view shows it@>
+
+
+@<Time the longest stall of a drag@>
+
+
+if __name__ == "__main__":
+    main()@| GOALS_MS @}
+
+The window is the editor's own, with settings and a recovery folder of the
+benchmark's, so that a run leaves nothing behind.  Waiting is done by
+running the event loop, as the editor does when it waits for the user.
+
+@d Open the demo in a window and wait for events
+@{def _measure():
+    use_gl33_core()
+    application = QtWidgets.QApplication(sys.argv[:1])
+    folder = tempfile.TemporaryDirectory()
+    settings = QtCore.QSettings(f"{folder.name}/editor.ini",
+                                QtCore.QSettings.Format.IniFormat)
+    window = MainWindow(settings, Recovery(folder.name))
+    window.show()
+    window.open_file(DEMO)
+    view = window.render_view
+    _wait(application, lambda: view.is_refined)
+    document, scene = window.document, window.document.scene
+    value = [_edit_to_frame(application, view, lambda i=i: document.do(
+        commands.SetValue(scene, "dome", "radius", 0.55 + 0.05 * (i % 2))))
+        for i in range(EDITS)]
+    topology = [_edit_to_frame(application, view, (lambda: _join_a_sphere(document))
+                               if i % 2 == 0 else document.undo) for i in range(EDITS)]
+    stalls = [_longest_stall(application, document, scene) for _ in range(DRAGS)]
+    size = f"{view.width()}$\\times${view.height()}"
+    renderer = window.versions().rsplit("OpenGL: ", 1)[1].split(" (")[0]
+    window.close()
+    return {"value_edit_first_frame": value, "topology_edit_frame": topology,
+            "drag_longest_stall": stalls}, size, renderer
+
+
+def _wait(application, done, seconds=60.0):
+    deadline = time.perf_counter() + seconds
+    while not done():
+        if time.perf_counter() > deadline:
+            raise SystemExit("qde.editor.benchmark: the render view did not answer")
+        application.processEvents(QtCore.QEventLoop.ProcessEventsFlag.AllEvents, 5)@}
+
+Each edit starts from a refined view, as when the user has looked at the
+picture before the next change.  The first frame the render view reports
+after the edit is the one that shows it: the edit has made the view's
+picture stale, so its next paint starts again from the changed scene.
+
+@d Time an edit until the render view shows it
+@{def _edit_to_frame(application, view, edit):
+    _wait(application, lambda: view.is_refined)
+    frames = []
+    report = view.frame_drawn.connect(lambda *frame: frames.append(time.perf_counter()))
+    start = time.perf_counter()
+    edit()
+    _wait(application, lambda: frames)
+    view.frame_drawn.disconnect(report)
+    return 1000.0 * (frames[0] - start)
+
+
+def _join_a_sphere(document):
+    scene, library = document.scene, document.project.library
+    graph = scene.graph
+    shape = graph.connections_into("out", "shape")[0]
+    sphere = commands.AddNode(scene, library["sphere"], (900.0, 900.0), {"radius": 0.3})
+    union = commands.AddNode(scene, library["union"], (1000.0, 900.0))
+    document.do(commands.Batch("Join a sphere", [
+        sphere, union, commands.Disconnect(scene, shape),
+        commands.Connect(scene, shape.source, union, "a"),
+        commands.Connect(scene, sphere, union, "b"),
+        commands.Connect(scene, union, "out", "shape")]))@}
+
+@d Time the longest stall of a drag
+@{def _longest_stall(application, document, scene):
+    ticks, token = [], document.gesture()
+    ticker = QtCore.QTimer()
+    ticker.setInterval(5)
+    ticker.timeout.connect(lambda: ticks.append(time.perf_counter()))
+    stepper = QtCore.QTimer()
+    stepper.setInterval(16)
+    start = time.perf_counter()
+    stepper.timeout.connect(lambda: document.do(commands.SetValue(
+        scene, "dome", "radius", 0.6 + 0.2 * math.sin(time.perf_counter() - start),
+        merge_key=("value", token))))
+    ticker.start()
+    stepper.start()
+    _wait(application, lambda: time.perf_counter() - start > DRAG_SECONDS)
+    ticker.stop()
+    stepper.stop()
+    document.undo()
+    return 1000.0 * max(b - a for a, b in zip(ticks, ticks[1:]))@}
+
+The table and the numbers for the text are written under temporary names
+and renamed into place, as the other benchmarks write theirs.  A verdict
+compares the median with the goal.
+
+@d Write the rows and numbers of the editor benchmark
+@{OUTPUT.parent.mkdir(parents=True, exist_ok=True)
+special = {c: "\\" + c for c in "&%$#_{}"}
+lines = [f"\\newcommand{{\\editorMachine}}{{{''.join(special.get(c, c) for c in machine)}}}",
+         f"\\newcommand{{\\editorViewSize}}{{{size}}}",
+         f"\\newcommand{{\\editorEdits}}{{{EDITS}}}",
+         f"\\newcommand{{\\editorDrags}}{{{DRAGS}}}",
+         "\\newcommand{\\editorAt}[2]{\\csname editor:#1:#2\\endcsname}",
+         "\\newcommand{\\editorVerdict}[1]{\\csname editor:#1:verdict\\endcsname}"]
+table = [("measure", "median_ms", "p95_ms")]
+for measure, samples in rows.items():
+    median, p95 = statistics.median(samples), float(numpy.percentile(samples, 95))
+    goal = GOALS_MS[measure]
+    verdict = f"{'within' if median <= goal else 'above'} {goal:.0f} ms"
+    table.append((measure, f"{median:.1f}", f"{p95:.1f}"))
+    print(f"{measure:>24}: median {median:7.1f} ms, p95 {p95:7.1f} ms ({verdict})")
+    for field, text in (("median", f"{median:.0f}"), ("p95", f"{p95:.0f}"),
+                        ("verdict", verdict)):
+        lines.append(f"\\expandafter\\def\\csname editor:{measure}:{field}\\endcsname"
+                     f"{{{text}}}")
+numbers = OUTPUT.with_name("editor_numbers.tex")
+numbers.with_name(numbers.name + ".partial").write_text("\n".join(lines) + "\n")
+os.replace(numbers.with_name(numbers.name + ".partial"), numbers)
+with open(OUTPUT.with_name(OUTPUT.name + ".partial"), "w", newline="") as file:
+    csv.writer(file).writerows(table)
+os.replace(OUTPUT.with_name(OUTPUT.name + ".partial"), OUTPUT)
+print(f"wrote {OUTPUT}")@}
