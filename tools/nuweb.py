@@ -93,6 +93,7 @@ the partial temporary file ``nw000000`` that a recursive fragment leaves.
 """
 
 import bisect
+import functools
 import os
 import re
 import sys
@@ -101,7 +102,7 @@ PLACEHOLDER = '\001'          # stands for a parameter inside a fragment name
 SPACES = ' \t\n\r\f\v'        # C's isspace()
 
 # The characters that may follow an at sign (anything else is fatal).
-AT_CODES = set('dDoOqQ{}[]()<>|\'%#_fmuvti123456789@xsS')
+AT_CODES = set('dDoOqQ{}[]()<>|\'%#_fmuvti123456789@xsScr+-*,')
 
 USAGE_FLAGS = ('unexpected argument ignored.  Usage is: nuweb [-cdnostvx] '
                '[-I path] [-V version] [-h options] [-p path] file...')
@@ -114,23 +115,58 @@ class Fatal(Exception):
 
 
 def warn(message):
-    sys.stderr.write('nuweb: ' + message + '\n')
+    warn_plain('nuweb: ' + message)
 
 
-def sort_key(text):
-    """nuweb orders names by their upper-cased spelling, then by spelling."""
-    return (text.upper(), text)
+def warn_plain(message):
+    """A message on stderr; undecodable bytes of the input are written back as they were."""
+    sys.stderr.flush()
+    sys.stderr.buffer.write((message + '\n').encode('utf-8', 'surrogateescape'))
+    sys.stderr.buffer.flush()
+
+
+def _upper(c):
+    return chr(ord(c) - 32) if 'a' <= c <= 'z' else c
+
+
+def robs_compare(x, y):
+    """nuweb's order of names: without regard to case (upper case first on a tie), and
+    a '|' (invisible when typeset) is skipped."""
+    tie = 0
+    i = j = 0
+    while i < len(x) and j < len(y):
+        if x[i] == '|':
+            i += 1
+        if y[j] == '|':
+            j += 1
+        if i == len(x) or j == len(y):
+            break
+        a, b = x[i], y[j]
+        i += 1
+        j += 1
+        if a == b:
+            continue
+        if _upper(a) == _upper(b):
+            tie = tie or (1 if 'a' <= a <= 'z' else -1)
+            continue
+        return 2 * (ord(_upper(a)) - ord(_upper(b)))
+    if i < len(x):
+        return 2
+    if j < len(y):
+        return -2
+    return tie
+
+
+sort_key = functools.cmp_to_key(robs_compare)
 
 
 # ---------------------------------------------------------------------------
 # 1. Reading: files -> tokens
 # ---------------------------------------------------------------------------
 
-_AT_SPLIT = re.compile(r'(@.)', re.S)
-
-
 class Token:
-    """A run of text (kind 'T') or an at-sequence (kind = the character after @)."""
+    """A run of text (kind 'T') or an at-sequence (kind = the character after @; its text
+    is the escape character, or for @r the new one)."""
     __slots__ = ('kind', 'text', 'file', 'line')
 
     def __init__(self, kind, text, file, line):
@@ -157,6 +193,7 @@ class Reader:
         self.include_dirs = include_dirs
         self.tokens = []
         self.open_files = []          # the chain of files being read (an @i loop is fatal)
+        self.escape = '@'             # the escape character (@r changes it)
 
     def find_include(self, name, including):
         candidates = [name] + [os.path.join(d, name) for d in self.include_dirs]
@@ -173,58 +210,67 @@ class Reader:
             raise Fatal('file %s includes itself' % shown_name)
         self.open_files.append(real)
         text = read_text(path)
-        pieces = _AT_SPLIT.split(text)
         out = self.tokens
         line = 1
-        k = 0
-        n = len(pieces)
-        while k < n:
-            piece = pieces[k]
-            if k % 2 == 0:
-                if piece:
-                    out.append(Token('T', piece, shown_name, line))
-                    line += piece.count('\n')
-                k += 1
-                continue
-            code = piece[1]
-            if code == 'i':
-                # @i file: the rest of the line names the file
-                rest = pieces[k + 1] if k + 1 < n else ''
-                nl = rest.find('\n')
-                if nl < 0:
-                    name_text, rest = rest, ''
-                else:
-                    name_text, rest = rest[:nl], rest[nl + 1:]
-                name = name_text.strip(SPACES)
-                if k + 1 < n:
-                    pieces[k + 1] = rest
-                here = line
-                line += 1 if nl >= 0 else 0
-                found = self.find_include(name, path)
-                if found is None:
-                    warn("can't open include file %s" % name)
-                    out.append(Token('!', "can't open include file %s" % name, shown_name, here))
-                else:
-                    self.read(found, name)
-                k += 1
-                continue
-            if code not in AT_CODES:
+        pos = 0
+        while True:
+            esc = self.escape
+            at = text.find(esc, pos)
+            plain = text[pos:] if at < 0 else text[pos:at]
+            if plain:
+                out.append(Token('T', plain, shown_name, line))
+                line += plain.count('\n')
+            if at < 0:
+                break
+            if at + 1 == len(text):
+                # a lone escape character at the end: nuweb reads EOF (-1) as the code
+                raise Fatal('bad @ sequence \udcff[-1] (%s, line %d)' % (shown_name, line))
+            code = text[at + 1]
+            pos = at + 2
+            if code == esc:
+                out.append(Token('@', esc, shown_name, line))
+            elif code == 'i':
+                pos, line = self.include(text, pos, line, path, shown_name)
+            elif code == 'r':
+                # @r x: x is the escape character from here on
+                self.escape = text[pos:pos + 1] or esc
+                out.append(Token('r', self.escape, shown_name, line))
+                pos += 1
+            elif code in AT_CODES:
+                out.append(Token(code, esc, shown_name, line))
+            else:
                 raise Fatal('bad @ sequence %s[%d] (%s, line %d)' % (code, ord(code), shown_name, line))
-            out.append(Token(code, None, shown_name, line))
-            k += 1
         self.open_files.pop()
         return out
+
+    def include(self, text, pos, line, path, shown_name):
+        """@i file: the rest of the line names the file; returns the position and line after it."""
+        nl = text.find('\n', pos)
+        end = len(text) if nl < 0 else nl
+        name = text[pos:end].strip(SPACES)
+        found = self.find_include(name, path)
+        if found is None:
+            warn("can't open include file %s" % name)
+            self.tokens.append(Token('!', "can't open include file %s" % name, shown_name, line))
+        else:
+            self.read(found, name)
+        return (end if nl < 0 else nl + 1), line + (nl >= 0)
 
 
 # ---------------------------------------------------------------------------
 # 2./3. Scraps and names
 # ---------------------------------------------------------------------------
 
+BASE_SECTOR = 1               # where fragments and identifiers go outside @s ... @S
+GLOBAL_SECTOR = 0             # @d+, @<+...@>, @+, @m+, @u+
+
+
 class Name:
     """A fragment name (or output file name) with its definitions and uses."""
-    __slots__ = ('key', 'prefix_only', 'params', 'defs', 'uses', 'order', 'quoted', 'flags')
+    __slots__ = ('key', 'prefix_only', 'params', 'defs', 'uses', 'order', 'quoted', 'flags',
+                 'sector')
 
-    def __init__(self, key, order):
+    def __init__(self, key, order, sector=BASE_SECTOR):
         self.key = key                # normalised spelling, \001 for parameters
         self.prefix_only = False      # only known through an abbreviation so far
         self.params = []              # parameter names from the (first) definition
@@ -233,62 +279,84 @@ class Name:
         self.order = order            # when it became known (abbreviations pick the earliest)
         self.quoted = False           # defined with @q: written without expansion
         self.flags = set()            # for output files: flags of their @o lines (d i t cc c+ cp)
+        self.sector = sector          # fragments of different sectors never meet
 
 
 class Scrap:
     """One scrap: ``@o``/``@d``/``@q`` bodies, and scraps given as use arguments."""
-    __slots__ = ('num', 'kind', 'name', 'parts', 'raw', 'file', 'line', 'style',
-                 'big', 'idents', 'code_text')
+    __slots__ = ('num', 'kind', 'name', 'parts', 'file', 'line', 'style', 'big', 'sector',
+                 'escape', 'def_idents', 'use_idents', 'code_text', 'woven_parts', 'woven_tail')
 
-    def __init__(self, num, kind, file, line):
-        self.num = num
-        self.kind = kind              # 'o' file, 'd' fragment, 'q' quoted, 'a' argument
+    def __init__(self, num, kind, file, line, sector=BASE_SECTOR, escape='@'):
+        self.num = num                # None for a scrap in the running text
+        self.kind = kind              # 'o' file, 'd' fragment, 'q' quoted, 'a' argument, 'i' in text
         self.name = None
         self.parts = []
-        self.raw = ''                 # source text of the body (for @q fragments)
         self.file = file
         self.line = line              # line of the first code character
         self.style = '{'              # '{' verbatim, '[' paragraph, '(' math
         self.big = False              # @O / @D
-        self.idents = []              # identifiers declared after @|
+        self.sector = sector
+        self.escape = escape          # the escape character when the scrap was read
+        self.def_idents = []          # identifiers it defines (sorted, one per spelling)
+        self.use_idents = []          # identifiers it uses (sorted, one per spelling)
         self.code_text = []           # code and literal arguments, searched for identifier uses
+        self.woven_parts = None       # parts up to a nested closer: the weave ends the scrap there
+        self.woven_tail = None        # and weaves the rest as running text
 
 
 class Use:
     """A fragment use ``@<name@>`` with its arguments."""
-    __slots__ = ('name', 'args', 'file', 'line')
+    __slots__ = ('name', 'args', 'old_args', 'file', 'line', 'abbreviated')
 
     def __init__(self, name, args, file, line):
         self.name, self.args, self.file, self.line = name, args, file, line
+        self.old_args = []            # scraps of the old form @<name@(a@,b@)@>
+        self.abbreviated = None       # the prefix, for a use written with "..."
+
+
+class Ident:
+    """A user identifier (declared after @|, @+, @-, @*) of one sector."""
+    __slots__ = ('word', 'sector', 'defs', 'uses')
+
+    def __init__(self, word, sector):
+        self.word, self.sector = word, sector
+        self.defs = []                # scrap numbers, in the order nuweb learns them
+        self.uses = []
+
+
+def add_once(nums, num):
+    """Append a scrap number unless it is the last one already (as nuweb's lists do)."""
+    if not nums or nums[-1] != num:
+        nums.append(num)
+
+
+def add_sorted(idents, ident):
+    """Insert into a scrap's identifier list, sorted, one entry per spelling."""
+    keys = [sort_key(i.word) for i in idents]
+    k = bisect.bisect_left(keys, sort_key(ident.word))
+    if k == len(idents) or robs_compare(idents[k].word, ident.word) != 0:
+        idents.insert(k, ident)
 
 
 def normalise(text):
     return ' '.join(text.split())
 
 
-class Web:
-    """Everything pass 1 learns: scraps, fragment and file names, identifiers, the document."""
+class Namespace:
+    """The fragment names of one sector, with nuweb's abbreviation rules."""
 
-    def __init__(self):
-        self.scraps = [None]          # index = scrap number
-        self.names = {}               # key -> Name (fragments)
-        self.name_list = []           # in order of first appearance
+    def __init__(self, web, sector):
+        self.web = web
+        self.sector = sector
+        self.names = {}               # key -> Name
         self.prefixes = []            # names known only as abbreviations
         self.sorted_keys = []         # all keys, sorted: names with a prefix are adjacent
-        self.files = {}               # file name -> Name
-        self.doc = []                 # the document, for weaving
-        self.idents = {}              # identifier -> (defining scraps, using scraps)
-        self.scrap_uses = {}          # scrap number -> identifiers it uses
-
-    def new_scrap(self, kind, file, line):
-        scrap = Scrap(len(self.scraps), kind, file, line)
-        self.scraps.append(scrap)
-        return scrap
 
     def _new_name(self, key):
-        name = Name(key, len(self.name_list))
+        name = Name(key, len(self.web.name_list), self.sector)
         self.names[key] = name
-        self.name_list.append(name)
+        self.web.name_list.append(name)
         bisect.insort(self.sorted_keys, key)
         return name
 
@@ -301,7 +369,7 @@ class Web:
             self.names[key] = name
             bisect.insort(self.sorted_keys, key)
 
-    def _with_prefix(self, prefix):
+    def with_prefix(self, prefix):
         """Names whose key starts with prefix, or abbreviations that prefix extends."""
         keys = self.sorted_keys
         found = []
@@ -319,14 +387,14 @@ class Web:
         """Resolve a normalised fragment name (maybe an abbreviation) to a Name."""
         if key.endswith('...'):
             prefix = key[:-3]
-            found = self._with_prefix(prefix)
+            found = self.with_prefix(prefix)
             if not found:
                 name = self._new_name(prefix)
                 name.prefix_only = True
                 self.prefixes.append(name)
                 return name
             if len(found) > 1:
-                warn('ambiguous prefix @<%s ...@> (%s, line %d)' % (prefix.rstrip(), file, line))
+                warn_ambiguous(prefix, file, line)
             name = found[0]
             if name.prefix_only:
                 self._extend(name, prefix)
@@ -344,6 +412,57 @@ class Web:
         return name
 
 
+def warn_ambiguous(prefix, file, line):
+    warn('ambiguous prefix @<%s ...@> (%s, line %d)' % (prefix.rstrip(), file, line))
+
+
+class Web:
+    """Everything pass 1 learns: scraps, fragment and file names, identifiers, the document."""
+
+    def __init__(self):
+        self.scraps = [None]          # index = scrap number
+        self.spaces = {}              # sector -> Namespace
+        self.name_list = []           # fragment names of all sectors, in order of first appearance
+        self.files = {}               # file name -> Name
+        self.doc = []                 # the document, for weaving
+        self.idents = {}              # (identifier, sector) -> Ident
+        self.labels = {}              # @x label -> (scrap number, sequence in the scrap)
+
+    def new_scrap(self, kind, file, line, sector, escape):
+        scrap = Scrap(len(self.scraps), kind, file, line, sector, escape)
+        self.scraps.append(scrap)
+        return scrap
+
+    def space(self, sector):
+        if sector not in self.spaces:
+            self.spaces[sector] = Namespace(self, sector)
+        return self.spaces[sector]
+
+    def lookup(self, key, file, line, sector=BASE_SECTOR):
+        return self.space(sector).lookup(key, file, line)
+
+    def ident(self, word, sector):
+        ident = self.idents.get((word, sector))
+        if ident is None:
+            ident = self.idents[(word, sector)] = Ident(word, sector)
+        return ident
+
+    def declare(self, kind, word, scrap):
+        """An identifier after @| (defined here), @+ (defined, exported), @* (used here)
+        or @- (the exported one used, and defined for this sector)."""
+        if kind in '*-':
+            ident = self.ident(word, scrap.sector if kind == '*' else GLOBAL_SECTOR)
+            add_once(ident.uses, scrap.num)
+            add_sorted(scrap.use_idents, ident)
+        if kind in '|-+':
+            ident = self.ident(word, GLOBAL_SECTOR if kind == '+' else scrap.sector)
+            add_once(ident.defs, scrap.num)
+            add_sorted(scrap.def_idents, ident)
+
+
+OPENERS, CLOSERS = '{[(', '}])'
+
+
 class Parser:
     """Pass 1: walks the token list and fills a Web."""
 
@@ -351,6 +470,12 @@ class Parser:
         self.tokens = tokens
         self.pos = 0
         self.web = web
+        self.sector = BASE_SECTOR
+        self.last_sector = BASE_SECTOR
+        self.escape = '@'
+        self.block_comment = ''       # the text of the last @c block comment
+        self.comment_ends = set()     # positions of the @c tokens that end block comments
+        self.closed_by = None         # the at-sequence that ended the last scrap body
 
     def peek(self):
         return self.tokens[self.pos] if self.pos < len(self.tokens) else None
@@ -362,19 +487,30 @@ class Parser:
 
     def text_until(self, closer):
         """The text up to the at-sequence `closer` (e.g. the @' or @} that ends it); any other
-        at-sequence inside counts as a literal @."""
+        at-sequence inside counts as a literal escape character."""
         text = []
         while True:
             t = self.next()
             if t is None or t.kind == closer:
                 return ''.join(text)
-            text.append(t.text if t.kind == 'T' else '@')
+            text.append(t.text)
+
+    def plus_sign(self):
+        """A '+' right after @d, @<, @m or @u: the global sector."""
+        tok = self.peek()
+        if tok is not None and tok.kind == 'T' and tok.text.startswith('+'):
+            rest = tok.text[1:]
+            if rest:
+                self.tokens[self.pos] = Token('T', rest, tok.file, tok.line)
+            else:
+                self.pos += 1
+            return True
+        return False
 
     # -- the document level ---------------------------------------------------
 
     def parse(self):
-        web = self.web
-        doc = web.doc
+        doc = self.web.doc
         skip_space = False
         while True:
             tok = self.next()
@@ -391,26 +527,80 @@ class Parser:
                 doc.append(('text', text))
                 continue
             skip_space = False
-            if kind == '@':
-                doc.append(('text', '@'))
-            elif kind in 'oO':
-                doc.append(('scrap', self.file_definition(tok, kind == 'O')))
-                skip_space = True
-            elif kind in 'dDqQ':
-                doc.append(('scrap', self.fragment_definition(tok, kind in 'DQ', kind in 'qQ')))
-                skip_space = True
-            elif kind in 'fmu':
-                doc.append(('index', kind))
-            elif kind == '<':
-                doc.append(('textuse', self.use(tok)))
-            elif kind == '{':
-                doc.append(('inline', self.text_until('}')))
-            elif kind == 'v':
-                doc.append(('version',))
-            elif kind == '!':
-                doc.append(('warn', tok.text))
+            if kind in 'oOdDqQ':
+                scrap = self.definition(tok)
+                doc.append(('scrap', scrap))
+                if scrap.woven_tail is None:
+                    skip_space = True
+                else:
+                    doc.append(('text', scrap.woven_tail.lstrip(SPACES)))
             else:
-                doc.append(('warn', 'unexpected @ sequence ignored (%s, line %d)' % (tok.file, tok.line)))
+                self.document_command(tok, doc)
+
+    def definition(self, tok):
+        kind = tok.kind
+        if kind in 'oO':
+            return self.file_definition(tok, kind == 'O')
+        return self.fragment_definition(tok, kind in 'DQ', kind in 'qQ')
+
+    def document_command(self, tok, doc):
+        """An at-sequence in the running text (other than a definition)."""
+        kind = tok.kind
+        if kind == '@':
+            doc.append(('text', tok.text))
+        elif kind in 'fmu':
+            sector = GLOBAL_SECTOR if kind != 'f' and self.plus_sign() else self.sector
+            doc.append(('index', kind, sector))
+        elif kind == '<':
+            doc.append(('textuse', self.use(tok, None)))
+        elif kind in OPENERS:
+            doc.append(('inline', self.text_scrap(tok)))
+        elif kind == 'v':
+            doc.append(('version',))
+        elif kind == 'x':
+            doc.append(('label', self.text_until('x')))
+        elif kind == 'c':
+            doc.append(('block',))
+            if self.pos - 1 not in self.comment_ends:
+                self.block_comment = self.collect_block_comment()
+        elif kind == 'r':
+            self.escape = tok.text
+            doc.append(('escape', tok.text))
+            self.drop_next_character()
+        elif kind == 's':
+            self.last_sector += 1
+            self.sector = self.last_sector
+        elif kind == 'S':
+            self.sector = BASE_SECTOR
+        elif kind == '!':
+            doc.append(('warn', tok.text))
+        else:
+            warn('unexpected @ sequence ignored (%s, line %d)' % (tok.file, tok.line))
+
+    def collect_block_comment(self):
+        """The text of a block comment: the running text after @c up to the next @c (which
+        pass 1 takes as its end, though the weave sees it) or definition.  Blanks and
+        single line ends become one blank; an empty line becomes a line end."""
+        raw = []
+        k = self.pos
+        while k < len(self.tokens):
+            tok = self.tokens[k]
+            if tok.kind in 'dDqQoO':
+                break
+            if tok.kind == 'c':
+                self.comment_ends.add(k)
+                break
+            raw.append(tok.text if tok.kind == 'T' else tok.text + tok.kind)
+            k += 1
+        text = re.sub(r' +', ' ', ''.join(raw).lstrip(' \t\n'))
+        return re.sub(r'\n\n+|\n', lambda m: '\n' if len(m.group()) > 1 else ' ', text)
+
+    def drop_next_character(self):
+        """The weave reads the new escape character after @r once more, as the start of
+        an at-sequence: the character after it is lost."""
+        tok = self.peek()
+        if tok is not None and tok.kind == 'T':
+            self.tokens[self.pos] = Token('T', tok.text[1:], tok.file, tok.line)
 
     def header_text(self, start, until):
         """Text of a definition header, up to the token that opens the scrap."""
@@ -425,13 +615,13 @@ class Parser:
             if tok.kind == 'T':
                 parts.append(tok.text)
             elif tok.kind == '@':
-                parts.append('@')
+                parts.append(tok.text)
             elif tok.kind == "'":
                 parts.append((self.text_until("'"),))
             # other at-sequences in a header are ignored, as nuweb does
 
     def file_definition(self, tok, big):
-        header = ''.join(p for p in self.header_text(tok, '{[(') if isinstance(p, str))
+        header = ''.join(p for p in self.header_text(tok, OPENERS) if isinstance(p, str))
         words = header.split()
         if not words:
             raise Fatal('expected a file name (%s, line %d)' % (tok.file, tok.line))
@@ -451,11 +641,11 @@ class Parser:
                 else:
                     name.flags.add(letters[j])
                     j += 1
-        scrap = self.scrap_body('o', name, big)
-        return scrap
+        return self.scrap_body('o', name, big)
 
     def fragment_definition(self, tok, big, quoted):
-        parts = self.header_text(tok, '{[(')
+        sector = GLOBAL_SECTOR if self.plus_sign() else self.sector
+        parts = self.header_text(tok, OPENERS)
         key_parts, params = [], []
         for p in parts:
             if isinstance(p, tuple):
@@ -464,7 +654,10 @@ class Parser:
             else:
                 key_parts.append(p)
         key = normalise(''.join(key_parts))
-        name = self.web.lookup(key, tok.file, tok.line)
+        if not key:
+            opener = self.peek()
+            raise Fatal('empty name (%s, %d)' % (opener.file, opener.line))
+        name = self.web.lookup(key, tok.file, tok.line, sector)
         if params and not name.params:
             name.params = params
         if quoted:
@@ -473,70 +666,83 @@ class Parser:
 
     def scrap_body(self, kind, name, big):
         opener = self.next()
-        scrap = self.web.new_scrap(kind, opener.file, opener.line)
+        scrap = self.web.new_scrap(kind, opener.file, opener.line, self.sector, self.escape)
         scrap.name = name
         scrap.big = big
         scrap.style = opener.kind
-        closer = {'{': '}', '[': ']', '(': ')'}[opener.kind]
-        start = self.pos
-        scrap.parts = self.parts(closer, scrap)
-        if kind == 'q':
-            scrap.raw = self.raw_text(start, self.pos - 1)
+        scrap.parts = self.parts(scrap)
         name.defs.append(scrap)
         return scrap
 
-    def raw_text(self, start, end):
-        """The source text of tokens[start:end] (for quoted fragments)."""
-        out = []
-        for tok in self.tokens[start:end]:
-            out.append(tok.text if tok.kind == 'T' else '@' + tok.kind)
-        return ''.join(out)
+    def text_scrap(self, opener):
+        """A scrap in the running text: typeset only; it takes no number and uses nothing."""
+        scrap = Scrap(None, 'i', opener.file, opener.line, self.sector, self.escape)
+        scrap.style = opener.kind
+        scrap.parts = self.parts(scrap)
+        return scrap
 
     # -- inside a scrap -------------------------------------------------------
 
-    def parts(self, closer, scrap):
-        """Parse a scrap body up to its closing at-sequence; returns the parts."""
+    def new_argument_scrap(self, tok, text_level):
+        if text_level:
+            return Scrap(None, 'i', tok.file, tok.line, self.sector, self.escape)
+        return self.web.new_scrap('a', tok.file, tok.line, self.sector, self.escape)
+
+    def parts(self, scrap, closers=CLOSERS):
+        """Parse a scrap body up to its closing at-sequence; returns the parts.
+
+        Nested @{ @} (and @[ @], @( @)) pairs are literal braces when tangling; the weave
+        ends the scrap at the first closer (as nuweb's two passes do)."""
         parts = []
         code = scrap.code_text
+        depth = 1
+        openers = set()               # where nested openers stand (the weave drops them)
+        labels = 0
         while True:
             tok = self.next()
             if tok is None:
                 raise Fatal('unexpected end of file in a scrap (%s, line %d)' % (scrap.file, scrap.line))
             kind = tok.kind
+            if kind in 'T@' and scrap.woven_tail is not None:
+                scrap.woven_tail.append(tok.text)
             if kind == 'T':
                 parts.append(tok.text)
                 code.append(tok.text)
-                continue
-            if kind == closer:
-                return parts
-            if kind == '@':
-                parts.append('@')
-                code.append('@')
+            elif kind == '@':
+                parts.append(tok.text)
+                code.append(tok.text)
+            elif kind in OPENERS:
+                depth += 1
+                openers.add(len(parts))
+                parts.append(kind)
+            elif kind in CLOSERS and depth > 1:
+                depth -= 1
+                if scrap.woven_parts is None:
+                    scrap.woven_parts = [p for k, p in enumerate(parts) if k not in openers]
+                    scrap.woven_tail = []
+                parts.append(kind)
+            elif kind in closers:
+                self.closed_by = kind
+                break
+            elif kind in '|+-*':
+                self.identifiers(scrap, kind)
+                break
             elif kind == '<':
-                use = self.use(tok)
+                use = self.use(tok, scrap)
                 parts.append(('use', use))
                 # literal and scrap arguments are code of this scrap; the name is not
                 argument_code(use, code)
             elif kind in '123456789':
                 parts.append(('param', int(kind)))
                 code.append('\n')
-            elif kind == '|':
-                words = []
-                while True:
-                    t = self.next()
-                    if t is None:
-                        raise Fatal('unexpected end of file in a scrap (%s, line %d)' % (scrap.file, scrap.line))
-                    if t.kind == closer:
-                        break
-                    if t.kind == 'T':
-                        words.append(t.text)
-                    elif t.kind == '@':
-                        words.append('@')
-                scrap.idents.extend(''.join(words).split())
-                return parts
             elif kind == '%':
                 self.skip_comment()
                 parts.append(('nlc',))
+            elif kind == 'x':
+                labels += 1
+                parts.append(('label', self.label(scrap, labels)))
+            elif kind == 'c':
+                parts.append(('comment', self.block_comment))
             elif kind == '#':
                 parts.append(('hash',))
             elif kind == '_':
@@ -544,6 +750,37 @@ class Parser:
             elif kind in 'ftv':
                 parts.append((kind,))
             # any other at-sequence inside a scrap is dropped
+        if scrap.woven_tail is not None:
+            scrap.woven_tail = ''.join(scrap.woven_tail)
+        elif openers:
+            scrap.woven_parts = [p for k, p in enumerate(parts) if k not in openers]
+        return parts
+
+    def label(self, scrap, seq):
+        """@x name @x: a place in a scrap that text can refer to."""
+        name = self.text_until('x')
+        if scrap.num is not None:
+            self.web.labels.setdefault(name, (scrap.num, seq))
+        return name
+
+    def identifiers(self, scrap, kind):
+        """The identifier lists that end a scrap: @| a b, and @+ @- @* lists after it."""
+        while True:
+            words = []
+            while True:
+                t = self.next()
+                if t is None:
+                    raise Fatal('unexpected end of file in a scrap (%s, line %d)' % (scrap.file, scrap.line))
+                if t.kind not in 'T@':
+                    break
+                words.append(t.text)
+            if scrap.num is not None:
+                for word in ''.join(words).split():
+                    self.web.declare(kind, word, scrap)
+            if t.kind not in '|+-*':
+                self.closed_by = t.kind
+                return
+            kind = t.kind
 
     def skip_comment(self):
         """``@%``: drop the rest of the line (the newline itself stays, as ('nlc',))."""
@@ -562,9 +799,13 @@ class Parser:
                     return
             self.pos += 1
 
-    def use(self, start):
-        """Parse a use ``@<name@>`` (the ``@<`` is consumed); returns a Use."""
-        key_parts, args = [], []
+    def use(self, start, scrap):
+        """Parse a use ``@<name@>`` (the ``@<`` is consumed); returns a Use.
+
+        scrap is the scrap it stands in, None in the running text."""
+        text_level = scrap is None or scrap.num is None
+        sector = GLOBAL_SECTOR if self.plus_sign() else self.sector
+        key_parts, args, old_args = [], [], []
         while True:
             tok = self.next()
             if tok is None:
@@ -573,24 +814,50 @@ class Parser:
             kind = tok.kind
             if kind == '>':
                 break
-            if kind == 'T':
+            if kind in 'T@':
                 key_parts.append(tok.text)
-            elif kind == '@':
-                key_parts.append('@')
             elif kind == "'":
                 key_parts.append(PLACEHOLDER)
                 args.append(('lit', self.text_until("'")))
             elif kind == '<':
                 key_parts.append(PLACEHOLDER)
-                args.append(('use', self.use(tok)))
-            elif kind == '{':
-                scrap = self.web.new_scrap('a', tok.file, tok.line)
-                scrap.parts = self.parts('}', scrap)
+                args.append(('use', self.use(tok, scrap)))
+            elif kind in '123456789':
                 key_parts.append(PLACEHOLDER)
-                args.append(('scrap', scrap))
+                args.append(('param', int(kind)))
+            elif kind == '{':
+                arg = self.new_argument_scrap(tok, text_level)
+                arg.parts = self.parts(arg)
+                key_parts.append(PLACEHOLDER)
+                args.append(('scrap', arg))
+            elif kind == '(':
+                old_args = self.old_arguments(tok, text_level)
+                self.skip_to('>')
+                break
         key = normalise(''.join(key_parts))
-        name = self.web.lookup(key, start.file, start.line)
-        return Use(name, args, start.file, start.line)
+        if not key:
+            raise Fatal('empty name (%s, %d)' % (tok.file, tok.line))
+        use = Use(self.web.lookup(key, start.file, start.line, sector), args, start.file, start.line)
+        use.old_args = old_args
+        if key.endswith('...'):
+            use.abbreviated = (key[:-3], sector)
+        return use
+
+    def old_arguments(self, tok, text_level):
+        """The old argument form @<name@(a@,b@)@>: each argument is a scrap."""
+        scraps = []
+        while True:
+            arg = self.new_argument_scrap(tok, text_level)
+            arg.parts = self.parts(arg, CLOSERS + ',')
+            scraps.append(arg)
+            if self.closed_by != ',':
+                return scraps
+
+    def skip_to(self, kind):
+        while True:
+            tok = self.next()
+            if tok is None or tok.kind == kind:
+                return
 
 
 def argument_code(use, code):
@@ -601,7 +868,7 @@ def argument_code(use, code):
             code.append(arg[1])
         elif arg[0] == 'scrap':
             code.extend(arg[1].code_text)
-        else:
+        elif arg[0] == 'use':
             argument_code(arg[1], code)
         code.append('\n')
 
@@ -620,6 +887,8 @@ def record_uses(web):
                 visit_use(arg[1], num)
             elif arg[0] == 'scrap':
                 visit(arg[1].parts, num)
+        for scrap in use.old_args:
+            visit(scrap.parts, num)
 
     for scrap in web.scraps[1:]:
         if scrap.kind != 'a':
@@ -632,31 +901,25 @@ _RUNS = re.compile(r'[A-Za-z0-9_]+|[!#%$^&*\-+=/|~<>]+')
 
 
 def record_identifiers(web):
-    """Index: where each declared identifier is defined and where it is used."""
-    defs = {}
+    """nuweb's search: every scrap whose code holds a declared identifier of its sector
+    uses it (a defining scrap too, though its footer does not list it)."""
+    by_sector = {}
+    for ident in web.idents.values():
+        by_sector.setdefault(ident.sector, []).append(ident)
     for scrap in web.scraps[1:]:
-        for ident in scrap.idents:
-            nums = defs.setdefault(ident, [])
-            if scrap.num not in nums:
-                nums.append(scrap.num)
-    uses = {ident: [] for ident in defs}
-    simple = {i for i in defs if _RUNS.fullmatch(i)}
-    other = [i for i in defs if i not in simple]
-    for scrap in web.scraps[1:]:
-        if scrap.kind == 'a':
+        idents = by_sector.get(scrap.sector)
+        if scrap.kind == 'a' or not idents:
             continue
         text = ''.join(scrap.code_text)
-        found = simple.intersection(_RUNS.findall(text))
-        for ident in other:
-            if find_identifier(text, ident):
-                found.add(ident)
-        for ident in found:
-            if scrap.num not in defs[ident]:
-                uses[ident].append(scrap.num)
-    web.idents = {i: (defs[i], uses[i]) for i in defs}
-    for ident, nums in uses.items():
-        for num in nums:
-            web.scrap_uses.setdefault(num, []).append(ident)
+        runs = set(_RUNS.findall(text))
+        for ident in idents:
+            word = ident.word
+            found = word in runs if _RUNS.fullmatch(word) else find_identifier(text, word)
+            if found:
+                add_once(ident.uses, scrap.num)
+                if scrap.num not in ident.defs:
+                    add_sorted(scrap.use_idents, ident)
+
 
 
 def _char_class(c):
@@ -708,16 +971,12 @@ class Labels:
                             self.page[num] = int(m.group(2))
         except OSError:
             pass
-        # several scraps on one page: 1a, 1b, ...
-        i = 1
-        while i < self.count:
-            j = i + 1
-            while j < self.count and self.page[j] is not None and self.page[j] == self.page[i]:
-                j += 1
-            if j - i > 1:
-                for k in range(i, j):
-                    self.letter[k] = chr(ord('a') + (k - i) % 26)
-            i = j
+        # several scraps on one page: 1a, 1b, ... (scraps without a page are passed over)
+        known = [num for num in range(1, self.count) if self.page[num] is not None]
+        for i, j in zip(known, known[1:]):
+            if self.page[i] == self.page[j]:
+                self.letter[i] = self.letter[i] or 'a'
+                self.letter[j] = chr(ord(self.letter[i]) + 1)
 
     def label(self, num):
         page = self.page[num]
@@ -747,22 +1006,37 @@ _NONTAB = re.compile(r'[^\t]')
 
 
 class Tangler:
-    """Writes one output file (or a fragment's text for a text-level use)."""
+    """Writes one output file (or a fragment's text for a text-level use).
+
+    Expansion nests as deep as the web's fragments do, so it does not recurse in
+    Python: `fragment`, `parts`, `param` and `use` are generators that yield the
+    expansions they need, and `run` drives them from an explicit stack."""
 
     def __init__(self, tool, flags, file_name):
         self.tool = tool
         self.out = []
         self.delayed = False          # indentation owed after a newline
-        self.active = []              # names being expanded (recursion check)
+        self.active = set()           # names being expanded (recursion check)
         self.file_name = file_name
-        self.current_use = None       # the use being expanded (for @t)
+        self.current = (None, None)   # the use being expanded and its caller's env (for @t)
         self.debug = 'd' in flags
         self.indent = 'i' not in flags
         self.keep_tabs = 't' in flags
         self.comment = None
-        for style, fmt in (('cc', '/* %s */'), ('c+', '// %s'), ('cp', '# %s')):
+        for style in COMMENT_STYLES:
             if style in flags:
-                self.comment = fmt
+                self.comment = style
+
+    @staticmethod
+    def run(task):
+        """Drive a generator and every generator it yields, depth first."""
+        stack = [task]
+        while stack:
+            sub = next(stack[-1], None)
+            if sub is None:
+                stack.pop()
+            else:
+                stack.append(sub)
 
     # -- low level --------------------------------------------------------------
 
@@ -794,6 +1068,36 @@ class Tangler:
                 if line[2] and seg.strip(' \t'):
                     line[2] = False
 
+    def block_comment(self, text, prefix, line):
+        """@c: the last block comment, as a comment in the file's style, broken into
+        lines after column 60 and at its paragraph ends."""
+        begin, mid, end = COMMENT_STYLES.get(self.comment, ('', '', '', ''))[:3]
+        if self.delayed:
+            self.flush(prefix)
+        margin = ' ' * (len(prefix) + line[0])
+        out = [begin]
+        column = len(margin) + len(begin)
+        k, n = 0, len(text)
+        while k < n:
+            # a word, and the blank or line end before it
+            while True:
+                out.append(text[k])
+                column += 1
+                k += 1
+                if k == n or text[k] <= ' ':
+                    break
+            if k < n and (text[k] == '\n' or (text[k] == ' ' and column > 60)):
+                out.append('\n' + margin)
+                k += 1
+                if k < n:
+                    out.append(mid)
+                    column = len(margin) + len(mid)
+        out.append(end)
+        written = ''.join(out)
+        self.out.append(written)
+        line[0] = len(written) - written.rfind('\n') - 1 - len(prefix) if '\n' in written \
+            else line[0] + len(written)
+
     # -- scraps and uses ----------------------------------------------------------
 
     def fragment(self, scraps, prefix, env):
@@ -812,22 +1116,23 @@ class Tangler:
             if self.delayed:
                 self.flush(prefix)
             if scrap.kind == 'q':
-                self.text(scrap.raw, prefix, line)
+                self.text(quoted_parts(scrap.parts, scrap.escape), prefix, line)
             else:
-                self.parts(scrap.parts, prefix, env, line)
+                yield self.parts(scrap.parts, prefix, env, line)
             if self.delayed:
                 self.flush(prefix)
 
     def parts(self, parts, prefix, env, line):
+        tool = self.tool
         for p in parts:
             if type(p) is str:
                 self.text(p, prefix, line)
                 continue
             kind = p[0]
             if kind == 'use':
-                self.use(p[1], prefix, env, line)
+                yield self.use(p[1], prefix, env, line)
             elif kind == 'param':
-                self.param(p[1], prefix, env, line)
+                yield self.param(p[1], prefix, env, line)
             elif kind == 'nlc':
                 self.text('\n', prefix, line)
             elif kind == 'hash':
@@ -836,9 +1141,14 @@ class Tangler:
             elif kind == 'f':
                 self.text(self.file_name, prefix, line)
             elif kind == 't':
-                self.text(self.tool.title(self.current_use, with_label=self.tool.xref), prefix, line)
+                use, use_env = self.current
+                self.text(tool.title(use, tool.xref, use_env), prefix, line)
             elif kind == 'v':
-                self.text(self.tool.version, prefix, line)
+                self.text(tool.version, prefix, line)
+            elif kind == 'label':
+                self.text(tool.label_text(p[1]), prefix, line)
+            elif kind == 'comment':
+                self.block_comment(p[1], prefix, line)
             # 'us' (@_) only changes the typesetting
 
     def param(self, n, prefix, env, line):
@@ -849,9 +1159,9 @@ class Tangler:
         if kind == 'lit':
             self.text(arg[1], prefix, line)
         elif kind == 'use':
-            self.use(arg[1], prefix, arg_env, line)
+            yield self.use(arg[1], prefix, arg_env, line)
         elif kind == 'scrap':
-            self.parts(arg[1].parts, prefix, arg_env, line)
+            yield self.parts(arg[1].parts, prefix, arg_env, line)
 
     def child_prefix(self, prefix, line):
         if self.keep_tabs:
@@ -863,7 +1173,9 @@ class Tangler:
         name = use.name
         tool = self.tool
         if not name.defs:
-            warn('macro never defined <%s>' % name.key)
+            if not tool.weave:
+                # when weaving, the weave reports it ("never defined")
+                warn('macro never defined <%s>' % name.key)
             self.text(tool.quoted_use(use), prefix, line)
             return
         if name in self.active:
@@ -872,23 +1184,96 @@ class Tangler:
         if self.comment and line[2]:
             if self.delayed:
                 self.flush(prefix)
-            self.out.append(self.comment % tool.title(use, with_label=tool.xref))
+            self.out.append(COMMENT_STYLES[self.comment][3] % tool.title(use, tool.xref, env))
             self.out.append('\n')
             self.flush(inner)
-        bound = [(arg, env) for arg in use.args]
-        for pname in name.params[len(bound):]:
-            bound.append((('lit', pname), None))
-        self.active.append(name)
-        outer_use, self.current_use = self.current_use, use
-        self.fragment(name.defs, inner, bound)
-        self.current_use = outer_use
-        self.active.pop()
+        self.active.add(name)
+        outer, self.current = self.current, (use, env)
+        yield self.fragment(name.defs, inner, bind_arguments(use, env))
+        self.current = outer
+        self.active.discard(name)
         if self.debug:
             self.out.append('\n#line %d "%s"\n' % (use.line, use.file))
             self.delayed = True
 
     def result(self):
         return ''.join(self.out)
+
+
+# -cc -c+ -cp: how a block comment begins, goes on and ends, and the one-line comment
+# that names a fragment
+COMMENT_STYLES = {'cc': ('/* ', ' * ', ' */', '/* %s */'),
+                  'c+': ('// ', '// ', '', '// %s'),
+                  'cp': ('# ', '# ', '', '# %s')}
+
+
+def bind_arguments(use, env):
+    """The parameters @1..@9 of a use: its arguments (or the old form's), each with the
+    env it is evaluated in; missing ones default to the parameter names."""
+    bound = []
+    if use.args:
+        for arg in use.args:
+            if arg[0] == 'param':
+                n = arg[1]
+                bound.append(env[n - 1] if env and n <= len(env) else (('lit', ''), None))
+            else:
+                bound.append((arg, env))
+    else:
+        bound = [(('scrap', scrap), env) for scrap in use.old_args]
+    for pname in use.name.params[len(bound):]:
+        bound.append((('lit', pname), None))
+    return bound
+
+
+def argument_text(parts, env):
+    """An embedded scrap argument in a title: its text, parameters given by env."""
+    out = []
+    for p in parts:
+        if type(p) is str:
+            out.append(p)
+        elif p[0] == 'param' and env and p[1] <= len(env) and env[p[1] - 1][0][0] == 'lit':
+            out.append(env[p[1] - 1][0][1])
+    return ''.join(out)
+
+
+def quoted_parts(parts, esc):
+    """A quoted (@q) scrap as nuweb source: uses are written, not expanded."""
+    out = []
+    for p in parts:
+        if type(p) is str:
+            out.append(p.replace(esc, esc + esc))
+        elif p[0] == 'use':
+            out.append(quoted_use_source(p[1], esc))
+        elif p[0] == 'param':
+            out.append('%s%d' % (esc, p[1]))
+        elif p[0] == 'nlc':
+            out.append('\n')
+        elif p[0] == 'label':
+            out.append('%sx%s%sx' % (esc, p[1], esc))
+        else:
+            out.append(esc + {'hash': '#', 'us': '_', 'comment': 'c'}.get(p[0], p[0]))
+    return ''.join(out)
+
+
+def quoted_use_source(use, esc):
+    """A use as nuweb source, with its full name: @<name @'arg@'@>."""
+    args = use.args
+    params = use.name.params
+    pieces = use.name.key.split(PLACEHOLDER)
+    out = [esc + '<', pieces[0]]
+    for k, piece in enumerate(pieces[1:]):
+        arg = args[k] if k < len(args) else ('lit', params[k] if k < len(params) else '')
+        if arg[0] == 'lit':
+            out.append("%s'%s%s'" % (esc, arg[1], esc))
+        elif arg[0] == 'use':
+            out.append(quoted_use_source(arg[1], esc))
+        elif arg[0] == 'param':
+            out.append('%s%d' % (esc, arg[1]))
+        else:
+            out.append('%s{%s%s}' % (esc, quoted_parts(arg[1].parts, esc), esc))
+        out.append(piece)
+    out.append(esc + '>')
+    return ''.join(out)
 
 
 # ---------------------------------------------------------------------------
@@ -924,6 +1309,8 @@ class Weaver:
         self.web = tool.web
         self.labels = tool.labels()
         self.verb = '\\lstinline' if tool.listings else '\\verb'
+        self.esc = '@'                # the escape character: it also delimits \verb
+        self.in_block = False         # inside the minipage a block comment opened
         self.warned_rerun = False
         self.current_params = ()      # parameter names of the fragment being woven
 
@@ -936,18 +1323,22 @@ class Weaver:
             warn("you'll need to rerun nuweb after running latex")
         return lab
 
-    def refs(self, nums, underlined=()):
+    def refs(self, nums):
+        return self.marked_refs([(num, False) for num in nums])
+
+    def marked_refs(self, items):
         """A list of scrap references: \\NWlink{nuweb1a}{1a}\\NWlink{nuweb1b}{b}\\NWlink{nuweb3}{, 3}.
 
-        A reference on the same page as the one before it shows only its letter.
-        Numbers in underlined (definitions, in the identifier index) are underlined.
+        items are (scrap number, underlined).  A reference on the same page as the one
+        before it shows only its letter; underlined ones (definitions, in the identifier
+        index) always show their page.
         """
         out = []
         prev = None
         page = self.labels.page
-        for k, num in enumerate(nums):
+        for k, (num, underlined) in enumerate(items):
             lab = self.label(num)
-            if num in underlined:
+            if underlined:
                 out.append('%s\\underline{\\NWlink{nuweb%s}{%s}}' % (', ' if k else '', lab, lab))
                 prev = None
                 continue
@@ -961,6 +1352,10 @@ class Weaver:
             out.append('\\NWlink{nuweb%s}{%s}' % (lab, txt))
             prev = pg
         return ''.join(out)
+
+    def list_end(self, nums):
+        """How nuweb ends a list of references: a longer list with a line end."""
+        return '.\n' if len(nums) > 1 else '.'
 
     def use_refs(self, name):
         if not name.defs:
@@ -986,26 +1381,30 @@ class Weaver:
 
     def def_name(self, name):
         params = name.params
+        return self.name_tex(name.key, lambda k: param_box(params[k] if k < len(params) else ''))
 
-        def fill(k):
-            pname = params[k] if k < len(params) else ''
-            return '\\hbox{\\slshape\\sffamily %s\\/}' % pname
-        return self.name_tex(name.key, fill)
+    def verbatim(self, text, style='{'):
+        """Text set like code: \\verb@text@, the escape character inside it set apart."""
+        begin, end, escaped = self.delimiters(style)[:3]
+        return begin + text.replace(self.esc, escaped) + end
 
-    def use_name(self, use):
+    def use_name(self, use, style):
         args = use.args
         params = use.name.params
 
         def fill(k):
             if k >= len(args):
-                pname = params[k] if k < len(params) else ''
-                return '\\hbox{\\slshape\\sffamily %s\\/}' % pname
+                # an abbreviated use without this argument: the parameter's name
+                return self.verbatim(params[k] if k < len(params) else '', style)
             arg = args[k]
             if arg[0] == 'lit':
-                return '\\verb@%s@' % arg[1]
+                return self.verbatim(arg[1], style)
             if arg[0] == 'use':
-                return self.use_box(arg[1], boxed=False)
-            return '\\verb@%s@' % self.plain_parts(arg[1].parts)
+                return self.use_inner(arg[1], style)
+            if arg[0] == 'param':
+                return param_box(self.param_name_in_context(arg[1]))
+            begin, end = self.delimiters(style)[:2]
+            return begin + self.plain_parts(arg[1].parts) + end
         return self.name_tex(use.name.key, fill)
 
     def plain_parts(self, parts):
@@ -1022,35 +1421,134 @@ class Weaver:
 
     def param_name_in_context(self, n):
         params = self.current_params
-        return params[n - 1] if n <= len(params) else ''
+        return params[n - 1] if params and n <= len(params) else ''
 
-    def use_box(self, use, boxed=True):
-        inner = '$\\langle\\,${\\itshape %s}\\nobreak\\ {\\footnotesize %s}$\\,\\rangle$' % (
-            self.use_name(use), self.use_refs(use.name))
-        return '\\hbox{%s}' % inner if boxed else inner
+    def use_inner(self, use, style):
+        """$\\langle$ name refs $\\rangle$ of a use (and the old form's arguments)."""
+        self.check_abbreviation(use)
+        old = ''.join(self.old_argument(scrap, k) for k, scrap in enumerate(use.old_args))
+        if old:
+            old += ' ) '
+        return '$\\langle\\,${\\itshape %s}\\nobreak\\ %s{\\footnotesize %s}$\\,\\rangle$' % (
+            self.use_name(use, style), old, self.use_refs(use.name))
+
+    def old_argument(self, scrap, k):
+        return '%s{\\footnotesize %s\\label{scrap%d}\n }%s' % (
+            ',' if k else '(', self.label(scrap.num), scrap.num,
+            self.scrap_text(scrap.parts, '{', True, None))
+
+    def check_abbreviation(self, use):
+        """The weave looks an abbreviation up again, among all names of the web."""
+        if use.abbreviated is None:
+            return
+        prefix, sector = use.abbreviated
+        if len([n for n in self.web.space(sector).with_prefix(prefix) if not n.prefix_only]) > 1:
+            warn_ambiguous(prefix, use.file, use.line)
 
     # -- scraps -----------------------------------------------------------------------
+
+    def delimiters(self, style):
+        """nuweb's strings for one line of a scrap: begin, end, an escape character,
+        line prefix, line suffix."""
+        esc = self.esc
+        if style == '{':
+            verb = self.verb + esc
+            return verb, esc, esc + '{\\tt ' + esc + '}' + verb, '\\mbox{}', '\\\\'
+        if style == '[':
+            return '', '', esc, '', ''
+        return '$', '$', esc, '', ''
+
+    def scrap_text(self, parts, style, boxed, params):
+        """A scrap body set in its style; boxed: a definition's lines (\\mbox{} ... \\\\,
+        uses in an \\hbox), not a scrap in the running text.  params: the parameter
+        names of the fragment, None where there are none."""
+        begin, end, escaped, prefix, suffix = self.delimiters(style)
+        if not boxed:
+            prefix = suffix = ''
+        newline = end + suffix + '\n' + prefix + begin
+        body = [prefix, begin]
+        col = 0
+        bold = False
+        for p in parts:
+            if type(p) is str:
+                if bold:
+                    body.append(p)
+                    continue
+                for k, seg in enumerate(p.split('\n')):
+                    if k:
+                        body.append(newline)
+                        col = 0
+                    if seg:
+                        if '\t' in seg:
+                            seg = expand_tabs(seg, col)
+                        col += len(seg)
+                        body.append(seg.replace(self.esc, escaped))
+                continue
+            kind = p[0]
+            if kind == 'use':
+                inner = self.use_inner(p[1], style)
+                body.append(end + ('\\hbox{%s}' % inner if boxed else inner) + begin)
+            elif kind == 'param':
+                n = p[1]
+                if params and n <= len(params):
+                    body.append(end + param_box(params[n - 1]) + begin)
+                else:
+                    body.append('%s%d' % (escaped, n))
+            elif kind == 'f':
+                body.append(end + '\\hbox{\\sffamily\\slshape file name}' + begin)
+            elif kind == 't':
+                body.append(end + '\\hbox{\\sffamily\\slshape fragment title}' + begin)
+            elif kind == 'comment':
+                body.append(end + '\\hbox{\\sffamily\\slshape (Comment)}' + begin)
+            elif kind == 'label':
+                body.append(self.label_text(p[1]))
+            elif kind == 'v':
+                body.append(self.tool.version.replace(self.esc, escaped))
+            elif kind == 'us':
+                body.append('}' + begin if bold else end + '\\hbox{\\sffamily\\bfseries ')
+                bold = not bold
+            # 'nlc' (@%) drops the comment and its newline; 'hash' prints nothing
+        body.append(end)
+        return ''.join(body)
+
+    def label_text(self, name):
+        return self.tool.label_text(name, self.label)
+
+    def begin_scrap(self, scrap, out):
+        if scrap.big:
+            if self.in_block:
+                self.end_block(out)
+            out.append('\\begin{flushleft} \\small')
+        elif self.in_block:
+            out.append('\\par\\vspace{\\baselineskip}\n')
+        else:
+            self.start_block(out)
+        out.append('\\label{scrap%d}\\raggedright\\small\n' % scrap.num)
+
+    def start_block(self, out):
+        out.append('\\begin{flushleft} \\small\n\\begin{minipage}{\\linewidth}')
+        self.in_block = True
+
+    def end_block(self, out):
+        out.append('\\end{minipage}\\vspace{4ex}\n\\end{flushleft}\n')
+        self.in_block = False
 
     def scrap(self, scrap, out):
         name = scrap.name
         lab = self.label(scrap.num)
-        if scrap.big:
-            out.append('\\begin{flushleft} \\small\\label{scrap%d}\\raggedright\\small\n' % scrap.num)
-        else:
-            out.append('\\begin{flushleft} \\small\n\\begin{minipage}{\\linewidth}'
-                       '\\label{scrap%d}\\raggedright\\small\n' % scrap.num)
+        esc = self.esc
+        self.begin_scrap(scrap, out)
         if scrap.kind == 'o':
-            out.append('\\NWtarget{nuweb%s}{} \\verb@"%s"@\\nobreak\\ {\\footnotesize {%s}}$\\equiv$\n'
-                       % (lab, name.key, lab))
+            out.append('\\NWtarget{nuweb%s}{} \\verb%s"%s"%s\\nobreak\\ {\\footnotesize {%s}}$\\equiv$\n'
+                       % (lab, esc, name.key, esc, lab))
         else:
             out.append('\\NWtarget{nuweb%s}{} $\\langle\\,${\\itshape %s}\\nobreak\\ '
                        '{\\footnotesize {%s}}$\\,\\rangle\\equiv$\n' % (lab, self.def_name(name), lab))
         out.append('\\vspace{-1ex}\n\\begin{list}{}{} \\item\n')
         self.current_params = name.params if scrap.kind != 'o' else ()
-        if scrap.style == '{':
-            self.verbatim_body(scrap.parts, out)
-        else:
-            self.raw_body(scrap, out)
+        parts = scrap.parts if scrap.woven_parts is None else scrap.woven_parts
+        out.append(self.scrap_text(parts, scrap.style, True, self.current_params))
+        out.append('{\\NWsep}\n')
         out.append('\\end{list}\n\\vspace{-1.5ex}\n\\footnotesize\n' + LIST_START + '\n')
         defs = [s.num for s in name.defs]
         if scrap.kind == 'o':
@@ -1069,118 +1567,92 @@ class Weaver:
         if scrap.big:
             out.append('\\vspace{4ex}\n\\end{flushleft}\n')
         else:
-            out.append('\\end{minipage}\\vspace{4ex}\n\\end{flushleft}\n')
+            self.end_block(out)
 
     def identifier_refs(self, scrap, out):
-        idents = self.web.idents
-        defined = sorted(set(scrap.idents), key=sort_key)
-        used = sorted(self.web.scrap_uses.get(scrap.num, ()), key=sort_key)
-        if defined:
+        esc = self.esc
+        if scrap.def_idents:
             items = []
-            for ident in defined:
-                uses = idents[ident][1]
-                refs = self.refs(uses) if uses else '\\NWtxtIdentsNotUsed'
-                items.append('\\verb@%s@\\nobreak\\ %s' % (ident, refs))
+            for ident in scrap.def_idents:
+                others = [num for num in ident.uses if num != scrap.num]
+                refs = self.refs(others) if others else '\\NWtxtIdentsNotUsed'
+                items.append('\\verb%s%s%s\\nobreak\\ %s' % (esc, ident.word, esc, refs))
             out.append('\\item \\NWtxtIdentsDefed\\nobreak\\  %s.' % ', '.join(items))
-        if used:
-            items = ['\\verb@%s@\\nobreak\\ %s' % (i, self.refs(idents[i][0])) for i in used]
+        if scrap.use_idents:
+            items = ['\\verb%s%s%s\\nobreak\\ %s' % (esc, i.word, esc,
+                                                     self.refs(i.defs) if i.defs else '\\NWnotglobal')
+                     for i in scrap.use_idents]
             out.append('\\item \\NWtxtIdentsUsed\\nobreak\\  %s.' % ', '.join(items))
-
-    def verbatim_body(self, parts, out):
-        verb = self.verb
-        reopen = verb + '@'
-        body = ['\\mbox{}', reopen]
-        col = 0
-        bold = False
-        for p in parts:
-            if type(p) is str:
-                lines = p.split('\n')
-                for k, seg in enumerate(lines):
-                    if k:
-                        body.append('@\\\\\n\\mbox{}' + reopen)
-                        col = 0
-                    if seg:
-                        if '\t' in seg:
-                            seg = expand_tabs(seg, col)
-                        col += len(seg)
-                        if '@' in seg:
-                            seg = seg.replace('@', '@{\\tt @}' + reopen)
-                        body.append(seg)
-                continue
-            kind = p[0]
-            if kind == 'use':
-                body.append('@' + self.use_box(p[1]) + reopen)
-            elif kind == 'param':
-                body.append('@\\hbox{\\slshape\\sffamily %s\\/}%s'
-                            % (self.param_name_in_context(p[1]), reopen))
-            elif kind == 'f':
-                body.append('@\\hbox{\\sffamily\\slshape file name}' + reopen)
-            elif kind == 't':
-                body.append('@\\hbox{\\sffamily\\slshape fragment title}' + reopen)
-            elif kind == 'v':
-                body.append(self.tool.version.replace('@', '@{\\tt @}' + reopen))
-            elif kind == 'us':
-                body.append('}' + reopen if bold else '@\\hbox{\\sffamily\\bfseries ')
-                bold = not bold
-            # 'nlc' (@%) drops the comment and its newline; 'hash' prints nothing
-        body.append('@{\\NWsep}\n')
-        out.append(''.join(body))
-
-    def raw_body(self, scrap, out):
-        body = []
-        for p in scrap.parts:
-            if type(p) is str:
-                body.append(p)
-            elif p[0] == 'use':
-                body.append(self.use_box(p[1]))
-            elif p[0] == 'param':
-                body.append('\\hbox{\\slshape\\sffamily %s\\/}' % self.param_name_in_context(p[1]))
-            elif p[0] == 'v':
-                body.append(self.tool.version)
-        text = ''.join(body)
-        if scrap.style == '(':
-            text = '$' + text + '$'
-        out.append(text + '{\\NWsep}\n')
 
     # -- indices ------------------------------------------------------------------------
 
-    def file_index(self, out):
+    def index_list(self, entries, out):
+        out.append('\n{\\small' + LIST_START + '\n')
+        out.extend(entries)
+        out.append('\\end{list}}')
+
+    def file_index(self, sector, out):
         files = sorted(self.web.files.values(), key=lambda n: sort_key(n.key))
         if not files:
             return
-        out.append('\n{\\small' + LIST_START + '\n')
+        entries = []
         for name in files:
             defs = [s.num for s in name.defs]
-            end = '.\n}' if len(defs) > 1 else '.}'
-            out.append('\\item \\verb@"%s"@ {\\footnotesize {\\NWtxtDefBy} %s%s\n'
-                       % (name.key, self.refs(defs), end))
-        out.append('\\end{list}}')
+            entries.append('\\item \\verb%s"%s"%s {\\footnotesize {\\NWtxtDefBy} %s%s}\n'
+                           % (self.esc, name.key, self.esc, self.refs(defs), self.list_end(defs)))
+        self.index_list(entries, out)
 
-    def fragment_index(self, out):
-        dangling = self.tool.dangling
-        names = sorted((n for n in self.web.name_list if n.defs or (dangling and n.uses)),
-                       key=lambda n: sort_key(n.key))
-        if not names:
+    def fragment_index(self, sector, out):
+        in_sector = [n for n in self.web.name_list if n.sector == sector]
+        if not in_sector:
+            out.append('None.\n')
             return
-        out.append('\n{\\small' + LIST_START + '\n')
+        dangling = self.tool.dangling
+        names = sorted((n for n in in_sector if n.defs or (dangling and n.uses)),
+                       key=lambda n: sort_key(n.key))
+        entries = []
         for name in names:
             defs = self.refs([s.num for s in name.defs]) if name.defs else '?'
             if name.uses:
-                used = '{\\NWtxtRefIn} %s' % self.refs(name.uses)
+                used = '{\\NWtxtRefIn} %s%s' % (self.refs(name.uses), self.list_end(name.uses))
             else:
-                used = '{\\NWtxtNoRef}'
-            out.append('\\item $\\langle\\,$%s\\nobreak\\ {\\footnotesize %s}$\\,\\rangle$ '
-                       '{\\footnotesize %s.}\n' % (self.def_name(name), defs, used))
-        out.append('\\end{list}}')
+                used = '{\\NWtxtNoRef}.'
+            entries.append('\\item $\\langle\\,$%s\\nobreak\\ {\\footnotesize %s}$\\,\\rangle$ '
+                           '{\\footnotesize %s}\n' % (self.def_name(name), defs, used))
+        self.index_list(entries, out)
 
-    def identifier_index(self, out):
-        idents = sorted(self.web.idents.items(), key=lambda kv: sort_key(kv[0]))
+    def identifier_index(self, sector, out):
+        idents = sorted((i for i in self.web.idents.values() if i.sector == sector),
+                        key=lambda i: sort_key(i.word))
         if not idents:
             return
-        out.append('\n{\\small' + LIST_START + '\n')
-        for ident, (defs, uses) in idents:
-            out.append('\\item \\verb@%s@: %s.\n' % (ident, self.refs(sorted(defs + uses), set(defs))))
-        out.append('\\end{list}}')
+        entries = []
+        for ident in idents:
+            if not ident.uses and not self.tool.dangling:
+                continue
+            entries.append('\\item \\verb%s%s%s: %s.\n' % (self.esc, ident.word, self.esc,
+                                                         self.identifier_entry(ident)))
+        self.index_list(entries, out)
+
+    def identifier_entry(self, ident):
+        """Uses and (underlined) definitions, merged as nuweb merges its two lists."""
+        uses, defs = ident.uses, ident.defs
+        if not uses:
+            lab = self.label(defs[0])
+            rest = self.marked_refs([(num, True) for num in defs[1:]])
+            return '(\\underline{\\NWlink{nuweb%s}{%s}})%s' % (lab, lab, ', ' + rest if rest else '')
+        items = []
+        i = j = 0
+        while i < len(uses) or j < len(defs):
+            if i < len(uses) and (j == len(defs) or uses[i] < defs[j]):
+                items.append((uses[i], False))
+                i += 1
+            else:
+                if i < len(uses) and uses[i] == defs[j]:
+                    i += 1
+                items.append((defs[j], True))
+                j += 1
+        return self.marked_refs(items)
 
     # -- the document -----------------------------------------------------------------
 
@@ -1192,6 +1664,7 @@ class Weaver:
             target, link = '#2', '#2'
         use_hyper = ('\\usepackage[%s]{hyperref}' % tool.hyper_options) if tool.hyper_options else ''
         out = [PREAMBLE % (target, link, use_hyper)]
+        indices = {'f': self.file_index, 'm': self.fragment_index, 'u': self.identifier_index}
         for item in self.web.doc:
             kind = item[0]
             if kind == 'text':
@@ -1199,19 +1672,31 @@ class Weaver:
             elif kind == 'scrap':
                 self.scrap(item[1], out)
             elif kind == 'index':
-                {'f': self.file_index, 'm': self.fragment_index, 'u': self.identifier_index}[item[1]](out)
+                indices[item[1]](item[2], out)
             elif kind == 'textuse':
-                tangler = Tangler(tool, set(), '')
-                if item[1].name.defs:
-                    tangler.use(item[1], '', None, [0, '', True])
-                out.append(tangler.result())
+                out.append(tool.text_use(item[1]))
             elif kind == 'inline':
-                out.append('\\verb@%s@' % item[1])
+                self.current_params = None
+                out.append(self.scrap_text(item[1].parts, item[1].style, False, None))
             elif kind == 'version':
                 out.append(tool.version)
+            elif kind == 'label':
+                out.append(self.label_text(item[1]))
+            elif kind == 'block':
+                if self.in_block:
+                    self.end_block(out)
+                else:
+                    self.start_block(out)
+            elif kind == 'escape':
+                self.esc = item[1]
             elif kind == 'warn':
                 warn(item[1])
         return ''.join(out)
+
+
+def param_box(name):
+    """A parameter's name, set apart; TeX's $ _ ^ # in it are escaped."""
+    return '\\hbox{\\slshape\\sffamily %s\\/}' % re.sub(r'([$_^#])', r'\\\1', name)
 
 
 # ---------------------------------------------------------------------------
@@ -1256,10 +1741,6 @@ def write_output(path, text, always_replace, verbose):
         raise
 
 
-def warn_plain(message):
-    sys.stderr.write(message + '\n')
-
-
 # ---------------------------------------------------------------------------
 # The program
 # ---------------------------------------------------------------------------
@@ -1294,29 +1775,44 @@ class Tool:
     def out_path(self, name):
         return os.path.join(self.prefix, name) if self.prefix else name
 
-    def title(self, use, with_label):
-        """A use as plain text (for comments and @t): args quoted, nested uses in <>."""
+    def title(self, use, with_label, env=None):
+        """A use as plain text (for comments and @t): args quoted, nested uses in <>;
+        env: the parameters of the scrap the use stands in."""
         if use is None:
             return ''
         pieces = use.name.key.split(PLACEHOLDER)
         out = [pieces[0]]
         params = use.name.params
         for k, piece in enumerate(pieces[1:]):
-            if k < len(use.args):
-                arg = use.args[k]
-                if arg[0] == 'lit':
-                    out.append("'%s'" % arg[1])
-                elif arg[0] == 'use':
-                    out.append('<%s>' % self.title(arg[1], False))
-                else:
-                    out.append('{%s}' % ''.join(p for p in arg[1].parts if type(p) is str))
+            arg = use.args[k] if k < len(use.args) else ('lit', params[k] if k < len(params) else '')
+            if arg[0] == 'param':
+                arg = env[arg[1] - 1][0] if env and arg[1] <= len(env) else ('lit', '')
+            if arg[0] == 'lit':
+                out.append("'%s'" % arg[1])
+            elif arg[0] == 'use':
+                out.append('<%s>' % self.title(arg[1], False, env))
             else:
-                out.append("'%s'" % (params[k] if k < len(params) else ''))
+                out.append('{%s}' % argument_text(arg[1].parts, env))
             out.append(piece)
         text = ''.join(out)
         if with_label and use.name.defs:
             text += ' ' + self.labels().label(use.name.defs[0].num)
         return text
+
+    def label_text(self, name, label=None):
+        """@x name @x: the reference of the label's scrap and the label's number in it."""
+        if name not in self.web.labels:
+            warn_plain("Can't find label %s." % name)
+            return ''
+        num, seq = self.web.labels[name]
+        return '%s-%02d' % ((label or self.labels().label)(num), seq)
+
+    def text_use(self, use):
+        """A use in the running text: the fragment's expansion, as plain text."""
+        tangler = Tangler(self, set(), '')
+        if use.name.defs:
+            Tangler.run(tangler.use(use, '', None, [0, '', True]))
+        return tangler.result()
 
     def quoted_use(self, use):
         """An undefined fragment, written as it was: @<name 'arg'@>."""
@@ -1353,7 +1849,7 @@ class Tool:
         tangler = Tangler(self, name.flags, name.key)
         path = self.out_path(name.key)
         try:
-            tangler.fragment(name.defs, '', None)
+            Tangler.run(tangler.fragment(name.defs, '', None))
         except Fatal:
             # nuweb 1.60 leaves the partial temporary file behind (the corpus records it)
             folder = os.path.dirname(path) or '.'
