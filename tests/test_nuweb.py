@@ -18,7 +18,7 @@ TOOL = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
 def nuweb(folder, *args):
     """Run the tool in folder; returns (exit status, stderr text)."""
     done = subprocess.run([sys.executable, TOOL, *args], cwd=folder, capture_output=True,
-                          text=True, env={**os.environ, 'LC_ALL': 'C'})
+                          text=True, errors='surrogateescape', env={**os.environ, 'LC_ALL': 'C'})
     return done.returncode, done.stderr
 
 
@@ -29,10 +29,11 @@ def web(folder, text, name='web.w'):
 
 
 def tangle(folder, text, *flags):
-    """Tangle a web; returns {output name: text} of the files it wrote."""
+    """Tangle a web (scraps numbered, for @x labels); returns {output name: text} of the
+    files it wrote."""
     web(folder, text)
     before = {p for p in folder.rglob('*') if p.is_file()}
-    status, err = nuweb(folder, '-t', *flags, 'web.w')
+    status, err = nuweb(folder, '-t', '-n', *flags, 'web.w')
     assert status == 0, err
     return {str(p.relative_to(folder)): p.read_text() for p in folder.rglob('*')
             if p.is_file() and p not in before}
@@ -89,6 +90,37 @@ TANGLED = [
     pytest.param('@o a.txt\n@{@<Größe berechnen@>\n@}\n@d Größe berechnen\n@{g = 1@}\n',
                  'a.txt', 'g = 1\n',
                  id='non_ascii_fragment_names_work_in_definitions_and_uses'),
+    pytest.param('@c A block comment,\nin two lines.\n\n@o a.c -cc\n@{a;\n  @c\nb;\n@}\n',
+                 'a.c', 'a;\n  /* A block comment, in two lines.\n   */\nb;\n',
+                 id='block_comment_goes_where_at_c_stands'),
+    pytest.param('@r#\n#o a.txt\n#{mail @ home #<F#> ##\n#}\n#d F\n#{f#}\n',
+                 'a.txt', 'mail @ home f #\n',
+                 id='at_r_changes_the_escape_character'),
+    pytest.param('@o a.txt\n@{@<Pair@(left@,@<Right@>@)@>\n@}\n'
+                 '@d Pair\n@{(@1, @2)@}\n@d Right\n@{r@}\n',
+                 'a.txt', '(left, r)\n',
+                 id='old_style_arguments_are_scraps'),
+    pytest.param('@o a.txt\n@{@<F@> @<+G@>\n@}\n@d F\n@{base@}\n'
+                 '@s\n@d F\n@{local@}\n@d+ G\n@{global @<F@>@}\n@o a.txt\n@{@<F@> @<+G@>\n@}\n@S\n',
+                 'a.txt', 'base global local\nlocal global local\n',
+                 id='sectors_keep_names_apart_and_plus_makes_them_global'),
+    pytest.param('@o a.txt\n@{x = 1 @xone@x\ny = 2 @xtwo@x\n@}\n',
+                 'a.txt', 'x = 1 1-01\ny = 2 1-02\n',
+                 id='at_x_labels_expand_to_scrap_and_number'),
+    pytest.param('@o a.txt\n@{f @{ g @} h\n@}\n',
+                 'a.txt', 'f { g } h\n',
+                 id='braces_inside_a_scrap_nest'),
+    pytest.param("@o a.txt\n@{@<Q@>\n@}\n@q Q\n@{@<Put...@> @f@}\n@d Put @'x@' here\n@{@1@}\n",
+                 'a.txt', "@<Put @'x@' here@> @f\n",
+                 id='quoted_fragment_writes_full_names_of_abbreviated_uses'),
+    pytest.param("@o a.c -cc\n@{@<Outer @'abc@'@>\n@}\n@d Outer @'A@'\n@{@<Inner @{x@1y@}@>\n@}\n"
+                 "@d Inner @'S@'\n@{<@1>@}\n",
+                 'a.c', "/* Outer 'abc' */\n/* Inner {xabcy} */\n<xabcy>\n\n",
+                 id='comment_shows_an_embedded_argument_with_the_callers_arguments'),
+    pytest.param("@o a.txt\n@{@<Outer @'v@'@>\n@}\n@d Outer @'A@'\n@{@<Inner @1@>@}\n"
+                 "@d Inner @'S@'\n@{[@1]@}\n",
+                 'a.txt', '[v]\n',
+                 id='a_parameter_passes_on_as_an_argument'),
 ]
 
 
@@ -301,3 +333,96 @@ def test_unterminated_scrap_is_fatal_and_writes_nothing(tmp_path):
     status, err = nuweb(tmp_path, 'web.w')
     assert (status, err) == (255, 'nuweb: unexpected end of file in a scrap (web.w, line 3)\n')
     assert sorted(p.name for p in tmp_path.iterdir()) == ['web.w']
+
+
+# --- expansion depth ------------------------------------------------------------------------
+
+def test_a_chain_of_5000_fragments_is_not_limited_by_the_python_stack(tmp_path):
+    chain = ''.join('@d n%d\n@{@<n%d@>@}\n' % (k, k + 1) for k in range(5000))
+    outputs = tangle(tmp_path, '@o a.txt\n@{@<n0@>\n@}\n' + chain + '@d n5000\n@{end@}\n')
+    assert outputs['a.txt'] == 'end\n'
+
+
+# --- errors of nuweb 1.60 ------------------------------------------------------------------
+
+def test_a_definition_without_a_name_is_fatal(tmp_path):
+    web(tmp_path, 'text\n@d\n@{abc@}\n')
+    assert nuweb(tmp_path, 'web.w') == (255, 'nuweb: empty name (web.w, 3)\n')
+
+
+def test_a_lone_at_sign_at_the_end_is_fatal(tmp_path):
+    web(tmp_path, 'text @')
+    # nuweb reads the end of the file (-1) as the code, and writes it as the byte 0xff
+    assert nuweb(tmp_path, 'web.w') == (255, 'nuweb: bad @ sequence \udcff[-1] (web.w, line 1)\n')
+
+
+def test_an_undefined_fragment_is_reported_once_when_tangling_and_weaving(tmp_path):
+    web(tmp_path, '@o a.txt\n@{@<Missing@>\n@}\n')
+    assert nuweb(tmp_path, '-n', 'web.w') == (0, 'nuweb: never defined <Missing>\n')
+    assert nuweb(tmp_path, '-t', 'web.w') == (0, 'nuweb: macro never defined <Missing>\n')
+
+
+def test_the_weave_warns_of_an_abbreviation_that_became_ambiguous(tmp_path):
+    tex, err = weave(tmp_path, '@o a.txt\n@{@<ab...@>\n@}\n@d abc\n@{1@}\n@d abd\n@{2@}\n', '-n')
+    assert err == ('nuweb: ambiguous prefix @<ab ...@> (web.w, line 2)\n'
+                   'nuweb: <abd> never referenced.\n')
+
+
+# --- weave details of nuweb 1.60 -------------------------------------------------------
+
+def test_identifier_commands_declare_uses_and_exports(tmp_path):
+    tex, _ = weave(tmp_path, '@o a.py\n@{def f(): pass\n@| f @+ g @}\n@o b.py\n@{pass\n@* f @}\n'
+                   '@s\n@o c.py\n@{g()\n@- g @}\n@u\n@S\n@u\n@u+\n', '-n')
+    assert '\\item \\NWtxtIdentsUsed\\nobreak\\  \\verb@f@\\nobreak\\ \\NWlink{nuweb1}{1}.' in tex
+    assert ('\\item \\NWtxtIdentsDefed\\nobreak\\  \\verb@g@\\nobreak\\ \\NWtxtIdentsNotUsed.'
+            '\\item \\NWtxtIdentsUsed\\nobreak\\  \\verb@g@\\nobreak\\ \\NWlink{nuweb1}{1}.') in tex
+    # @u per sector: the local g; the base sector's f (the @* use comes before the
+    # search's); the exported g
+    assert '\\item \\verb@g@: \\underline{\\NWlink{nuweb3}{3}}.\n' in tex
+    assert ('\\item \\verb@f@: \\underline{\\NWlink{nuweb1}{1}}\\NWlink{nuweb2}{, 2}'
+            '\\NWlink{nuweb1}{, 1}.\n') in tex
+    assert '\\item \\verb@g@: \\underline{\\NWlink{nuweb1}{1}}\\NWlink{nuweb3}{, 3}.\n' in tex
+
+
+def test_each_scrap_defining_an_identifier_lists_the_others(tmp_path):
+    tex, _ = weave(tmp_path, '@o a.py\n@{f = 1\n@| f @}\n@o b.py\n@{f = 2\n@| f @}\n', '-n')
+    assert '\\verb@f@\\nobreak\\ \\NWlink{nuweb2}{2}.' in tex
+    assert '\\verb@f@\\nobreak\\ \\NWlink{nuweb1}{1}.' in tex
+
+
+def test_fragment_index_entry_used_in_several_scraps_ends_with_a_line_end(tmp_path):
+    tex, _ = weave(tmp_path, '@o a.c\n@{@<x@>@}\n@o b.c\n@{@<x@>@}\n@d x\n@{y@}\n@m\n', '-n')
+    assert '{\\NWtxtRefIn} \\NWlink{nuweb1}{1}\\NWlink{nuweb2}{, 2}.\n}\n' in tex
+
+
+def test_index_order_passes_over_bars(tmp_path):
+    tex, _ = weave(tmp_path, '@d Save |file| b\n@{@}\n@d Save file a\n@{@}\n@d Save |file| c\n@{@}\n@m\n', '-n')
+    order = [tex.rindex('$\\langle\\,$Save ' + n) for n in ('file a', '|file| b', '|file| c')]
+    assert order == sorted(order)
+
+
+def test_parameters_in_the_weave(tmp_path):
+    tex, _ = weave(tmp_path, "@d f\n@{a @1 b@}\n@d g @'$a_b@'\n@{[@1]@}\n", '-n')
+    assert '\\mbox{}\\verb@a @{\\tt @}\\verb@1 b@{\\NWsep}' in tex
+    assert '\\verb@[@\\hbox{\\slshape\\sffamily \\$a\\_b\\/}\\verb@]@' in tex
+
+
+def test_a_scrap_in_the_running_text_typesets_its_uses(tmp_path):
+    tex, _ = weave(tmp_path, "Text @{@<f @'k@'@>@} here.\n@d f @'key@'\n@{[@1]@}\n", '-n')
+    assert ('Text \\verb@@$\\langle\\,${\\itshape f \\verb@k@}\\nobreak\\ '
+            '{\\footnotesize \\NWlink{nuweb1}{1}}$\\,\\rangle$\\verb@@ here.') in tex
+
+
+def test_block_comment_in_the_weave_shares_the_minipage_of_the_next_scrap(tmp_path):
+    tex, _ = weave(tmp_path, '@c A comment.\n\n@o a.c\n@{@c\n@}\n', '-n')
+    assert ('\\begin{minipage}{\\linewidth} A comment.\n\n\\par\\vspace{\\baselineskip}\n'
+            '\\label{scrap1}') in tex
+    assert '\\mbox{}\\verb@@\\hbox{\\sffamily\\slshape (Comment)}\\verb@@\\\\\n' in tex
+
+
+def test_scrap_letters_pass_over_scraps_without_a_page(tmp_path):
+    (tmp_path / 'web.aux').write_text('\\newlabel{scrap1}{{}{1}}\n\\newlabel{scrap2}{{}{1}}\n'
+                                      '\\newlabel{scrap4}{{}{1}}\n')
+    tex, _ = weave(tmp_path, "@o a.c\n@{@<Outer @'abc@'@>\n@}\n@d Outer @'A@'\n@{@<Inner @{x@1y@}@>\n@}\n"
+                   "@d Inner @'S@'\n@{<@1>@}\n")
+    assert '\\NWtarget{nuweb1c}{} $\\langle\\,${\\itshape Inner' in tex
