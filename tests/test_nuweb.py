@@ -317,7 +317,7 @@ def test_flag_d_lists_dangling_fragments_in_the_fragment_index(tmp_path):
 def test_an_include_loop_is_fatal(tmp_path):
     web(tmp_path, 'a\n@i web.w\n')
     status, err = nuweb(tmp_path, 'web.w')
-    assert (status, err) == (255, 'nuweb: file web.w includes itself\n')
+    assert (status, err) == (255, 'nuweb: include nesting too deep (web.w, 2)\n')
 
 
 def test_an_unwritable_output_is_a_message_not_a_traceback(tmp_path):
@@ -331,7 +331,7 @@ def test_an_unwritable_output_is_a_message_not_a_traceback(tmp_path):
 def test_unterminated_scrap_is_fatal_and_writes_nothing(tmp_path):
     web(tmp_path, 'text\n@o a.txt\n@{never closed\n')
     status, err = nuweb(tmp_path, 'web.w')
-    assert (status, err) == (255, 'nuweb: unexpected end of file in a scrap (web.w, line 3)\n')
+    assert (status, err) == (255, 'nuweb: unexpect EOF in (web.w, 3)\n')
     assert sorted(p.name for p in tmp_path.iterdir()) == ['web.w']
 
 
@@ -348,6 +348,16 @@ def test_a_chain_of_5000_fragments_is_not_limited_by_the_python_stack(tmp_path):
 def test_a_definition_without_a_name_is_fatal(tmp_path):
     web(tmp_path, 'text\n@d\n@{abc@}\n')
     assert nuweb(tmp_path, 'web.w') == (255, 'nuweb: empty name (web.w, 3)\n')
+
+
+def test_an_unknown_at_sequence_in_a_scrap_is_fatal(tmp_path):
+    web(tmp_path, '@o a.txt\n@{a\n@d b@}\n')
+    assert nuweb(tmp_path, 'web.w') == (255, 'nuweb: unexpected @d in scrap (web.w, 3)\n')
+
+
+def test_a_label_defined_twice_is_reported(tmp_path):
+    web(tmp_path, '@o a.txt\n@{@xa@x @xa@x@}\n')
+    assert nuweb(tmp_path, '-t', 'web.w') == (0, 'Duplicate label a.\n')
 
 
 def test_a_lone_at_sign_at_the_end_is_fatal(tmp_path):

@@ -19,18 +19,28 @@ How it works, in the order the program runs:
    two-character at-sequences (``@d``, ``@{``, ``@<`` ...).  ``@@`` is a
    literal at sign.  ``@i file`` is resolved right here, so the rest of the
    program sees one stream of tokens that spans all included files (as nuweb's
-   own reader does).  An at-sequence nuweb does not know is fatal: ``bad @
-   sequence``, with file and line, exit 255, before anything is written.
+   own reader does), and so is ``@r x``, which makes ``x`` the escape
+   character for the rest of the web.  An at-sequence nuweb does not know, and
+   a lone escape character at the very end, are fatal: ``bad @ sequence``,
+   with file and line, exit 255, before anything is written.
 
 2. **Scraps** (`Parser`).  One pass over the tokens builds the document: runs
    of text, scraps (``@o``/``@O`` files, ``@d``/``@D`` fragments, ``@q``
-   quoted fragments), index commands (``@f @m @u``) and text-level uses.  A
-   scrap body becomes a list of *parts*: strings of code and tuples for the
-   at-sequences inside it (a fragment use with its arguments, a parameter
-   ``@1``..``@9``, ``@f`` ``@t`` ``@v``, ``@#``, ``@%``, ``@_``).  Every scrap,
-   and every scrap written as an argument ``@{...@}`` inside a use, takes the
-   next scrap number when its ``@{`` is read.  Identifiers declared after
-   ``@|`` are recorded per scrap.
+   quoted fragments), index commands (``@f @m @u``), block comments ``@c``,
+   labels ``@x``, and uses and scraps in the running text (these only get
+   typeset: no number, no cross reference).  A scrap body becomes a list of
+   *parts*: strings of code and tuples for the at-sequences inside it (a
+   fragment use with its arguments, old-style ``@(a@,b@)`` ones included, a
+   parameter ``@1``..``@9``, ``@f`` ``@t`` ``@v``, ``@#``, ``@%``, ``@_``,
+   ``@c``, ``@x``).  Every scrap, and every scrap written as an argument
+   inside a use, takes the next scrap number when it is read.  ``@{ @}``
+   pairs inside a scrap are literal braces when tangling, but the weave ends
+   the scrap at the first closer and sets the rest as text, as nuweb's two
+   passes do.  The identifier lists ``@| @+ @- @*`` that end a scrap declare
+   definitions and uses (`Web.declare`).  ``@s`` starts a new local
+   *sector*, ``@S`` returns to the base one: fragment names and identifiers
+   of different sectors never meet, except through ``@d+``, ``@<+...@>``,
+   ``@+`` and ``@-``, which refer to the global sector.
 
 3. **Name resolution** (`Web.lookup`).  A fragment name is normalised
    (whitespace runs become one blank; each parameter ``@'x@'`` becomes a
@@ -38,7 +48,9 @@ How it works, in the order the program runs:
    it resolves to the earliest-known name it is a prefix of (with a warning
    when there are several), or, when none is known yet, it is kept as a
    prefix that later, longer spellings extend.  Names are resolved while
-   reading, so every use and definition points at one `Name` object.
+   reading, so every use and definition points at one `Name` object; the
+   weave checks each abbreviation once more against all names, and warns
+   again where it has become ambiguous, as nuweb's second pass does.
 
 4. **Expansion with indentation** (`Tangler`).  Each output file is written
    by expanding its scraps.  A use ``@<name@>`` is expanded at the column where
@@ -53,7 +65,10 @@ How it works, in the order the program runs:
    Parameters are bound to the use's arguments (literal text, fragment uses
    or embedded scraps, each evaluated in the caller's parameter context) or
    default to their names.  ``-d`` adds ``#line`` directives, ``-cc -c+ -cp``
-   comments naming each fragment.  A fragment that uses itself is fatal.
+   comments naming each fragment; ``@c`` writes the last block comment in
+   the file's comment style.  A fragment that uses itself is fatal.  The
+   expansion does not recurse in Python (see `Tangler.run`), so fragments
+   nest as deeply as memory allows.
    Output goes to a temporary file next to the target; the target is replaced
    only when the bytes differ (``-c``: always), so unchanged files keep their
    modification time; missing folders are created.
@@ -61,7 +76,8 @@ How it works, in the order the program runs:
 5. **Cross references** (`Weaver`).  Each scrap gets ``\\label{scrapN}``.
    Scrap references are page numbers read from the ``.aux`` file LaTeX wrote
    on the previous run (``\\newlabel{scrapN}{{..}{page}..}``, plain or
-   hyperref form); several scraps on one page get letters ``1a 1b``.  With
+   hyperref form); several scraps on one page get letters ``1a 1b`` (scraps
+   without a label there, such as arguments, are passed over).  With
    ``-n`` they are scrap numbers.  Unknown numbers print ``?`` and a warning
    to rerun.  Under each scrap: where a fragment is defined and used, which
    files consist of several scraps, and which identifiers it defines and uses.
@@ -70,8 +86,10 @@ How it works, in the order the program runs:
    (and literal arguments) into runs of word characters and runs of operator
    characters: a declared identifier is used where it equals a whole run, so
    ``count`` does not match ``counter`` and ``<=>`` does not match ``<=>=``.
-   ``@f`` lists files, ``@m`` fragments, ``@u`` identifiers, sorted without
-   regard to case (as nuweb's upper-casing comparison does).
+   A scrap that defines an identifier counts as a use too, so each of
+   several defining scraps lists the others.  ``@f`` lists files, ``@m``
+   fragments, ``@u`` identifiers (``@m+ @u+`` the global ones), sorted
+   without regard to case and passing over ``|`` (`robs_compare`).
 
 Options (as nuweb 1.60): ``-t`` no .tex file; ``-o`` no output files; ``-c``
 replace output files even when unchanged; ``-n`` number scraps 1, 2, 3 instead
@@ -88,8 +106,10 @@ exit status is 0, or 255 after a fatal error.
 Deliberate departures from nuweb 1.60 (see the corpus README): missing output
 folders are created and no temporary file is left behind; lines have no
 length limit; non-ASCII fragment names work in uses too; CRLF input is read
-as line ends.  Where the corpus records nuweb's behaviour it is followed, even
-the partial temporary file ``nw000000`` that a recursive fragment leaves.
+as line ends; an identifier use is found wherever it stands (nuweb misses one
+that begins exactly at its 1,024-byte block boundary).  Where the corpus
+records nuweb's behaviour it is followed, even the partial temporary file
+``nw000000`` that a recursive fragment leaves.
 """
 
 import bisect
@@ -103,6 +123,8 @@ SPACES = ' \t\n\r\f\v'        # C's isspace()
 
 # The characters that may follow an at sign (anything else is fatal).
 AT_CODES = set('dDoOqQ{}[]()<>|\'%#_fmuvti123456789@xsScr+-*,')
+
+MAX_INCLUDE_DEPTH = 10        # nuweb's limit on nested @i (it also ends an include loop)
 
 USAGE_FLAGS = ('unexpected argument ignored.  Usage is: nuweb [-cdnostvx] '
                '[-I path] [-V version] [-h options] [-p path] file...')
@@ -192,7 +214,7 @@ class Reader:
     def __init__(self, include_dirs):
         self.include_dirs = include_dirs
         self.tokens = []
-        self.open_files = []          # the chain of files being read (an @i loop is fatal)
+        self.open_files = []          # the chain of files being read (at most 11, as in nuweb)
         self.escape = '@'             # the escape character (@r changes it)
 
     def find_include(self, name, including):
@@ -205,10 +227,7 @@ class Reader:
 
     def read(self, path, shown_name):
         """Append the tokens of one file (and of the files it includes)."""
-        real = os.path.realpath(path)
-        if real in self.open_files:
-            raise Fatal('file %s includes itself' % shown_name)
-        self.open_files.append(real)
+        self.open_files.append(path)
         text = read_text(path)
         out = self.tokens
         line = 1
@@ -248,6 +267,8 @@ class Reader:
         nl = text.find('\n', pos)
         end = len(text) if nl < 0 else nl
         name = text[pos:end].strip(SPACES)
+        if len(self.open_files) > MAX_INCLUDE_DEPTH:
+            raise Fatal('include nesting too deep (%s, %d)' % (shown_name, line))
         found = self.find_include(name, path)
         if found is None:
             warn("can't open include file %s" % name)
@@ -575,7 +596,7 @@ class Parser:
         elif kind == '!':
             doc.append(('warn', tok.text))
         else:
-            warn('unexpected @ sequence ignored (%s, line %d)' % (tok.file, tok.line))
+            warn('unexpected %s sequence ignored (%s, line %d)' % (tok.text, tok.file, tok.line))
 
     def collect_block_comment(self):
         """The text of a block comment: the running text after @c up to the next @c (which
@@ -602,13 +623,14 @@ class Parser:
         if tok is not None and tok.kind == 'T':
             self.tokens[self.pos] = Token('T', tok.text[1:], tok.file, tok.line)
 
-    def header_text(self, start, until):
-        """Text of a definition header, up to the token that opens the scrap."""
+    def header_text(self, start, until, missing):
+        """Text of a definition header, up to the token that opens the scrap; missing:
+        nuweb's message when no scrap follows."""
         parts = []
         while True:
             tok = self.peek()
             if tok is None:
-                raise Fatal('no scrap follows the definition (%s, line %d)' % (start.file, start.line))
+                raise Fatal('%s (%s, %d)' % (missing, start.file, start.line))
             if tok.kind in until:
                 return parts
             self.pos += 1
@@ -621,10 +643,11 @@ class Parser:
             # other at-sequences in a header are ignored, as nuweb does
 
     def file_definition(self, tok, big):
-        header = ''.join(p for p in self.header_text(tok, OPENERS) if isinstance(p, str))
+        missing = 'expected %s{, %s[, or %s( after file name' % ((self.escape,) * 3)
+        header = ''.join(p for p in self.header_text(tok, OPENERS, missing) if isinstance(p, str))
         words = header.split()
         if not words:
-            raise Fatal('expected a file name (%s, line %d)' % (tok.file, tok.line))
+            raise Fatal('expected file name (%s, %d)' % (tok.file, tok.line))
         fname = words[0]
         name = self.web.files.get(fname)
         if name is None:
@@ -645,7 +668,7 @@ class Parser:
 
     def fragment_definition(self, tok, big, quoted):
         sector = GLOBAL_SECTOR if self.plus_sign() else self.sector
-        parts = self.header_text(tok, OPENERS)
+        parts = self.header_text(tok, OPENERS, 'expected fragment name')
         key_parts, params = [], []
         for p in parts:
             if isinstance(p, tuple):
@@ -701,7 +724,7 @@ class Parser:
         while True:
             tok = self.next()
             if tok is None:
-                raise Fatal('unexpected end of file in a scrap (%s, line %d)' % (scrap.file, scrap.line))
+                raise Fatal('unexpect EOF in (%s, %d)' % (scrap.file, scrap.line))
             kind = tok.kind
             if kind in 'T@' and scrap.woven_tail is not None:
                 scrap.woven_tail.append(tok.text)
@@ -749,7 +772,9 @@ class Parser:
                 parts.append(('us',))
             elif kind in 'ftv':
                 parts.append((kind,))
-            # any other at-sequence inside a scrap is dropped
+            elif kind not in 's,!':
+                raise Fatal('unexpected %s%s in scrap (%s, %d)' % (tok.text, kind, tok.file, tok.line))
+            # @s (no indentation for the next use), a stray @, and a missing @i file are dropped
         if scrap.woven_tail is not None:
             scrap.woven_tail = ''.join(scrap.woven_tail)
         elif openers:
@@ -759,8 +784,14 @@ class Parser:
     def label(self, scrap, seq):
         """@x name @x: a place in a scrap that text can refer to."""
         name = self.text_until('x')
-        if scrap.num is not None:
-            self.web.labels.setdefault(name, (scrap.num, seq))
+        if scrap.num is None:
+            return name
+        if not name:
+            warn_plain('Empty label.')
+        elif name in self.web.labels:
+            warn_plain('Duplicate label %s.' % name)
+        else:
+            self.web.labels[name] = (scrap.num, seq)
         return name
 
     def identifiers(self, scrap, kind):
@@ -770,7 +801,7 @@ class Parser:
             while True:
                 t = self.next()
                 if t is None:
-                    raise Fatal('unexpected end of file in a scrap (%s, line %d)' % (scrap.file, scrap.line))
+                    raise Fatal('unexpect EOF in (%s, %d)' % (scrap.file, scrap.line))
                 if t.kind not in 'T@':
                     break
                 words.append(t.text)
@@ -809,8 +840,8 @@ class Parser:
         while True:
             tok = self.next()
             if tok is None:
-                raise Fatal('unexpected end of file in a fragment name (%s, line %d)'
-                            % (start.file, start.line))
+                last = self.tokens[-1]
+                raise Fatal('unexpected end of file (%s, %d)' % (last.file, last.line + last.text.count('\n')))
             kind = tok.kind
             if kind == '>':
                 break
@@ -834,6 +865,9 @@ class Parser:
                 old_args = self.old_arguments(tok, text_level)
                 self.skip_to('>')
                 break
+            else:
+                raise Fatal('unexpected %s%s in fragment invocation name (%s, %d)'
+                            % (tok.text, kind, tok.file, tok.line))
         key = normalise(''.join(key_parts))
         if not key:
             raise Fatal('empty name (%s, %d)' % (tok.file, tok.line))
@@ -1088,15 +1122,15 @@ class Tangler:
                     break
             if k < n and (text[k] == '\n' or (text[k] == ' ' and column > 60)):
                 out.append('\n' + margin)
+                column = len(margin)
                 k += 1
                 if k < n:
                     out.append(mid)
-                    column = len(margin) + len(mid)
+                    column += len(mid)
         out.append(end)
-        written = ''.join(out)
-        self.out.append(written)
-        line[0] = len(written) - written.rfind('\n') - 1 - len(prefix) if '\n' in written \
-            else line[0] + len(written)
+        self.out.append(''.join(out))
+        line[0] = column + len(end) - len(prefix)
+        line[2] = False
 
     # -- scraps and uses ----------------------------------------------------------
 
