@@ -50,13 +50,53 @@ QDE is built on.  QDE therefore carries its own implementation,
 \texttt{tools/nuweb.py}: a single Python script that uses only the standard
 library.  It is not part of this web (it has to exist before the web can be
 tangled) but it is written to be read, and its docstring explains how it
-works.  It is held byte for byte to nuweb 1.60 by a corpus of cases recorded
-from the real program, which \texttt{make test} runs: the same flags, the same
-woven LaTeX, the same messages and the same exit codes.  In four places it
-deliberately does better than nuweb 1.60: it creates missing output folders,
-has no limit on the length of a line, accepts non-ASCII fragment names where
-they are used as well as where they are defined, and reads Windows line ends
-as line ends.
+works.  It is held byte for byte to nuweb 1.60 by a corpus of 71 cases
+recorded from the real program, which \texttt{make test} runs: the same
+flags, the same tangled files, the same woven LaTeX, the same messages and
+the same exit codes.
+
+It implements all of nuweb 1.60 that concerns LaTeX: output files and
+fragments with their flags (\verb|-d -i -t -cc -c+ -cp|), big scraps,
+verbatim, paragraph and math scraps, quoted fragments (\verb|@@q|), scraps
+and fragment uses in the running text, abbreviated names, parameters with
+all four kinds of argument and the old argument form
+\verb|@@<name@@(a@@,b@@)@@>|, block comments (\verb|@@c|), labels
+(\verb|@@x|), the change of the escape character (\verb|@@r|), sectors
+(\verb|@@s|, \verb|@@S|) with their global fragments and identifiers
+(\verb|@@d+|, \verb|@@<+|, \verb|@@+|, \verb|@@-|), declared uses
+(\verb|@@*|), the three indices, page references with letters read from the
+\texttt{.aux} file, and every command-line flag.  Where nuweb's two passes
+over the web disagree, the tool follows both: a pair \verb|@@{ @@}| inside
+a scrap is a pair of braces in the tangled file, but the woven scrap ends at
+the inner \verb|@@}|, as in nuweb.  nuweb's own messages, fatal ones
+included, are kept word for word.  Fragments may nest as deeply as memory
+allows: the expansion keeps its own stack instead of using Python's, so a
+chain of 5{,}000 fragments is as good as one of five.  Not implemented is
+nuweb's HTML output, which QDE does not use.
+
+In five places the tool deliberately does better than nuweb 1.60; the corpus
+leaves these cases out, because what nuweb does there is a defect that no
+user wants.
+\begin{itemize}
+\item A missing output folder is created.  nuweb warns that it cannot rename
+  its temporary file, leaves the temporary file behind and writes nothing,
+  which breaks the first build of a fresh checkout.
+\item A tangled line may be as long as it likes.  nuweb stops once a line
+  reaches column 501, a limit of its fixed buffers that generated data
+  tables easily exceed.
+\item Non-ASCII fragment names are accepted where a fragment is used, as they
+  are where it is defined.  nuweb accepts them in \verb|@@d| but stops on
+  them in \verb|@@<...@@>|, so such a fragment could be defined but never
+  used.
+\item Windows line ends (CRLF) are read as line ends.  nuweb keeps the
+  carriage return in fragment names, so that a definition written on such a
+  line never matches its uses.
+\item An identifier is found wherever it is used.  nuweb keeps a scrap's text
+  in blocks of 1{,}024 bytes and reads past the end of a block when it looks
+  at the character before a possible use, so a use that begins exactly at a
+  block boundary goes missing from the index, depending on where the scrap
+  happens to start.
+\end{itemize}
 
 Like nuweb, it writes each output file to a temporary file first and replaces
 the old file only when the bytes differ.  An unchanged file keeps its
