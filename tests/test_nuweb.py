@@ -121,6 +121,9 @@ TANGLED = [
                  "@d Inner @'S@'\n@{[@1]@}\n",
                  'a.txt', '[v]\n',
                  id='a_parameter_passes_on_as_an_argument'),
+    pytest.param('@o a.txt\n@{  x = @s@<B@>\n@}\n@d B\n@{1\n2@}\n',
+                 'a.txt', '  x = 1\n2\n',
+                 id='at_s_drops_the_indentation_of_the_next_use'),
 ]
 
 
@@ -353,6 +356,16 @@ def test_a_definition_without_a_name_is_fatal(tmp_path):
 def test_an_unknown_at_sequence_in_a_scrap_is_fatal(tmp_path):
     web(tmp_path, '@o a.txt\n@{a\n@d b@}\n')
     assert nuweb(tmp_path, 'web.w') == (255, 'nuweb: unexpected @d in scrap (web.w, 3)\n')
+
+
+def test_a_scrap_in_the_running_text_that_never_ends_is_fatal(tmp_path):
+    web(tmp_path, 'Text @{x\n\ny')
+    assert nuweb(tmp_path, 'web.w') == (255, 'nuweb: unexpected EOF in text at (web.w, 3)\n')
+
+
+def test_an_at_sequence_in_a_fragment_name_is_fatal(tmp_path):
+    web(tmp_path, 'text\n@d a @< b\n@{x@}\n')
+    assert nuweb(tmp_path, 'web.w') == (255, 'nuweb: unexpected @< in fragment definition name (web.w, 2)\n')
 
 
 def test_a_label_defined_twice_is_reported(tmp_path):

@@ -623,28 +623,29 @@ class Parser:
         if tok is not None and tok.kind == 'T':
             self.tokens[self.pos] = Token('T', tok.text[1:], tok.file, tok.line)
 
-    def header_text(self, start, until, missing):
+    def header_text(self, start, missing, strict):
         """Text of a definition header, up to the token that opens the scrap; missing:
-        nuweb's message when no scrap follows."""
+        nuweb's message when no scrap follows; strict: other at-sequences are fatal (in a
+        fragment name), else ignored (in a file's line, as nuweb does)."""
         parts = []
         while True:
             tok = self.peek()
             if tok is None:
                 raise Fatal('%s (%s, %d)' % (missing, start.file, start.line))
-            if tok.kind in until:
+            if tok.kind in OPENERS:
                 return parts
             self.pos += 1
-            if tok.kind == 'T':
-                parts.append(tok.text)
-            elif tok.kind == '@':
+            if tok.kind in 'T@':
                 parts.append(tok.text)
             elif tok.kind == "'":
                 parts.append((self.text_until("'"),))
-            # other at-sequences in a header are ignored, as nuweb does
+            elif strict:
+                raise Fatal('unexpected %s%s in fragment definition name (%s, %d)'
+                            % (tok.text, tok.kind, start.file, start.line))
 
     def file_definition(self, tok, big):
         missing = 'expected %s{, %s[, or %s( after file name' % ((self.escape,) * 3)
-        header = ''.join(p for p in self.header_text(tok, OPENERS, missing) if isinstance(p, str))
+        header = ''.join(p for p in self.header_text(tok, missing, False) if isinstance(p, str))
         words = header.split()
         if not words:
             raise Fatal('expected file name (%s, %d)' % (tok.file, tok.line))
@@ -668,7 +669,7 @@ class Parser:
 
     def fragment_definition(self, tok, big, quoted):
         sector = GLOBAL_SECTOR if self.plus_sign() else self.sector
-        parts = self.header_text(tok, OPENERS, 'expected fragment name')
+        parts = self.header_text(tok, 'expected fragment name', True)
         key_parts, params = [], []
         for p in parts:
             if isinstance(p, tuple):
@@ -724,7 +725,7 @@ class Parser:
         while True:
             tok = self.next()
             if tok is None:
-                raise Fatal('unexpect EOF in (%s, %d)' % (scrap.file, scrap.line))
+                raise self.end_of_file_in(scrap)
             kind = tok.kind
             if kind in 'T@' and scrap.woven_tail is not None:
                 scrap.woven_tail.append(tok.text)
@@ -770,16 +771,31 @@ class Parser:
                 parts.append(('hash',))
             elif kind == '_':
                 parts.append(('us',))
-            elif kind in 'ftv':
+            elif kind in 'ftvs':
                 parts.append((kind,))
-            elif kind not in 's,!':
-                raise Fatal('unexpected %s%s in scrap (%s, %d)' % (tok.text, kind, tok.file, tok.line))
-            # @s (no indentation for the next use), a stray @, and a missing @i file are dropped
+            elif scrap.kind == 'i' and kind in "'>":
+                pass                  # pass 1 skips them in the running text, the weave drops them
+            elif kind not in ',!':
+                where = 'text at' if scrap.kind == 'i' else 'scrap'
+                raise Fatal('unexpected %s%s in %s (%s, %d)' % (tok.text, kind, where, tok.file, tok.line))
+            # a stray @, and a missing @i file, are dropped
         if scrap.woven_tail is not None:
             scrap.woven_tail = ''.join(scrap.woven_tail)
         elif openers:
             scrap.woven_parts = [p for k, p in enumerate(parts) if k not in openers]
         return parts
+
+    def end_of_file(self):
+        """The file and line where the web ends."""
+        last = self.tokens[-1]
+        return last.file, last.line + last.text.count('\n')
+
+    def end_of_file_in(self, scrap):
+        """nuweb's message for a scrap that never ends (one in the running text names
+        where the file ends)."""
+        if scrap.kind == 'i':
+            return Fatal('unexpected EOF in text at (%s, %d)' % self.end_of_file())
+        return Fatal('unexpect EOF in (%s, %d)' % (scrap.file, scrap.line))
 
     def label(self, scrap, seq):
         """@x name @x: a place in a scrap that text can refer to."""
@@ -801,7 +817,7 @@ class Parser:
             while True:
                 t = self.next()
                 if t is None:
-                    raise Fatal('unexpect EOF in (%s, %d)' % (scrap.file, scrap.line))
+                    raise self.end_of_file_in(scrap)
                 if t.kind not in 'T@':
                     break
                 words.append(t.text)
@@ -840,8 +856,7 @@ class Parser:
         while True:
             tok = self.next()
             if tok is None:
-                last = self.tokens[-1]
-                raise Fatal('unexpected end of file (%s, %d)' % (last.file, last.line + last.text.count('\n')))
+                raise Fatal('unexpected end of file (%s, %d)' % self.end_of_file())
             kind = tok.kind
             if kind == '>':
                 break
@@ -1080,7 +1095,8 @@ class Tangler:
         self.delayed = False
 
     def text(self, s, prefix, line):
-        """Write code text; line = [local column, indentation chars of this line, blank so far]."""
+        """Write code text; line = [local column, indentation chars of this line, blank so far,
+        column of an @s on this line or None]."""
         out = self.out
         segments = s.split('\n')
         for k, seg in enumerate(segments):
@@ -1090,6 +1106,7 @@ class Tangler:
                 line[0] = 0
                 line[1] = ''
                 line[2] = True
+                line[3] = None
             if seg:
                 if self.delayed:
                     self.flush(prefix)
@@ -1140,7 +1157,7 @@ class Tangler:
         env binds the parameters @1..@9: a list of (argument, the caller's env).
         """
         for scrap in scraps:
-            line = [0, '', True]
+            line = new_line()
             if self.debug:
                 # the directive ends with the scrap's indentation; indentation
                 # still owed by the caller's newline follows it (as in nuweb)
@@ -1183,6 +1200,8 @@ class Tangler:
                 self.text(tool.label_text(p[1]), prefix, line)
             elif kind == 'comment':
                 self.block_comment(p[1], prefix, line)
+            elif kind == 's':
+                line[3] = line[0]
             # 'us' (@_) only changes the typesetting
 
     def param(self, n, prefix, env, line):
@@ -1198,6 +1217,9 @@ class Tangler:
             yield self.parts(arg[1].parts, prefix, arg_env, line)
 
     def child_prefix(self, prefix, line):
+        if line[3] is not None:
+            # after @s: indented only by what follows the @s
+            return ' ' * (line[0] - line[3])
         if self.keep_tabs:
             return prefix + line[1]
         return prefix + ' ' * line[0]
@@ -1215,7 +1237,7 @@ class Tangler:
         if name in self.active:
             raise Fatal('recursive macro discovered involving <%s>' % name.key)
         inner = self.child_prefix(prefix, line)
-        if self.comment and line[2]:
+        if self.comment and line[2] and line[3] is None:
             if self.delayed:
                 self.flush(prefix)
             self.out.append(COMMENT_STYLES[self.comment][3] % tool.title(use, tool.xref, env))
@@ -1239,6 +1261,11 @@ class Tangler:
 COMMENT_STYLES = {'cc': ('/* ', ' * ', ' */', '/* %s */'),
                   'c+': ('// ', '// ', '', '// %s'),
                   'cp': ('# ', '# ', '', '# %s')}
+
+
+def new_line():
+    """The state of a line being written (see `Tangler.text`)."""
+    return [0, '', True, None]
 
 
 def bind_arguments(use, env):
@@ -1845,7 +1872,7 @@ class Tool:
         """A use in the running text: the fragment's expansion, as plain text."""
         tangler = Tangler(self, set(), '')
         if use.name.defs:
-            Tangler.run(tangler.use(use, '', None, [0, '', True]))
+            Tangler.run(tangler.use(use, '', None, new_line()))
         return tangler.result()
 
     def quoted_use(self, use):
