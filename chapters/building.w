@@ -68,11 +68,12 @@ all four kinds of argument and the old argument form
 \texttt{.aux} file, and every command-line flag.  Where nuweb's two passes
 over the web disagree, the tool follows both: a pair \verb|@@{ @@}| inside
 a scrap is a pair of braces in the tangled file, but the woven scrap ends at
-the inner \verb|@@}|, as in nuweb.  nuweb's own messages, fatal ones
-included, are kept word for word.  Fragments may nest as deeply as memory
-allows: the expansion keeps its own stack instead of using Python's, so a
-chain of 5{,}000 fragments is as good as one of five.  Not implemented is
-nuweb's HTML output, which QDE does not use.
+the inner \verb|@@}|, as in nuweb.  Its messages, fatal ones included, use
+nuweb's wording; only a file that cannot be written gets a message of its
+own, which names the reason.  Fragments may nest as deeply as memory allows:
+the expansion keeps its own stack instead of using Python's, so a chain of
+5{,}000 fragments is as good as one of five.  Not implemented is nuweb's
+HTML output (for webs named \texttt{.hw}), which QDE does not use.
 
 In five places the tool deliberately does better than nuweb 1.60; the corpus
 leaves these cases out, because what nuweb does there is a defect that no
