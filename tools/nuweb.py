@@ -1444,7 +1444,7 @@ class Weaver:
         params = name.params
         return self.name_tex(name.key, lambda k: param_box(params[k] if k < len(params) else ''))
 
-    def verbatim(self, text, style='{'):
+    def verbatim(self, text, style):
         """Text set like code: \\verb@text@, the escape character inside it set apart."""
         begin, end, escaped = self.delimiters(style)[:3]
         return begin + text.replace(self.esc, escaped) + end
@@ -1494,9 +1494,11 @@ class Weaver:
             self.use_name(use, style), old, self.use_refs(use.name))
 
     def old_argument(self, scrap, k):
-        return '%s{\\footnotesize %s\\label{scrap%d}\n }%s' % (
-            ',' if k else '(', self.label(scrap.num), scrap.num,
-            self.scrap_text(scrap.parts, '{', True, None))
+        """An argument of the old form, set as a scrap of its own (one in the running
+        text has no number)."""
+        ref = '%s\\label{scrap%d}' % (self.label(scrap.num), scrap.num) if scrap.num else '?'
+        return '%s{\\footnotesize %s\n }%s' % (',' if k else '(', ref,
+                                                self.scrap_text(scrap.parts, '{', True, None))
 
     def check_abbreviation(self, use):
         """The weave looks an abbreviation up again, among all names of the web."""
