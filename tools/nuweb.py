@@ -483,6 +483,11 @@ class Web:
 
 OPENERS, CLOSERS = '{[(', '}])'
 
+# at-sequences that stand for themselves in a scrap: @# (no indentation on this line),
+# @_ (bold), @f (the file name), @t (the fragment's title), @v (the version), @s (no
+# indentation for the next use)
+SIMPLE_PARTS = {'#': ('hash',), '_': ('us',), 'f': ('f',), 't': ('t',), 'v': ('v',), 's': ('s',)}
+
 
 class Parser:
     """Pass 1: walks the token list and fills a Web."""
@@ -729,10 +734,7 @@ class Parser:
             kind = tok.kind
             if kind in 'T@' and scrap.woven_tail is not None:
                 scrap.woven_tail.append(tok.text)
-            if kind == 'T':
-                parts.append(tok.text)
-                code.append(tok.text)
-            elif kind == '@':
+            if kind in 'T@':
                 parts.append(tok.text)
                 code.append(tok.text)
             elif kind in OPENERS:
@@ -767,12 +769,8 @@ class Parser:
                 parts.append(('label', self.label(scrap, labels)))
             elif kind == 'c':
                 parts.append(('comment', self.block_comment))
-            elif kind == '#':
-                parts.append(('hash',))
-            elif kind == '_':
-                parts.append(('us',))
-            elif kind in 'ftvs':
-                parts.append((kind,))
+            elif kind in SIMPLE_PARTS:
+                parts.append(SIMPLE_PARTS[kind])
             elif scrap.kind == 'i' and kind in "'>":
                 pass                  # pass 1 skips them in the running text, the weave drops them
             elif kind not in ',!':
