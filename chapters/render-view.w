@@ -1,1 +1,850 @@
-% Placeholder: this chapter is being written (issue 9).
+\chapter{The render view}
+\label{chap:render-view}
+
+The render view is the panel of the editor that shows the current scene
+as the renderer of Chapter~\ref{chap:rendering} draws it, all the time,
+while the user edits values, rewires the graph and looks around with the
+mouse.  Its difficulty is speed.  On the machine QDE is built on,
+llvmpipe runs the tracer on two CPU cores and draws the demo at about five
+frames a second at $640\times360$ (Section~\ref{sec:render-speed}): a view
+that drew every frame at full size would freeze the editor for
+$200\,$ms after each movement of a slider.  The panel therefore renders
+\emph{progressively}: a small picture at once, the full one when the user
+pauses, and never so much work in one go that the user interface waits
+for it.
+
+Three modules share the work, one per layer.  \texttt{qde.render.progressive}
+is a technical service without Qt: it refines one view of a
+\texttt{Renderer} into a full-size image in pieces of bounded cost, and it
+is tested headless.  \texttt{qde.editor.orbit} is pure mathematics: the
+editor's camera, which orbits, pans and zooms without touching the
+project.  \texttt{qde.editor.render\_view} is the widget that joins them to
+the scene compiler, the mouse and Qt's event loop.
+
+\section{Progressive rendering}
+\label{sec:progressive}
+
+The cost of a frame is, to a good approximation, proportional to the
+number of pixels it traces: every pixel runs the same shader, and the
+shader's work is the number of map evaluations along its rays.  Two
+consequences shape the design.  First, a picture with a quarter of the
+width and a quarter of the height costs a sixteenth: the demo's
+$200\,$ms become about $13\,$ms, fast enough to follow a drag.  That
+picture, scaled up with linear filtering, is the \emph{preview}.  Second,
+the full picture can be cut into pieces whose costs add up to the cost of
+the whole: a horizontal band of rows, drawn with the scissor test, costs
+what its pixels cost, because llvmpipe clips a triangle to the scissor
+rectangle before it runs the shader on any pixel.
+
+\subsection{Exact bands}
+
+A band must not be a small picture of its own.  The ray of a pixel
+depends on the pixel's window coordinates and on the size of the whole
+image, \texttt{render\_resolution} in equation~\eqref{eq:camera-ray}.  The
+bands are therefore drawn into one full-size target, with the full-size
+viewport and the full size as resolution, and only the scissor rectangle
+changes from band to band.  Every pixel then runs exactly the
+computation it runs in a frame drawn at once, so a finished refinement
+equals \texttt{Renderer.render} at full size pixel for pixel; a test
+checks that bit for bit.  The preview, likewise, is exactly what a render
+at the reduced size gives.
+
+\subsection{Bands that fit a budget}
+
+The user interface must never wait for more than about one
+\emph{budget} $B$, $25\,$ms by default, for each piece of work.  A band
+must therefore hold as many rows as can be traced in $B$, and the cost of
+rows is far from uniform: rows of sky are cheap, rows through the
+shaded objects with their shadows and occlusion several times dearer.
+Sizing the next band by the cost of the last one would overrun the
+budget by that factor wherever the picture changes from sky to scene.
+The preview knows better.  Its second attachment holds, for every one of
+its pixels, the primary and shadow step counts and whether the ray hit
+(Section~\ref{sec:raw-data}): a map of where the work is.  The predicted
+work of a pixel is
+\begin{equation}
+  w = 1 + n_{\text{primary}} + n_{\text{shadow}} + 9\,h,
+  \label{eq:pixel-work}
+\end{equation}
+one unit for the pixel itself, one per map evaluation along its rays, and
+nine for a hit $h$, the four evaluations of the normal and the five of
+ambient occlusion.  A row of the full image gets the work of the preview
+row it lies in, times the ratio of the widths.  What a unit costs in
+seconds, $c$, is first the preview's time divided by the preview's work,
+and after each band the band's time divided by its predicted work.  The
+next band, from row $r$ on, takes the largest number of rows $n \geq 1$
+with
+\begin{equation}
+  c \sum_{i=r}^{r+n-1} W_i \;\leq\; B,
+  \label{eq:band-rows}
+\end{equation}
+where $W_i$ is the predicted work of row $i$.  A single row always goes,
+even if it is dearer than the budget; at $640$ pixels it never is here.
+The constant cost of a draw (the uniforms are uploaded for every band) is
+part of every measured time, so $c$ comes out slightly too large for small
+bands, and the bands slightly too small: the rule errs on the side of a
+responsive interface.
+
+The planner is plain Python: it never reads a clock itself, it is told
+how long each band took, so its tests run with invented costs.
+
+@d Size the bands of a refinement to a time budget
+@{class BandPlanner:
+    """Sizes the bands of a refinement so that each costs about `budget` seconds,
+    from a prediction of each row's work and the measured cost of the bands."""
+
+    def __init__(self, budget):
+        self.budget = budget
+        self.seconds_per_work = None
+        self._cumulative = np.zeros(1)
+
+    def start(self, row_work, seconds_per_work):
+        """Begin a refinement of len(row_work) rows, top row first: row_work predicts the
+        work of each row in any unit, seconds_per_work what one unit costs."""
+        work = np.maximum(np.asarray(row_work, np.float64), 1e-9)
+        self._cumulative = np.concatenate([[0.0], np.cumsum(work)])
+        self.seconds_per_work = seconds_per_work
+
+    def next_rows(self, first):
+        """How many rows from row `first` on fit the budget: at least one, at most all."""
+        affordable = self._cumulative[first] + self.budget / self.seconds_per_work
+        last = int(np.searchsorted(self._cumulative, affordable, side="right")) - 1
+        remaining = len(self._cumulative) - 1 - first
+        return max(1, min(last - first, remaining))
+
+    def record(self, first, rows, seconds):
+        """Learn what a unit of work costs from a band of `rows` rows that took `seconds`."""
+        work = self._cumulative[first + rows] - self._cumulative[first]
+        self.seconds_per_work = max(seconds, 1e-9) / work@| BandPlanner @}
+
+\subsection{A preview that fits the budget}
+
+A quarter of each side suits a small view; a view of $1600\times1000$
+pixels has seven times the pixels of $640\times360$, and its quarter-size
+preview would cost $90\,$ms.  The divisor $s$ of the preview is chosen
+from the measured cost of a pixel, $p$ seconds, as the smallest integer
+for which the preview fits the budget,
+\begin{equation}
+  s = \Bigl\lceil \sqrt{p\,W H / B}\, \Bigr\rceil, \qquad 1 \leq s \leq 16,
+  \label{eq:preview-divisor}
+\end{equation}
+and $4$ before anything has been measured.  The preview is
+$\lceil W/s\rceil \times \lceil H/s\rceil$ pixels.  Where the whole image
+fits the budget, $s = 1$: the ``preview'' is then the full picture, drawn
+straight into the full-size target, and there is nothing left to refine.
+A caller may fix the divisor instead, as the tests do.
+
+@d Choose the divisor of the preview
+@{def _preview_divisor(self, width, height):
+    if self.preview_divisor is not None:
+        return self.preview_divisor
+    if self._seconds_per_pixel is None:
+        return 4
+    needed = math.sqrt(self._seconds_per_pixel * width * height / self.budget)
+    return min(MAX_PREVIEW_DIVISOR, max(1, math.ceil(needed)))@}
+
+\subsection{Starting, refining, presenting}
+
+A \texttt{ProgressiveRenderer} refines one view at a time.
+\texttt{start} discards whatever it had, draws the preview at once and
+prepares the bands; \texttt{refine} draws the next band;
+\texttt{present} puts the best image there is into the framebuffer the
+caller has bound, a Qt widget's for example.  Anything that changes the
+picture (new values, another camera, another size, other options) is a
+reason for the caller to \texttt{start} again; the renderer's own scene is
+set by the caller through \texttt{Renderer.set\_scene}, as before.
+
+@o qde/render/progressive.py
+@{@<Imports of the progressive module@>
+
+MAX_PREVIEW_DIVISOR = 16
+
+
+@<Size the bands of a refinement to a time budget@>
+
+
+class ProgressiveRenderer:
+    """Renders one view of a Renderer progressively: a preview at reduced size at once,
+    then the full-size image in bands that each cost about `budget` seconds."""
+
+    def __init__(self, renderer, budget=0.025, preview_divisor=None,
+                 clock=time.perf_counter):
+        self.renderer = renderer
+        self.budget = budget
+        self.preview_divisor = preview_divisor
+        self._clock = clock
+        self._planner = BandPlanner(budget)
+        self._seconds_per_pixel = None
+        self._preview = FloatTarget(2)
+        self._full = FloatTarget(1)
+        self._request = None
+        self.width = self.height = self.rows_done = 0
+        self.preview_size = (0, 0)
+        self.preview_seconds = self.refinement_seconds = 0.0
+
+    @<Start a view with its preview@>
+
+    @<Draw the next band of the refinement@>
+
+    @<Present the best image in the bound framebuffer@>
+
+    @<Look at the state of a refinement@>
+
+    @<Choose the divisor of the preview@>
+
+    @<Time a draw to the end of its work@>
+
+    def delete(self):
+        """Free the two targets."""
+        self._preview.delete()
+        self._full.delete()@| ProgressiveRenderer MAX_PREVIEW_DIVISOR @}
+
+Starting a view draws the preview and turns its raw data into the
+prediction of equation~\eqref{eq:pixel-work}.  OpenGL counts rows from the
+bottom, and \texttt{FloatTarget.read} has turned them already, so row 0 of
+the prediction is the top row of the picture, which is refined first:
+the picture fills in from the top, the way one reads.
+
+@d Start a view with its preview
+@{def start(self, width, height, tracing=TracingOptions(), shading=ShadingOptions(),
+          view=View(), time=0.0):
+    """Discard the refinement and draw the preview of a width x height view now."""
+    self._request = (tracing, shading, view, time)
+    self.width, self.height, self.rows_done = width, height, 0
+    self.refinement_seconds = 0.0
+    divisor = self._preview_divisor(width, height)
+    if divisor == 1:
+        self._full.bind(width, height)
+        self.preview_size = (width, height)
+        self.preview_seconds = self._timed(width, height)
+        self.rows_done = height
+        self._seconds_per_pixel = self.preview_seconds / (width * height)
+        return
+    size = self.preview_size = (-(-width // divisor), -(-height // divisor))
+    self._preview.bind(*size)
+    self.preview_seconds = self._timed(*size)
+    self._seconds_per_pixel = self.preview_seconds / (size[0] * size[1])
+    raw = self._preview.read(1)
+    pixel_work = 1.0 + raw[..., 2] + raw[..., 3] + 9.0 * (raw[..., 0] > 0.5)
+    preview_rows = pixel_work.sum(axis=1)
+    rows = np.minimum(np.arange(height) * size[1] // height, size[1] - 1)
+    self._planner.start(preview_rows[rows] * (width / size[0]),
+                        self.preview_seconds / preview_rows.sum())@| start @}
+
+A band is the next rows that the planner allows, from the top: in GL's
+coordinates the rectangle from $y = H - r - n$ to $H - r$.  The scissor
+test is switched off again at once, because it also clips every later
+clear and blit of whoever shares the context.
+
+@d Draw the next band of the refinement
+@{def refine(self):
+    """Draw the next band into the full-size image; True when the image is finished."""
+    if self.finished:
+        return True
+    first = self.rows_done
+    rows = self._planner.next_rows(first)
+    self._full.bind(self.width, self.height)
+    GL.glEnable(GL.GL_SCISSOR_TEST)
+    GL.glScissor(0, self.height - first - rows, self.width, rows)
+    try:
+        seconds = self._timed(self.width, self.height)
+    finally:
+        GL.glDisable(GL.GL_SCISSOR_TEST)
+    self._planner.record(first, rows, seconds)
+    self._seconds_per_pixel = seconds / (rows * self.width)
+    self.refinement_seconds += seconds
+    self.rows_done = first + rows
+    return self.finished@| refine @}
+
+A draw is timed to the end of its work, not to the moment the commands
+were queued: \texttt{glFinish} waits until llvmpipe has traced the last
+pixel.  Without it the next call would pay for this one.
+
+@d Time a draw to the end of its work
+@{def _timed(self, width, height):
+    tracing, shading, view, time = self._request
+    began = self._clock()
+    self.renderer.draw(width, height, tracing, shading, view, time)
+    GL.glFinish()
+    return self._clock() - began@}
+
+Presenting copies with \texttt{glBlitFramebuffer}: the preview scaled to
+the whole destination with linear filtering, then the refined rows over
+its top part, one pixel for one.  The blit converts the float colour to
+the destination's format; it honours the scissor test, which is off.  A
+destination of another size than the view (a window resized since the
+last \texttt{start}) gets the same picture scaled.
+
+@d Present the best image in the bound framebuffer
+@{def present(self, framebuffer, width, height):
+    """Blit the best image there is into `framebuffer` (width x height): the preview
+    scaled up with linear filtering, with the refined rows over it."""
+    if self._request is None:
+        return
+    done, full_height = self.rows_done, self.height
+    if done < full_height:
+        self._preview.bind(*self.preview_size)
+        self._blit(framebuffer, (0, 0, *self.preview_size), (0, 0, width, height),
+                   GL.GL_LINEAR)
+    if done > 0:
+        self._full.bind(self.width, full_height)
+        top = height - round(done * height / full_height)
+        self._blit(framebuffer, (0, full_height - done, self.width, full_height),
+                   (0, top, width, height), GL.GL_NEAREST)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
+    GL.glViewport(0, 0, width, height)
+
+def _blit(self, framebuffer, source, destination, filtering):
+    GL.glReadBuffer(GL.GL_COLOR_ATTACHMENT0)
+    GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
+    GL.glBlitFramebuffer(*source, *destination, GL.GL_COLOR_BUFFER_BIT, filtering)@| present @}
+
+The rest is for the widget's status bar and for the tests: whether the
+image is finished, and the two images read back.
+
+@d Look at the state of a refinement
+@{@@property
+def finished(self):
+    """True when the full-size image is complete."""
+    return self._request is not None and self.rows_done >= self.height
+
+def preview_colour(self):
+    """The preview's colour, (h, w, 4) float32, row 0 at the top."""
+    return self._preview.read(0)
+
+def colour(self):
+    """The full-size image's colour, (H, W, 4) float32; rows not yet refined are stale."""
+    return self._full.read(0)@| finished preview_colour colour @}
+
+
+\section{The editor camera}
+\label{sec:orbit}
+
+Looking around a scene is not editing it.  The render view keeps a camera
+of its own, the \emph{editor camera}, which starts as the scene's camera
+and which the mouse turns, shifts and brings closer; the project changes
+only when the user says so (``set scene camera from view'', a command of
+the editor's window that reads \texttt{view\_camera()}).  The moves are
+those of every modelling tool: the camera orbits about its target, pans in
+the plane of the view, and dollies towards the target.  Each is a function
+from a \texttt{Camera} to a new \texttt{Camera}, of the same field of view
+and up vector; no state is kept between moves, so the module is pure
+mathematics and tested as such.
+
+Let $t$ be the target, $e$ the eye, $v = e - t$ the offset of the eye and
+$d = \lVert v \rVert$ its distance.  With $\hat u$ the unit up vector, the
+offset splits into its height $v\cdot\hat u$ and its horizontal part
+$h = v - (v\cdot\hat u)\,\hat u$, of direction $\hat h = h / \lVert h\rVert$;
+the eye's elevation is $\beta = \operatorname{atan2}(v\cdot\hat u,
+\lVert h\rVert)$.  An orbit by the angles $\alpha$ about the up axis
+(yaw) and $\delta$ upwards (pitch) turns the horizontal direction by
+Rodrigues' rotation, which for a vector perpendicular to the axis is
+\begin{equation}
+  \hat h' = \hat h \cos\alpha + (\hat u \times \hat h) \sin\alpha ,
+  \label{eq:orbit-yaw}
+\end{equation}
+raises the elevation to $\beta' = \min(\beta_{\max}, \max(-\beta_{\max},
+\beta + \delta))$ and puts the eye back at the same distance:
+\begin{equation}
+  e' = t + d \left( \cos\beta'\, \hat h' + \sin\beta'\, \hat u \right).
+  \label{eq:orbit-eye}
+\end{equation}
+The elevation stops at $\beta_{\max} = 89^\circ$: at $90^\circ$ the view
+direction would be parallel to the up vector and the camera would have no
+frame (Section~\ref{sec:camera}).  An eye straight above the target, which
+has no horizontal direction, is given the one of the scene's $x$ axis
+projected into the horizontal plane (or of $z$, if $x$ is the up axis).
+
+@d Orbit a camera about its target
+@{def orbit(camera, yaw, pitch):
+    """The camera turned about its target by yaw radians about the up axis and pitch
+    radians upwards; the distance to the target is kept, the elevation stays within
+    +-MAX_ELEVATION."""
+    target, eye = _vector(camera.target), _vector(camera.position)
+    up = _unit(_vector(camera.up))
+    offset = eye - target
+    distance = np.linalg.norm(offset)
+    height = offset @@ up
+    across = _horizontal_direction(offset - height * up, up)
+    elevation = math.atan2(height, np.linalg.norm(offset - height * up))
+    across = across * math.cos(yaw) + np.cross(up, across) * math.sin(yaw)
+    elevation = min(MAX_ELEVATION, max(-MAX_ELEVATION, elevation + pitch))
+    eye = target + distance * (math.cos(elevation) * across + math.sin(elevation) * up)
+    return dataclasses.replace(camera, position=_tuple(eye))@| orbit MAX_ELEVATION @}
+
+@d Find the horizontal direction of an offset
+@{def _horizontal_direction(horizontal, up):
+    if np.linalg.norm(horizontal) > 1e-12:
+        return _unit(horizontal)
+    for axis in (np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])):
+        projected = axis - (axis @@ up) * up
+        if np.linalg.norm(projected) > 1e-6:
+            return _unit(projected)@}
+
+Panning moves eye and target together along the camera's right vector
+$r$ and its up vector $u$ (the frame of Section~\ref{sec:camera}), so the
+view direction does not change.  To make the point under the mouse follow
+the mouse, the widget converts pixels into distances at the target:
+neighbouring rays are $2\tan(\phi/2)/H$ radians apart, so one pixel spans
+\begin{equation}
+  \sigma = \frac{2\, d \tan(\phi/2)}{H}
+  \label{eq:pixel-size}
+\end{equation}
+there, and a drag by $(\Delta x, \Delta y)$ pixels (with $y$ downwards, as
+Qt counts) pans by $(-\sigma\Delta x, \sigma\Delta y)$: the scene moves with
+the mouse.
+
+@d Pan a camera in the plane of the view
+@{def pan(camera, right, up):
+    """The camera and its target moved together by `right` along the camera's right
+    vector and `up` along its up vector (world units)."""
+    forward = _unit(_vector(camera.target) - _vector(camera.position))
+    across = _unit(np.cross(forward, _vector(camera.up)))
+    upwards = np.cross(across, forward)
+    shift = right * across + up * upwards
+    return dataclasses.replace(camera, position=_tuple(_vector(camera.position) + shift),
+                               target=_tuple(_vector(camera.target) + shift))
+
+
+def pixel_size(camera, height):
+    """The width, at the target's distance, of one pixel of an image `height` high."""
+    distance = np.linalg.norm(_vector(camera.target) - _vector(camera.position))
+    return 2.0 * distance * math.tan(math.radians(camera.fov_degrees) / 2.0) / height@| pan pixel_size @}
+
+Zooming moves the eye along the line of sight, $e' = t + f\,v$ for a
+factor $f > 0$: a \emph{dolly}, which keeps the field of view and
+therefore the perspective of a real camera moved closer.  One notch of
+the mouse wheel is the factor $0.85$ in the widget, so that zooming is
+the same fraction at every distance.  The eye never comes closer to the
+target than \texttt{NEAREST}, for at the target itself there is no view
+direction.
+
+@d Dolly a camera towards its target
+@{def dolly(camera, factor):
+    """The camera moved along its line of sight to `factor` times its distance from the
+    target (factor < 1 comes closer), never nearer than NEAREST."""
+    if not factor > 0.0:
+        raise ValueError(f"dolly: the factor must be positive, not {factor!r}")
+    target, eye = _vector(camera.target), _vector(camera.position)
+    distance = np.linalg.norm(eye - target)
+    wanted = max(NEAREST, factor * distance)
+    return dataclasses.replace(camera, position=_tuple(target + (eye - target) * (wanted / distance)))@| dolly NEAREST @}
+
+@d Convert between vectors and the tuples of a camera
+@{def _vector(values):
+    return np.asarray(values, np.float64)
+
+
+def _unit(vector):
+    return vector / np.linalg.norm(vector)
+
+
+def _tuple(vector):
+    return tuple(float(component) for component in vector)@}
+
+The module gathers the four functions and their constants.
+
+@o qde/editor/orbit.py
+@{@<Imports of the orbit module@>
+
+MAX_ELEVATION = math.radians(89.0)
+NEAREST = 1e-3
+
+
+@<Orbit a camera about its target@>
+
+
+@<Find the horizontal direction of an offset@>
+
+
+@<Pan a camera in the plane of the view@>
+
+
+@<Dolly a camera towards its target@>
+
+
+@<Convert between vectors and the tuples of a camera@>
+@}
+
+\section{The render view widget}
+\label{sec:render-view-widget}
+
+\texttt{RenderView} is a \texttt{QOpenGLWidget}: Qt gives it a GL context
+of its own and a framebuffer that Qt composes into the window.  It owns a
+\texttt{Renderer} with uniform parameters, so that a value edit uploads
+numbers and compiles nothing, and a \texttt{ProgressiveRenderer} around
+it.  It follows one scene through a \texttt{SceneCompiler}
+(Section~\ref{sec:following}), and its public surface is what the
+editor's window needs: \texttt{show\_scene}, the debug view and the time,
+the editor camera, and four signals.  \texttt{frame\_drawn} carries the
+frame rate of the picture just shown, measured (one over the seconds its
+draws took to finish, Section~\ref{sec:progressive}), its resolution, and
+whether it was a preview; the status bar shows the first three, and a
+benchmark waits for the first preview after an edit.
+\texttt{compile\_failed} names the node of a compile error (or is empty
+when no node is to blame) with the message, \texttt{compile\_succeeded}
+follows every program that builds, and \texttt{camera\_changed} every move
+of the editor camera.
+
+@o qde/editor/render_view.py
+@{@<Imports of the render view module@>
+
+ORBIT_RADIANS_PER_PIXEL = math.radians(0.4)
+DOLLY_PER_NOTCH = 0.85
+
+
+class RenderView(QOpenGLWidget):
+    """The current scene, rendered continuously: a preview at once after every change,
+    refined band by band when idle. The mouse moves an editor camera, never the project."""
+
+    frame_drawn = Signal(float, int, int, bool)
+    compile_failed = Signal(str, str)
+    compile_succeeded = Signal()
+    camera_changed = Signal()
+
+    def __init__(self, parent=None, budget=0.025, preview_divisor=None, idle_delay=0.1):
+        super().__init__(parent)
+        self.budget, self.preview_divisor = budget, preview_divisor
+        self.tracing, self.shading = TracingOptions(), ShadingOptions()
+        self.renderer = self._progressive = None
+        self._compiler = self._pending = self._good = None
+        self._broken_key, self._failing = None, False
+        self._camera, self._drag = None, None
+        self._view, self._time = View(), 0.0
+        self._stale, self._reported = True, None
+        @<Set up the timers of the refinement@>
+        self.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
+
+    @<Follow a scene through its compiler@>
+
+    @<Take a compiled scene or keep the last good one@>
+
+    @<Choose what the view shows@>
+
+    @<Move the editor camera@>
+
+    @<Make and free the GL objects with the context@>
+
+    @<Paint the preview or the refined picture@>
+
+    @<Refine one band when the user pauses@>
+
+    @<Report the frame just shown@>
+
+    @<Turn mouse drags and the wheel into camera moves@>@| RenderView ORBIT_RADIANS_PER_PIXEL DOLLY_PER_NOTCH @}
+
+\subsection{Following the scene}
+
+Showing a scene means following it: the compiler compiles it once and
+then reports each change that the renderer must see, with the new
+compiled scene (Section~\ref{sec:following}).  A new scene brings its own
+camera, so the editor camera starts again from it.  The picture of the
+previous scene is not kept: a scene that does not compile shows nothing
+rather than another scene.
+
+@d Follow a scene through its compiler
+@{def show_scene(self, scene):
+    """Show `scene` from now on, following its changes (None: show nothing)."""
+    if self._compiler is not None:
+        self._compiler.updated.disconnect(self._follow)
+        self._compiler.close()
+        self._compiler = None
+    self._camera = self._pending = self._good = self._broken_key = None
+    self._failing = False
+    self._invalidate()
+    if scene is None:
+        return
+    try:
+        self._compiler = SceneCompiler(scene)
+    except ValueError as error:
+        self._fail(getattr(error, "node_id", None) or "", str(error))
+        return
+    self._compiler.updated.connect(self._follow)
+    self._offer(self._compiler.compiled)
+
+def _follow(self, compiled, need):
+    self._offer(compiled)@| show_scene @}
+
+A compiled scene is offered to the renderer, in the widget's context.
+Before that its frame is checked in Python (\texttt{frame\_uniforms} refuses
+a camera without a view direction and scenes with too many lights or
+materials), so that such a scene is reported and not drawn.  What the
+renderer refuses it refuses before it replaces anything
+(Section~\ref{sec:renderer}), so after any failure the last good scene
+and program stay, and with them the last good picture; the widget does
+not even ask for a repaint.  A topology that failed once is not compiled
+again for each later value edit, which cannot mend it: its key is
+remembered until the graph's shape changes.
+
+Before the widget is shown there is no context yet; the scene waits, and
+the first paint takes it.
+
+@d Take a compiled scene or keep the last good one
+@{def _offer(self, compiled):
+    if compiled.topology_key == self._broken_key:
+        return
+    if self.renderer is None:
+        self._pending = compiled
+        return
+    self.makeCurrent()
+    try:
+        self._take(compiled)
+    finally:
+        self.doneCurrent()
+
+def _take(self, compiled):
+    shown = self._with_view_camera(compiled)
+    try:
+        frame_uniforms(shown, 1, 1, self.tracing, self.shading, self._view, self._time)
+        need = self.renderer.set_scene(shown)
+    except ShaderError as error:
+        self._broken_key = compiled.topology_key
+        self._fail(error.node_id or "", str(error))
+        return
+    except ValueError as error:
+        self._fail("", str(error))
+        return
+    self._broken_key, self._good = None, compiled
+    if need == "program" or self._failing:
+        self._failing = False
+        self.compile_succeeded.emit()
+    self._invalidate()
+
+def _fail(self, node_id, message):
+    self._failing = True
+    self.compile_failed.emit(node_id, message)@}
+
+\subsection{What the view shows}
+
+The debug views of Section~\ref{sec:debug-views} and the scene time are
+options of the frame, not of the program: choosing them draws again and
+compiles nothing.
+
+@d Choose what the view shows
+@{def set_view_kind(self, kind):
+    """Show the picture as one of qde.render.VIEW_KINDS ('shaded', 'steps', ...)."""
+    self.set_view(dataclasses.replace(self._view, kind=kind))
+
+def set_view(self, view):
+    """Show the picture as the qde.render.View `view` (kind, slice plane, contours)."""
+    self._view = view
+    self._invalidate()
+
+@@property
+def view_kind(self):
+    """The kind of view shown now."""
+    return self._view.kind
+
+def set_time(self, seconds):
+    """Draw the scene at time `seconds` (the uniform render_time)."""
+    self._time = float(seconds)
+    self._invalidate()
+
+@@property
+def is_refined(self):
+    """True when the picture shown is the finished full-size one."""
+    return (not self._stale and self._progressive is not None
+            and self._progressive.finished)
+
+def grab_image(self):
+    """What the view shows, as a QImage."""
+    return self.grabFramebuffer()@| set_view_kind set_view set_time is_refined grab_image @}
+
+The editor camera is \texttt{None} while the view follows the scene's
+own camera, so that a change of the camera node shows at once; the first
+move of the mouse detaches it.  Either way the renderer draws the last
+good compiled scene with the camera replaced.  Its map stays relative to
+the origin it was compiled for, the scene camera's position
+(Section~\ref{sec:origin}), which keeps full precision as long as the
+editor camera looks at the scene from nearby; a scene far from the world's
+origin seen from far away would need the map bound again.  Replacing the
+camera keeps the topology, so \texttt{set\_scene} only stores the new
+compiled scene and needs no GL context.
+
+@d Move the editor camera
+@{def view_camera(self):
+    """The camera the view is drawn with: the editor camera, or the scene's."""
+    if self._camera is not None:
+        return self._camera
+    latest = self._good or self._pending or getattr(self._compiler, "compiled", None)
+    return latest.camera if latest is not None else Camera()
+
+def set_view_camera(self, camera):
+    """Look through `camera` (a qde.foundation.Camera); the project does not change."""
+    self._camera = camera
+    self._show_camera()
+
+def reset_camera(self):
+    """Look through the scene's own camera again."""
+    self._camera = None
+    self._show_camera()
+
+def _show_camera(self):
+    if self._good is not None and self.renderer is not None:
+        self.renderer.set_scene(self._with_view_camera(self._good))
+    self.camera_changed.emit()
+    self._invalidate()
+
+def _with_view_camera(self, compiled):
+    if self._camera is None:
+        return compiled
+    return dataclasses.replace(compiled, camera=self._camera)@| view_camera set_view_camera reset_camera @}
+
+\subsection{Drawing without blocking}
+
+The GL objects belong to the widget's context, and Qt may destroy that
+context while the widget lives on: a dock widget that is undocked moves
+the view to another window.  The objects are freed when Qt announces it;
+the scene becomes pending again, and the next \texttt{initializeGL}, in
+the new context, builds the program anew.
+
+@d Make and free the GL objects with the context
+@{def initializeGL(self):
+    self.renderer = Renderer()
+    self._progressive = ProgressiveRenderer(self.renderer, self.budget,
+                                            self.preview_divisor)
+    self.context().aboutToBeDestroyed.connect(self._release)
+    self._stale = True
+
+def _release(self):
+    self.makeCurrent()
+    self._progressive.delete()
+    self.renderer.delete()
+    self.doneCurrent()
+    self.renderer = self._progressive = None
+    self._pending, self._good = self._pending or self._good, None@}
+
+Every change, of values, camera, view, time or size, only marks the
+picture stale and asks Qt for a paint, so that many changes between two
+paints (a fast mouse sends more moves than the preview can follow) cost
+one preview.  The paint draws the preview, presents it, and starts the
+idle delay again; the refinement waits until no change has come for
+\texttt{idle\_delay} seconds, a tenth of a second by default, so that
+bands are not drawn only to be thrown away between the steps of a drag.
+
+@d Set up the timers of the refinement
+@{self._bands = QtCore.QTimer(self)
+self._bands.setInterval(0)
+self._bands.timeout.connect(self._refine_band)
+self._idle = QtCore.QTimer(self)
+self._idle.setSingleShot(True)
+self._idle.setInterval(round(idle_delay * 1000))
+self._idle.timeout.connect(self._bands.start)@}
+
+@d Paint the preview or the refined picture
+@{def _invalidate(self):
+    self._stale = True
+    self._bands.stop()
+    self.update()
+
+def resizeGL(self, width, height):
+    self._invalidate()
+
+def paintGL(self):
+    if self._pending is not None:
+        compiled, self._pending = self._pending, None
+        self._take(compiled)
+    framebuffer = self.defaultFramebufferObject()
+    ratio = self.devicePixelRatioF()
+    width = max(1, round(self.width() * ratio))
+    height = max(1, round(self.height() * ratio))
+    if self._good is None:
+        GL.glClearColor(0.16, 0.16, 0.18, 1.0)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+        return
+    if self._stale:
+        self._stale, self._reported = False, None
+        self._progressive.start(width, height, self.tracing, self.shading, self._view,
+                                self._time)
+        self._idle.start()
+    self._progressive.present(framebuffer, width, height)
+    self._report_frame()@| resizeGL paintGL @}
+
+The refinement runs from a timer of interval zero, which Qt fires
+whenever its event queue is empty: one band per call, about one budget of
+work, then back to the event loop, which handles the user's input and
+paints the band.  A change stops the timer at once.
+
+@d Refine one band when the user pauses
+@{def _refine_band(self):
+    progressive = self._progressive
+    if self._stale or self._good is None or progressive is None or progressive.finished:
+        self._bands.stop()
+        return
+    self.makeCurrent()
+    try:
+        progressive.refine()
+    finally:
+        self.doneCurrent()
+    self.update()@}
+
+Each picture is reported once: the preview when it is first presented,
+the full picture when its last band is.  The frame rate of the full
+picture counts the time of all its bands, so it reads as the rate at which
+whole frames of that size can be traced, the number of
+Section~\ref{sec:render-speed}.
+
+@d Report the frame just shown
+@{def _report_frame(self):
+    progressive = self._progressive
+    if progressive.finished and self._reported != "full":
+        self._reported = "full"
+        seconds = progressive.refinement_seconds or progressive.preview_seconds
+        self.frame_drawn.emit(1.0 / max(seconds, 1e-9), progressive.width,
+                              progressive.height, False)
+    elif not progressive.finished and self._reported is None:
+        self._reported = "preview"
+        width, height = progressive.preview_size
+        self.frame_drawn.emit(1.0 / max(progressive.preview_seconds, 1e-9), width, height,
+                              True)@}
+
+\subsection{The mouse}
+
+The bindings are those of Blender and most modelling tools: the left
+button orbits, the middle button (or Shift with the left) pans, the wheel
+zooms.  Moves follow the metaphor of grabbing the scene: dragging to the
+right turns the scene to the right, so the camera goes left (yaw
+$\alpha = -\Delta x \cdot 0.4^\circ$); dragging down tips the top of the
+scene towards the viewer, so the camera rises ($\delta = \Delta y \cdot
+0.4^\circ$, $y$ downwards); panning moves the point under the mouse with
+the mouse (equation~\eqref{eq:pixel-size}).  Only the editor camera
+changes; the project's document does not, as a test checks.
+
+@d Turn mouse drags and the wheel into camera moves
+@{def mousePressEvent(self, event):
+    shifted = event.modifiers() & Qt.KeyboardModifier.ShiftModifier
+    if event.button() == Qt.MouseButton.MiddleButton or (
+            event.button() == Qt.MouseButton.LeftButton and shifted):
+        self._drag = ("pan", event.pos())
+    elif event.button() == Qt.MouseButton.LeftButton:
+        self._drag = ("orbit", event.pos())
+    else:
+        super().mousePressEvent(event)
+
+def mouseMoveEvent(self, event):
+    if self._drag is None:
+        return super().mouseMoveEvent(event)
+    mode, last = self._drag
+    dx, dy = event.pos().x() - last.x(), event.pos().y() - last.y()
+    self._drag = (mode, event.pos())
+    camera = self.view_camera()
+    if mode == "orbit":
+        camera = orbit(camera, -dx * ORBIT_RADIANS_PER_PIXEL, dy * ORBIT_RADIANS_PER_PIXEL)
+    else:
+        size = pixel_size(camera, max(1, self.height()))
+        camera = pan(camera, -dx * size, dy * size)
+    self.set_view_camera(camera)
+
+def mouseReleaseEvent(self, event):
+    self._drag = None
+
+def wheelEvent(self, event):
+    notches = event.angleDelta().y() / 120.0
+    if notches:
+        self.set_view_camera(dolly(self.view_camera(), DOLLY_PER_NOTCH ** notches))@}
+
+
+\section{How the render view is tested}
+\label{sec:render-view-tests}
+
+(to be written)
