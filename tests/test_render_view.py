@@ -1,0 +1,210 @@
+"""The render view widget under Xvfb, driven by real mouse events: it refines to the
+off-screen picture, looks around without touching the project, follows value edits without
+compiling, and keeps the last picture when a node breaks the shader."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from qde.editor.render_view import RenderView  # imports qde.render first: EGL for PyOpenGL
+
+from qde.compiler import compile_scene
+from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt, use_gl33_core
+from qde.model import NodeLibrary, load_project
+from qde.model.project import project_document
+from qde.render import View
+
+BUILD = Path(__file__).resolve().parent.parent / "build"
+DEMO = BUILD / "qde" / "projects" / "demo.json"
+WIDTH, HEIGHT = 160, 90
+REFINED_WITHIN_MS = 30000
+
+use_gl33_core()  # before pytest-qt makes the application and any GL widget exists
+
+
+@pytest.fixture
+def project():
+    return load_project(DEMO)
+
+
+@pytest.fixture
+def view(qtbot):
+    made = RenderView(preview_divisor=4, idle_delay=0.01)
+    made.setFixedSize(WIDTH, HEIGHT)
+    qtbot.addWidget(made)
+    made.show()
+    qtbot.waitExposed(made)
+    return made
+
+
+def refined_image(qtbot, view):
+    """Wait until the view has refined its picture; the picture as (H, W, 3) uint8."""
+    qtbot.waitUntil(lambda: view.is_refined, timeout=REFINED_WITHIN_MS)
+    return pixels(view.grab_image())
+
+
+def pixels(image):
+    image = image.convertToFormat(QtGui.QImage.Format.Format_RGB888)
+    data = np.frombuffer(image.bits().asstring(image.sizeInBytes()), np.uint8)
+    rows = data.reshape(image.height(), image.bytesPerLine())
+    return rows[:, :image.width() * 3].reshape(image.height(), image.width(), 3).copy()
+
+
+def offscreen(view, shown=View()):
+    """What the view's renderer draws off screen now, rounded to 8 bits."""
+    view.makeCurrent()
+    try:
+        colour = view.renderer.render(WIDTH, HEIGHT, view=shown).colour[..., :3]
+    finally:
+        view.doneCurrent()
+    return np.clip(np.rint(colour * 255.0), 0, 255).astype(int)
+
+
+def drag(qtbot, view, button, start, end, modifier=Qt.KeyboardModifier.NoModifier, steps=8):
+    """Press, move in steps and release, as a hand would; each move is a QMouseEvent."""
+    start, end = QtCore.QPoint(*start), QtCore.QPoint(*end)
+    qtbot.mousePress(view, button, modifier, start)
+    for step in range(1, steps + 1):
+        point = start + (end - start) * step / steps
+        move = QtGui.QMouseEvent(QtCore.QEvent.Type.MouseMove, QtCore.QPointF(point),
+                                 Qt.MouseButton.NoButton, button, modifier)
+        QtWidgets.QApplication.sendEvent(view, move)
+        qtbot.wait(5)
+    qtbot.mouseRelease(view, button, modifier, end)
+
+
+def test_the_view_refines_to_the_off_screen_picture(qtbot, view, project):
+    frames = []
+    view.frame_drawn.connect(lambda fps, w, h, preview: frames.append((w, h, preview, fps)))
+    with qtbot.waitSignal(view.compile_succeeded):
+        view.show_scene(project.scenes.root)
+    shown = refined_image(qtbot, view)
+    assert shown.std() > 10.0
+    assert np.abs(shown.astype(int) - offscreen(view)).max() <= 1
+    assert [frame[:3] for frame in frames] == [(40, 23, True), (WIDTH, HEIGHT, False)]
+    assert all(fps > 0.0 for *_, fps in frames)
+
+
+def test_a_drag_turns_the_view_and_leaves_the_project_alone(qtbot, view, project):
+    document = json.dumps(project_document(project))
+    scene_camera = compile_scene(project.scenes.root).camera
+    view.show_scene(project.scenes.root)
+    before = refined_image(qtbot, view)
+    drag(qtbot, view, Qt.MouseButton.LeftButton, (60, 45), (100, 45))
+    turned = view.view_camera()
+    after = refined_image(qtbot, view)
+    assert turned != scene_camera and turned.target == scene_camera.target
+    assert np.linalg.norm(np.subtract(turned.position, turned.target)) == pytest.approx(
+        np.linalg.norm(np.subtract(scene_camera.position, scene_camera.target)))
+    assert (after != before).any(axis=2).mean() > 0.05
+    assert np.abs(after.astype(int) - offscreen(view)).max() <= 1
+    assert json.dumps(project_document(project)) == document
+    assert compile_scene(project.scenes.root).camera == scene_camera
+
+
+def test_pan_and_zoom_move_the_editor_camera_and_reset_brings_back_the_scene(qtbot, view,
+                                                                              project):
+    view.show_scene(project.scenes.root)
+    first = refined_image(qtbot, view)
+    scene_camera = view.view_camera()
+    drag(qtbot, view, Qt.MouseButton.MiddleButton, (80, 45), (90, 40))
+    panned = view.view_camera()
+    shift = np.subtract(panned.position, scene_camera.position)
+    assert shift == pytest.approx(np.subtract(panned.target, scene_camera.target))
+    assert np.linalg.norm(shift) > 0.0
+    drag(qtbot, view, Qt.MouseButton.LeftButton, (80, 45), (70, 50),
+         Qt.KeyboardModifier.ShiftModifier)
+    assert view.view_camera().target != panned.target  # Shift + left pans too
+    wheel = QtGui.QWheelEvent(QtCore.QPointF(80, 45), QtCore.QPointF(view.mapToGlobal(
+        QtCore.QPoint(80, 45))), QtCore.QPoint(), QtCore.QPoint(0, 120),
+        Qt.MouseButton.NoButton, Qt.KeyboardModifier.NoModifier, Qt.ScrollPhase.NoScrollPhase,
+        False)
+    before_zoom = view.view_camera()
+    QtWidgets.QApplication.sendEvent(view, wheel)
+    zoomed = view.view_camera()
+    distance = lambda c: np.linalg.norm(np.subtract(c.position, c.target))  # noqa: E731
+    assert distance(zoomed) == pytest.approx(0.85 * distance(before_zoom))
+    assert (refined_image(qtbot, view) != first).any()
+    view.reset_camera()
+    assert view.view_camera() == scene_camera
+    assert np.array_equal(refined_image(qtbot, view), first)
+
+
+def test_a_value_edit_changes_the_picture_without_a_compile(qtbot, view, project):
+    view.show_scene(project.scenes.root)
+    before = refined_image(qtbot, view)
+    compiles = view.renderer.compile_count
+    project.scenes.root.graph.set_value("dome", "radius", 0.9)
+    after = refined_image(qtbot, view)
+    assert view.renderer.compile_count == compiles
+    assert (after != before).any(axis=2).mean() > 0.01
+    assert np.abs(after.astype(int) - offscreen(view)).max() <= 1
+    project.scenes.root.graph.set_value("dome", "radius", 0.62)
+    assert np.array_equal(refined_image(qtbot, view), before)
+    assert view.renderer.compile_count == compiles
+
+
+def test_a_debug_view_and_the_time_draw_again_without_a_compile(qtbot, view, project):
+    view.show_scene(project.scenes.root)
+    shaded = refined_image(qtbot, view)
+    compiles = view.renderer.compile_count
+    view.set_view_kind("normals")
+    normals = refined_image(qtbot, view)
+    assert view.view_kind == "normals" and (normals != shaded).any(axis=2).mean() > 0.5
+    assert np.abs(normals.astype(int) - offscreen(view, View(kind="normals"))).max() <= 1
+    view.set_time(2.0)
+    refined_image(qtbot, view)
+    assert view.renderer.compile_count == compiles
+    with pytest.raises(ValueError, match="kind"):
+        view.set_view_kind("x-ray")
+
+
+def test_showing_another_scene_compiles_it_and_draws_it(qtbot, view, project):
+    view.show_scene(project.scenes.root)
+    main = refined_image(qtbot, view)
+    child = project.scenes.root.children[0]
+    with qtbot.waitSignal(view.compile_succeeded):
+        view.show_scene(child)
+    other = refined_image(qtbot, view)
+    assert (other != main).any(axis=2).mean() > 0.05
+    assert view.view_camera() == compile_scene(child).camera
+
+
+def test_a_broken_node_keeps_the_last_picture_and_is_named(qtbot, view, tmp_path):
+    sphere = json.loads((BUILD / "qde" / "nodes" / "sphere.json").read_text())
+    sphere.update(id="wobbly_sphere", name="Wobbly sphere",
+                  glsl=["return vec2(length(p) - radius * wobble, 0.0);"])
+    (tmp_path / "wobbly_sphere.json").write_text(json.dumps(sphere))
+    project = load_project(DEMO, NodeLibrary.load(tmp_path))
+    graph = project.scenes.root.graph
+    view.show_scene(project.scenes.root)
+    graph.remove_node("dome")
+    good = refined_image(qtbot, view)
+    compiles = view.renderer.compile_count
+    failures = []
+    view.compile_failed.connect(lambda node, message: failures.append((node, message)))
+    graph.add_node(project.library["wobbly_sphere"], {"radius": 0.6}, node_id="wobbly")
+    graph.connect("wobbly", "dome_place", "shape")
+    assert len(failures) == 1 and failures[0][0] == "wobbly" and "wobble" in failures[0][1]
+    graph.set_value("wobbly", "radius", 0.7)  # the same broken topology: not compiled again
+    qtbot.wait(100)
+    assert len(failures) == 1 and view.renderer.compile_count == compiles
+    assert np.array_equal(refined_image(qtbot, view), good)
+    with qtbot.waitSignal(view.compile_succeeded):
+        graph.remove_node("wobbly")
+    assert np.array_equal(refined_image(qtbot, view), good)
+
+
+def test_a_camera_without_a_view_direction_is_reported_and_not_drawn(qtbot, view, project):
+    view.show_scene(project.scenes.root)
+    good = refined_image(qtbot, view)
+    failures = []
+    view.compile_failed.connect(lambda node, message: failures.append((node, message)))
+    graph = project.scenes.root.graph
+    graph.set_value("camera", "target", graph.node("camera").value("position"))
+    assert failures and failures[0][0] == "" and "view direction" in failures[0][1]
+    assert np.array_equal(refined_image(qtbot, view), good)
+    with qtbot.waitSignal(view.compile_succeeded):
+        graph.set_value("camera", "target", (0.0, 0.45, -0.1))
