@@ -78,8 +78,13 @@ with
   c \sum_{i=r}^{r+n-1} W_i \;\leq\; B,
   \label{eq:band-rows}
 \end{equation}
-where $W_i$ is the predicted work of row $i$.  A single row always goes,
-even if it is dearer than the budget; at $640$ pixels it never is here.
+where $W_i$ is the predicted work of row $i$.  There is a floor of four
+rows, \texttt{MIN\_BAND\_ROWS}: llvmpipe shades pixels in small blocks, not
+one by one, so a band of one row costs nearly what a band of two costs,
+and every draw pays a constant on top (the uniforms, the wait for the
+last pixel), which a band of a few rows spreads.  The floor goes even where
+four rows are dearer than the budget; at the widths of a panel they
+are not.
 The constant cost of a draw (the uniforms are uploaded for every band) is
 part of every measured time, so $c$ comes out slightly too large for small
 bands, and the bands slightly too small: the rule errs on the side of a
@@ -93,8 +98,9 @@ how long each band took, so its tests run with invented costs.
     """Sizes the bands of a refinement so that each costs about `budget` seconds,
     from a prediction of each row's work and the measured cost of the bands."""
 
-    def __init__(self, budget):
+    def __init__(self, budget, minimum_rows=MIN_BAND_ROWS):
         self.budget = budget
+        self.minimum_rows = minimum_rows
         self.seconds_per_work = None
         self._cumulative = np.zeros(1)
 
@@ -106,16 +112,17 @@ how long each band took, so its tests run with invented costs.
         self.seconds_per_work = seconds_per_work
 
     def next_rows(self, first):
-        """How many rows from row `first` on fit the budget: at least one, at most all."""
+        """How many rows from row `first` on fit the budget: at least minimum_rows (or
+        what is left), at most all that are left."""
         affordable = self._cumulative[first] + self.budget / self.seconds_per_work
         last = int(np.searchsorted(self._cumulative, affordable, side="right")) - 1
         remaining = len(self._cumulative) - 1 - first
-        return max(1, min(last - first, remaining))
+        return min(max(self.minimum_rows, last - first), remaining)
 
     def record(self, first, rows, seconds):
         """Learn what a unit of work costs from a band of `rows` rows that took `seconds`."""
         work = self._cumulative[first + rows] - self._cumulative[first]
-        self.seconds_per_work = max(seconds, 1e-9) / work@| BandPlanner @}
+        self.seconds_per_work = max(seconds, 1e-9) / work@| BandPlanner MIN_BAND_ROWS @}
 
 \subsection{A preview that fits the budget}
 
@@ -128,7 +135,10 @@ for which the preview fits the budget,
   s = \Bigl\lceil \sqrt{p\,W H / B}\, \Bigr\rceil, \qquad 1 \leq s \leq 16,
   \label{eq:preview-divisor}
 \end{equation}
-and $4$ before anything has been measured.  The preview is
+and $4$ before anything has been measured.  The cost $p$ is measured by
+every draw, preview or band, and smoothed, $p \leftarrow (p + p_{\text{new}})/2$,
+so that one draw slowed down by another program on the same cores does
+not make the preview of the next movement jump in resolution.  The preview is
 $\lceil W/s\rceil \times \lceil H/s\rceil$ pixels.  Where the whole image
 fits the budget, $s = 1$: the ``preview'' is then the full picture, drawn
 straight into the full-size target, and there is nothing left to refine.
@@ -141,7 +151,12 @@ A caller may fix the divisor instead, as the tests do.
     if self._seconds_per_pixel is None:
         return 4
     needed = math.sqrt(self._seconds_per_pixel * width * height / self.budget)
-    return min(MAX_PREVIEW_DIVISOR, max(1, math.ceil(needed)))@}
+    return min(MAX_PREVIEW_DIVISOR, max(1, math.ceil(needed)))
+
+def _learn_pixel_cost(self, seconds, pixels):
+    measured = seconds / pixels
+    previous = self._seconds_per_pixel
+    self._seconds_per_pixel = measured if previous is None else (previous + measured) / 2@}
 
 \subsection{Starting, refining, presenting}
 
@@ -158,6 +173,7 @@ set by the caller through \texttt{Renderer.set\_scene}, as before.
 @{@<Imports of the progressive module@>
 
 MAX_PREVIEW_DIVISOR = 16
+MIN_BAND_ROWS = 4
 
 
 @<Size the bands of a refinement to a time budget@>
@@ -218,12 +234,12 @@ the picture fills in from the top, the way one reads.
         self.preview_size = (width, height)
         self.preview_seconds = self._timed(width, height)
         self.rows_done = height
-        self._seconds_per_pixel = self.preview_seconds / (width * height)
+        self._learn_pixel_cost(self.preview_seconds, width * height)
         return
     size = self.preview_size = (-(-width // divisor), -(-height // divisor))
     self._preview.bind(*size)
     self.preview_seconds = self._timed(*size)
-    self._seconds_per_pixel = self.preview_seconds / (size[0] * size[1])
+    self._learn_pixel_cost(self.preview_seconds, size[0] * size[1])
     raw = self._preview.read(1)
     pixel_work = 1.0 + raw[..., 2] + raw[..., 3] + 9.0 * (raw[..., 0] > 0.5)
     preview_rows = pixel_work.sum(axis=1)
@@ -251,7 +267,7 @@ clear and blit of whoever shares the context.
     finally:
         GL.glDisable(GL.GL_SCISSOR_TEST)
     self._planner.record(first, rows, seconds)
-    self._seconds_per_pixel = seconds / (rows * self.width)
+    self._learn_pixel_cost(seconds, rows * self.width)
     self.refinement_seconds += seconds
     self.rows_done = first + rows
     return self.finished@| refine @}
@@ -643,8 +659,7 @@ def set_time(self, seconds):
 @@property
 def is_refined(self):
     """True when the picture shown is the finished full-size one."""
-    return (not self._stale and self._progressive is not None
-            and self._progressive.finished)
+    return not self._stale and self._reported == "full"
 
 def grab_image(self):
     """What the view shows, as a QImage."""

@@ -54,7 +54,7 @@ def test_a_finished_refinement_is_the_full_render_bit_for_bit(demo_renderer, bud
     bands = refine_all(progressive)
     assert sum(bands) == HEIGHT
     if budget < 1e-6:
-        assert bands == [1] * HEIGHT  # a budget nothing fits still draws one row per band
+        assert bands == [4] * 22 + [2]  # a budget nothing fits: the fewest rows a band has
     expected = demo_renderer.render(WIDTH, HEIGHT, view=view, time=0.5).colour
     assert np.array_equal(progressive.colour(), expected)
     progressive.delete()
@@ -76,13 +76,14 @@ def test_presenting_shows_the_refined_rows_over_the_scaled_preview(demo_renderer
     progressive.start(WIDTH, HEIGHT)
     preview_only = present_into(progressive, target)
     assert (preview_only[..., 3] > 0).all()  # the preview covers the whole destination
-    for _ in range(30):
+    for _ in range(8):
         progressive.refine()
+    assert progressive.rows_done == 32
     partly = present_into(progressive, target)
     full = demo_renderer.render(WIDTH, HEIGHT).colour
-    assert np.array_equal(partly[:30], full[:30])
-    assert np.array_equal(partly[30:], preview_only[30:])
-    assert not np.array_equal(preview_only[:30], full[:30])
+    assert np.array_equal(partly[:32], full[:32])
+    assert np.array_equal(partly[32:], preview_only[32:])
+    assert not np.array_equal(preview_only[:32], full[:32])
     refine_all(progressive)
     assert np.array_equal(present_into(progressive, target), full)
     target.delete()
@@ -156,7 +157,7 @@ def test_bands_of_uniform_rows_hold_what_the_budget_buys():
 
 def test_bands_follow_the_predicted_work_from_cheap_sky_to_dear_objects():
     work = np.concatenate([np.full(60, 2.0), np.full(60, 12.0), np.full(60, 5.0)])
-    planner = BandPlanner(0.025)
+    planner = BandPlanner(0.025, minimum_rows=1)
     planner.start(work, 0.0002)
     bands = simulate(planner, work, 0.0002)
     assert sum(rows for _, rows, _ in bands) == 180
@@ -173,12 +174,15 @@ def test_a_wrong_first_estimate_is_corrected_by_the_first_band():
     assert all(rows == 12 for _, rows, _ in bands[1:-1])
 
 
-def test_a_row_dearer_than_the_budget_is_still_drawn_alone():
-    work = np.array([1.0, 1000.0, 1.0, 1.0])
-    planner = BandPlanner(0.025)
+def test_rows_dearer_than_the_budget_still_go_in_the_smallest_band():
+    work = np.array([1.0, 1000.0, 1.0, 1.0, 1.0, 1.0])
+    planner = BandPlanner(0.025, minimum_rows=1)
     planner.start(work, 0.001)
     bands = simulate(planner, work, 0.001)
-    assert [(first, rows) for first, rows, _ in bands] == [(0, 1), (1, 1), (2, 2)]
+    assert [(first, rows) for first, rows, _ in bands] == [(0, 1), (1, 1), (2, 4)]
+    planner = BandPlanner(0.025)
+    planner.start(work, 0.001)
+    assert [(first, rows) for first, rows, _ in simulate(planner, work, 0.001)] == [(0, 4), (4, 2)]
 
 
 def test_a_fixed_overhead_makes_bands_smaller_not_larger():
