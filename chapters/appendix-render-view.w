@@ -8,7 +8,7 @@ that PyOpenGL is set up for EGL, which also reaches Qt's GLX context
 (Section~\ref{sec:qt-door}).
 
 @d Imports of the progressive module
-@{"""Progressive rendering of one view: a preview at once, then exact bands within a budget."""
+@{"""Progressive rendering of one view: a preview at once, then exact bands in a budget."""
 
 import math
 import time

@@ -120,7 +120,8 @@ how long each band took, so its tests run with invented costs.
         return min(max(self.minimum_rows, last - first), remaining)
 
     def record(self, first, rows, seconds):
-        """Learn what a unit of work costs from a band of `rows` rows that took `seconds`."""
+        """Learn what a unit of work costs from a band of `rows` rows that took
+        `seconds`."""
         work = self._cumulative[first + rows] - self._cumulative[first]
         self.seconds_per_work = max(seconds, 1e-9) / work@| BandPlanner MIN_BAND_ROWS @}
 
@@ -156,7 +157,9 @@ A caller may fix the divisor instead, as the tests do.
 def _learn_pixel_cost(self, seconds, pixels):
     measured = seconds / pixels
     previous = self._seconds_per_pixel
-    self._seconds_per_pixel = measured if previous is None else (previous + measured) / 2@}
+    if previous is not None:
+        measured = (previous + measured) / 2
+    self._seconds_per_pixel = measured@}
 
 \subsection{Starting, refining, presenting}
 
@@ -329,7 +332,7 @@ def preview_colour(self):
     return self._preview.read(0)
 
 def colour(self):
-    """The full-size image's colour, (H, W, 4) float32; rows not yet refined are stale."""
+    """The full-size image's colour, (H, W, 4) float32 (rows not refined yet: stale)."""
     return self._full.read(0)@| finished preview_colour colour @}
 
 
@@ -443,8 +446,8 @@ direction.
         raise ValueError(f"dolly: the factor must be positive, not {factor!r}")
     target, eye = _vector(camera.target), _vector(camera.position)
     distance = np.linalg.norm(eye - target)
-    wanted = max(NEAREST, factor * distance)
-    return dataclasses.replace(camera, position=_tuple(target + (eye - target) * (wanted / distance)))@| dolly NEAREST @}
+    eye = target + (eye - target) * (max(NEAREST, factor * distance) / distance)
+    return dataclasses.replace(camera, position=_tuple(eye))@| dolly NEAREST @}
 
 @d Convert between vectors and the tuples of a camera
 @{def _vector(values):
@@ -632,9 +635,9 @@ def _fail(self, node_id, message):
 
 \subsection{What the view shows}
 
-The debug views of Section~\ref{sec:debug-views} and the scene time are
-options of the frame, not of the program: choosing them draws again and
-compiles nothing.
+The debug views of Section~\ref{sec:debug-views}, the scene time and the
+tracing and shading options are options of the frame, not of the
+program: choosing them draws again and compiles nothing.
 
 @d Choose what the view shows
 @{def set_view_kind(self, kind):
@@ -656,6 +659,13 @@ def set_time(self, seconds):
     self._time = float(seconds)
     self._invalidate()
 
+def set_options(self, tracing=None, shading=None):
+    """Trace with `tracing` (TracingOptions) and light with `shading` (ShadingOptions);
+    None keeps the current ones."""
+    self.tracing = tracing if tracing is not None else self.tracing
+    self.shading = shading if shading is not None else self.shading
+    self._invalidate()
+
 @@property
 def is_refined(self):
     """True when the picture shown is the finished full-size one."""
@@ -663,7 +673,7 @@ def is_refined(self):
 
 def grab_image(self):
     """What the view shows, as a QImage."""
-    return self.grabFramebuffer()@| set_view_kind set_view set_time is_refined grab_image @}
+    return self.grabFramebuffer()@| set_view_kind set_view set_time set_options is_refined grab_image @}
 
 The editor camera is \texttt{None} while the view follows the scene's
 own camera, so that a change of the camera node shows at once; the first
@@ -810,8 +820,8 @@ Section~\ref{sec:render-speed}.
     elif not progressive.finished and self._reported is None:
         self._reported = "preview"
         width, height = progressive.preview_size
-        self.frame_drawn.emit(1.0 / max(progressive.preview_seconds, 1e-9), width, height,
-                              True)@}
+        fps = 1.0 / max(progressive.preview_seconds, 1e-9)
+        self.frame_drawn.emit(fps, width, height, True)@}
 
 \subsection{The mouse}
 
@@ -844,7 +854,8 @@ def mouseMoveEvent(self, event):
     self._drag = (mode, event.pos())
     camera = self.view_camera()
     if mode == "orbit":
-        camera = orbit(camera, -dx * ORBIT_RADIANS_PER_PIXEL, dy * ORBIT_RADIANS_PER_PIXEL)
+        step = ORBIT_RADIANS_PER_PIXEL
+        camera = orbit(camera, -dx * step, dy * step)
     else:
         size = pixel_size(camera, max(1, self.height()))
         camera = pan(camera, -dx * size, dy * size)
@@ -859,7 +870,74 @@ def wheelEvent(self, event):
         self.set_view_camera(dolly(self.view_camera(), DOLLY_PER_NOTCH ** notches))@}
 
 
+\subsection{What a benchmark reads}
+
+The issue's goals are latencies: from a value edit to the next frame on
+the screen (at most $50\,$ms), from a topology edit to the next frame (at
+most $300\,$ms), and the longest stall of the user interface during a
+drag (at most $100\,$ms).  The design answers them by construction, and
+the benchmark of the editor's chapter measures them.  After a value edit
+the first frame is one preview, whose divisor~\eqref{eq:preview-divisor}
+keeps it near one budget, plus the compiler's binding of the new values
+and a blit; if a band was being drawn when the edit came, the edit waits
+for the rest of that band, about one more budget.  A topology edit adds
+the driver's compile of the new program.  During a drag the event loop
+runs one preview per paint and no band at all (the idle delay keeps the
+refinement away), so its longest stall is the dearest preview.  What the
+benchmark needs from the widget is when the first frame after a change
+is shown: it is the first \texttt{frame\_drawn} after the change, whose
+last argument says whether it was a preview; \texttt{is\_refined} says
+when the full picture is up.  A slot with the first three arguments
+only, as a status bar has, may be connected too: PyQt drops the
+arguments a slot does not take.
+
 \section{How the render view is tested}
 \label{sec:render-view-tests}
 
-(to be written)
+The tests use the real renderer on llvmpipe and, for the widget, a real
+\texttt{QOpenGLWidget} on Xvfb driven by mouse events; nothing is mocked
+but the clock of the band planner.  Each was checked once against a
+deliberately broken version (bands traced at the wrong resolution, a
+camera move that does not reach the renderer, a renderer with constant
+parameters).
+
+\begin{itemize}
+\item \texttt{tests/test\_progressive.py}, headless: the preview at a
+  divisor of four is, bit for bit, the render at
+  $\lceil W/4\rceil\times\lceil H/4\rceil$; a finished refinement is, bit
+  for bit, \texttt{Renderer.render} at full size, both with the smallest
+  bands a budget allows and with the default budget, and after a restart
+  with another view; presenting a half-refined view shows exactly the
+  refined rows above exactly the scaled preview, and a finished one the
+  full render; with a fake clock, the divisor follows the measured cost of
+  a pixel (equation~\eqref{eq:preview-divisor}) and an image that fits
+  the budget is drawn whole at once.  The band planner, with invented
+  costs: uniform rows give bands of what the budget buys; rows of three
+  different costs give bands that never exceed the budget and fill at
+  least three quarters of it; a wrong first estimate is corrected after
+  one band; rows dearer than the budget go in the smallest band; a
+  constant cost per draw makes bands smaller, never larger.
+\item \texttt{tests/test\_orbit.py}: a quarter turn about the up axis
+  moves the eye from the front to the side, exactly; pitch moves it on its
+  circle and stops at $\pm 89^\circ$; any sequence of orbits keeps the
+  distance and the target, also about a tilted up axis and from straight
+  above; pan moves eye and target by the same vector, across the view
+  direction; a pixel at the target spans
+  equation~\eqref{eq:pixel-size}; a dolly scales the distance and stops
+  at \texttt{NEAREST}.
+\item \texttt{tests/test\_render\_view.py}, under Xvfb at $160\times90$:
+  the widget refines to the picture that its renderer draws off screen,
+  within one level of 8 bits, after a preview of $40\times23$ pixels and a
+  full frame reported in that order; a left drag turns the picture but
+  leaves the project's document and the scene's camera as they were, and
+  keeps the distance to the target; middle drag and Shift with the left
+  button pan, the wheel dollies by $0.85$ a notch, and resetting the
+  camera brings back the first picture pixel for pixel; a value edit
+  changes the picture without a compile, and the old value brings back
+  the old picture; a debug view and the time draw again without a
+  compile; another scene is compiled and drawn with its own camera; a
+  node whose GLSL does not compile is named in \texttt{compile\_failed},
+  is not compiled again for a value edit, and leaves the last picture
+  pixel for pixel until it is removed; a camera without a view direction
+  is reported with an empty node and not drawn.
+\end{itemize}
