@@ -33,8 +33,8 @@ $200\,$ms become about $13\,$ms, fast enough to follow a drag.  That
 picture, scaled up with linear filtering, is the \emph{preview}.  Second,
 the full picture can be cut into pieces whose costs add up to the cost of
 the whole: a horizontal band of rows, drawn with the scissor test, costs
-what its pixels cost, because llvmpipe clips a triangle to the scissor
-rectangle before it runs the shader on any pixel.
+what its pixels cost, because llvmpipe runs the shader only on the small
+blocks of pixels that meet the scissor rectangle.
 
 \subsection{Exact bands}
 
@@ -54,10 +54,12 @@ at the reduced size gives.
 The user interface must never wait for more than about one
 \emph{budget} $B$, $25\,$ms by default, for each piece of work.  A band
 must therefore hold as many rows as can be traced in $B$, and the cost of
-rows is far from uniform: rows of sky are cheap, rows through the
-shaded objects with their shadows and occlusion several times dearer.
-Sizing the next band by the cost of the last one would overrun the
-budget by that factor wherever the picture changes from sky to scene.
+rows is far from uniform.  In the demo a row of sky is cheap; a row along
+the horizon, where the rays graze the ground plane and spend most of
+their step budget, costs several times as much; a row of the foreground,
+with its shadows and occlusion, lies between.  Sizing the next band by
+the cost of the last one would overrun the budget by that factor
+wherever the picture passes from sky to horizon.
 The preview knows better.  Its second attachment holds, for every one of
 its pixels, the primary and shadow step counts and whether the ray hit
 (Section~\ref{sec:raw-data}): a map of where the work is.  The predicted
@@ -72,23 +74,21 @@ ambient occlusion.  A row of the full image gets the work of the preview
 row it lies in, times the ratio of the widths.  What a unit costs in
 seconds, $c$, is first the preview's time divided by the preview's work,
 and after each band the band's time divided by its predicted work.  The
-next band, from row $r$ on, takes the largest number of rows $n \geq 1$
+next band, from row $r$ on, takes the largest number of rows $n$
 with
 \begin{equation}
   c \sum_{i=r}^{r+n-1} W_i \;\leq\; B,
   \label{eq:band-rows}
 \end{equation}
-where $W_i$ is the predicted work of row $i$.  There is a floor of four
-rows, \texttt{MIN\_BAND\_ROWS}: llvmpipe shades pixels in small blocks, not
-one by one, so a band of one row costs nearly what a band of two costs,
-and every draw pays a constant on top (the uniforms, the wait for the
-last pixel), which a band of a few rows spreads.  The floor goes even where
-four rows are dearer than the budget; at the widths of a panel they
-are not.
-The constant cost of a draw (the uniforms are uploaded for every band) is
-part of every measured time, so $c$ comes out slightly too large for small
-bands, and the bands slightly too small: the rule errs on the side of a
-responsive interface.
+where $W_i$ is the predicted work of row $i$.  Every draw also pays a
+constant (the uniforms are uploaded, the end of the work is waited for),
+and llvmpipe shades pixels in small blocks rather than one by one, so a
+band of one row costs nearly what a band of two costs.  The bands
+therefore have a floor of four rows, \texttt{MIN\_BAND\_ROWS}, which
+spreads the constant; four rows of a panel's width stay within the
+budget.  The constant is part of every measured time, so $c$ comes out
+slightly too large for small bands and the bands slightly too small: the
+rule errs on the side of a responsive interface.
 
 The planner is plain Python: it never reads a clock itself, it is told
 how long each band took, so its tests run with invented costs.
@@ -127,9 +127,9 @@ how long each band took, so its tests run with invented costs.
 
 \subsection{A preview that fits the budget}
 
-A quarter of each side suits a small view; a view of $1600\times1000$
-pixels has seven times the pixels of $640\times360$, and its quarter-size
-preview would cost $90\,$ms.  The divisor $s$ of the preview is chosen
+A quarter of each side suits a small view; but a view of $1600\times1000$
+pixels has seven times the pixels of $640\times360$, and by the same
+reckoning its quarter-size preview would cost about $90\,$ms.  The divisor $s$ of the preview is chosen
 from the measured cost of a pixel, $p$ seconds, as the smallest integer
 for which the preview fits the budget,
 \begin{equation}
@@ -281,16 +281,17 @@ pixel.  Without it the next call would pay for this one.
 
 @d Time a draw to the end of its work
 @{def _timed(self, width, height):
-    tracing, shading, view, time = self._request
+    tracing, shading, view, scene_time = self._request
     began = self._clock()
-    self.renderer.draw(width, height, tracing, shading, view, time)
+    self.renderer.draw(width, height, tracing, shading, view, scene_time)
     GL.glFinish()
     return self._clock() - began@}
 
 Presenting copies with \texttt{glBlitFramebuffer}: the preview scaled to
 the whole destination with linear filtering, then the refined rows over
 its top part, one pixel for one.  The blit converts the float colour to
-the destination's format; it honours the scissor test, which is off.  A
+the destination's format; it honours the scissor test, so the test is
+switched off first, whoever left it on.  A
 destination of another size than the view (a window resized since the
 last \texttt{start}) gets the same picture scaled.
 
@@ -300,6 +301,7 @@ last \texttt{start}) gets the same picture scaled.
     scaled up with linear filtering, with the refined rows over it."""
     if self._request is None:
         return
+    GL.glDisable(GL.GL_SCISSOR_TEST)
     done, full_height = self.rows_done, self.height
     if done < full_height:
         self._preview.bind(*self.preview_size)
@@ -371,7 +373,7 @@ raises the elevation to $\beta' = \min(\beta_{\max}, \max(-\beta_{\max},
 The elevation stops at $\beta_{\max} = 89^\circ$: at $90^\circ$ the view
 direction would be parallel to the up vector and the camera would have no
 frame (Section~\ref{sec:camera}).  An eye straight above the target, which
-has no horizontal direction, is given the one of the scene's $x$ axis
+has no horizontal direction, is given the one of the world's $x$ axis
 projected into the horizontal plane (or of $z$, if $x$ is the up axis).
 
 @d Orbit a camera about its target

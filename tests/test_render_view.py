@@ -31,7 +31,7 @@ def project():
 
 @pytest.fixture
 def view(qtbot):
-    made = RenderView(preview_divisor=4, idle_delay=0.01)
+    made = RenderView(preview_divisor=4, idle_delay=0.2)  # longer than a step of a drag
     made.setFixedSize(WIDTH, HEIGHT)
     qtbot.addWidget(made)
     made.show()
@@ -92,9 +92,13 @@ def test_a_drag_turns_the_view_and_leaves_the_project_alone(qtbot, view, project
     scene_camera = compile_scene(project.scenes.root).camera
     view.show_scene(project.scenes.root)
     before = refined_image(qtbot, view)
+    frames = []
+    view.frame_drawn.connect(lambda fps, w, h, preview: frames.append((w, h, preview)))
     drag(qtbot, view, Qt.MouseButton.LeftButton, (60, 45), (100, 45))
     turned = view.view_camera()
+    assert frames and set(frames) == {(40, 23, True)}  # while the mouse moves: previews
     after = refined_image(qtbot, view)
+    assert frames[-1] == (WIDTH, HEIGHT, False)
     assert turned != scene_camera and turned.target == scene_camera.target
     assert np.linalg.norm(np.subtract(turned.position, turned.target)) == pytest.approx(
         np.linalg.norm(np.subtract(scene_camera.position, scene_camera.target)))
