@@ -52,7 +52,12 @@ at the reduced size gives.
 \subsection{Bands that fit a budget}
 
 The user interface must never wait for more than about one
-\emph{budget} $B$, $25\,$ms by default, for each piece of work.  A band
+\emph{budget} $B$ for each piece of work.  The budget follows from the
+goal of the issue, at most $50\,$ms from a value edit to the next frame
+on the screen: an edit that arrives while a band is being drawn waits
+for the rest of that band, up to one budget, and then for the preview of
+the new values, up to another, and a few milliseconds go to binding the
+values and presenting.  $B = 20\,$ms leaves that margin.  A band
 must therefore hold as many rows as can be traced in $B$, and the cost of
 rows is far from uniform.  In the demo a row of sky is cheap; a row along
 the horizon, where the rays graze the ground plane and spend most of
@@ -136,10 +141,17 @@ for which the preview fits the budget,
   s = \Bigl\lceil \sqrt{p\,W H / B}\, \Bigr\rceil, \qquad 1 \leq s \leq 16,
   \label{eq:preview-divisor}
 \end{equation}
-and $4$ before anything has been measured.  The cost $p$ is measured by
-every draw, preview or band, and smoothed, $p \leftarrow (p + p_{\text{new}})/2$,
-so that one draw slowed down by another program on the same cores does
-not make the preview of the next movement jump in resolution.  The preview is
+and $4$ before anything has been measured.  The cost $p$ is an average
+over the whole picture: it is measured by every preview and by every
+finished refinement, never by a single band, whose pixels may all be sky
+or all horizon.  It is also smoothed, $p \leftarrow (p +
+p_{\text{new}})/2$, so that one draw slowed down by another program on
+the same cores does not make the preview of the next movement jump in
+resolution.  For the same reason the divisor has some hysteresis: it is
+kept while the preview it gives is predicted to cost between a third of
+the budget and the budget, a range wider than the step from one divisor
+to the next ($(s+1)^2/s^2 \leq 2.25$ for $s \geq 2$), and only outside
+that range is equation~\eqref{eq:preview-divisor} applied again.  The preview is
 $\lceil W/s\rceil \times \lceil H/s\rceil$ pixels.  Where the whole image
 fits the budget, $s = 1$: the ``preview'' is then the full picture, drawn
 straight into the full-size target, and there is nothing left to refine.
@@ -150,9 +162,12 @@ A caller may fix the divisor instead, as the tests do.
     if self.preview_divisor is not None:
         return self.preview_divisor
     if self._seconds_per_pixel is None:
-        return 4
-    needed = math.sqrt(self._seconds_per_pixel * width * height / self.budget)
-    return min(MAX_PREVIEW_DIVISOR, max(1, math.ceil(needed)))
+        return self._divisor
+    predicted = self._seconds_per_pixel * width * height / self._divisor ** 2
+    if not self.budget / 3 <= predicted <= self.budget:
+        needed = math.sqrt(self._seconds_per_pixel * width * height / self.budget)
+        self._divisor = min(MAX_PREVIEW_DIVISOR, max(1, math.ceil(needed)))
+    return self._divisor
 
 def _learn_pixel_cost(self, seconds, pixels):
     measured = seconds / pixels
@@ -186,7 +201,7 @@ class ProgressiveRenderer:
     """Renders one view of a Renderer progressively: a preview at reduced size at once,
     then the full-size image in bands that each cost about `budget` seconds."""
 
-    def __init__(self, renderer, budget=0.025, preview_divisor=None,
+    def __init__(self, renderer, budget=0.02, preview_divisor=None,
                  clock=time.perf_counter):
         self.renderer = renderer
         self.budget = budget
@@ -194,6 +209,7 @@ class ProgressiveRenderer:
         self._clock = clock
         self._planner = BandPlanner(budget)
         self._seconds_per_pixel = None
+        self._divisor = 4
         self._preview = FloatTarget(2)
         self._full = FloatTarget(1)
         self._request = None
@@ -270,9 +286,10 @@ clear and blit of whoever shares the context.
     finally:
         GL.glDisable(GL.GL_SCISSOR_TEST)
     self._planner.record(first, rows, seconds)
-    self._learn_pixel_cost(seconds, rows * self.width)
     self.refinement_seconds += seconds
     self.rows_done = first + rows
+    if self.finished:
+        self._learn_pixel_cost(self.refinement_seconds, self.width * self.height)
     return self.finished@| refine @}
 
 A draw is timed to the end of its work, not to the moment the commands
@@ -523,7 +540,7 @@ class RenderView(QOpenGLWidget):
     compile_succeeded = Signal()
     camera_changed = Signal()
 
-    def __init__(self, parent=None, budget=0.025, preview_divisor=None, idle_delay=0.1):
+    def __init__(self, parent=None, budget=0.02, preview_divisor=None, idle_delay=0.1):
         super().__init__(parent)
         self.budget, self.preview_divisor = budget, preview_divisor
         self.tracing, self.shading = TracingOptions(), ShadingOptions()
@@ -912,8 +929,9 @@ parameters).
   with another view; presenting a half-refined view shows exactly the
   refined rows above exactly the scaled preview, and a finished one the
   full render; with a fake clock, the divisor follows the measured cost of
-  a pixel (equation~\eqref{eq:preview-divisor}) and an image that fits
-  the budget is drawn whole at once.  The band planner, with invented
+  a pixel (equation~\eqref{eq:preview-divisor}), stays while the preview
+  costs between a third of the budget and the budget, and an image that
+  fits the budget is drawn whole at once.  The band planner, with invented
   costs: uniform rows give bands of what the budget buys; rows of three
   different costs give bands that never exceed the budget and fill at
   least three quarters of it; a wrong first estimate is corrected after

@@ -46,7 +46,7 @@ def test_the_preview_is_the_render_at_a_quarter_of_each_side(demo_renderer):
     progressive.delete()
 
 
-@pytest.mark.parametrize("budget", [1e-9, 0.025])
+@pytest.mark.parametrize("budget", [1e-9, 0.02])
 def test_a_finished_refinement_is_the_full_render_bit_for_bit(demo_renderer, budget):
     progressive = ProgressiveRenderer(demo_renderer, budget=budget, preview_divisor=4)
     view = View(kind="shaded")
@@ -117,10 +117,23 @@ def test_the_preview_divisor_follows_the_measured_cost_of_a_pixel(demo_renderer)
     progressive.delete()
 
 
-def _alternate(ticks):
-    """0, 0.1, 1, 1.1, 2, 2.1, ...: each (start, end) pair of a draw is 0.1 s apart."""
+def test_the_preview_divisor_stays_while_the_preview_costs_a_third_to_all_of_the_budget(
+        demo_renderer):
+    # Each draw seems to take 8 ms: 40 x 23 pixels at a divisor of 4 cost 0.4 of the budget
+    # of 20 ms. Equation (preview-divisor) alone would choose ceil(2.5) = 3.
+    ticks = itertools.count()
+    progressive = ProgressiveRenderer(demo_renderer, budget=0.02,
+                                      clock=lambda: _alternate(ticks, 0.008))
+    for _ in range(3):
+        progressive.start(WIDTH, HEIGHT)
+        assert progressive.preview_size == (40, 23)
+    progressive.delete()
+
+
+def _alternate(ticks, seconds=0.1):
+    """0, s, 1, 1 + s, 2, 2 + s, ...: each (start, end) pair of a draw is s seconds apart."""
     n = next(ticks)
-    return n // 2 + 0.1 * (n % 2)
+    return n // 2 + seconds * (n % 2)
 
 
 def test_a_cheap_image_is_drawn_whole_at_once(demo_renderer):
