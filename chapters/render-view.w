@@ -959,5 +959,7 @@ parameters).
   node whose GLSL does not compile is named in \texttt{compile\_failed},
   is not compiled again for a value edit, and leaves the last picture
   pixel for pixel until it is removed; a camera without a view direction
-  is reported with an empty node and not drawn.
+  is reported with an empty node and not drawn; a view in a dock widget
+  that is undocked gets a new GL context from Qt and draws the same
+  picture again in it.
 \end{itemize}

@@ -212,3 +212,23 @@ def test_a_camera_without_a_view_direction_is_reported_and_not_drawn(qtbot, view
     assert np.array_equal(refined_image(qtbot, view), good)
     with qtbot.waitSignal(view.compile_succeeded):
         graph.set_value("camera", "target", (0.0, 0.45, -0.1))
+
+
+def test_a_view_in_a_dock_that_is_undocked_draws_its_picture_again(qtbot, project):
+    window = QtWidgets.QMainWindow()
+    qtbot.addWidget(window)
+    window.setCentralWidget(QtWidgets.QLabel("graph"))
+    dock = QtWidgets.QDockWidget("Render view", window)
+    view = RenderView(preview_divisor=4, idle_delay=0.05)
+    view.setFixedSize(WIDTH, HEIGHT)
+    dock.setWidget(view)
+    window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
+    window.show()
+    qtbot.waitExposed(window)
+    view.show_scene(project.scenes.root)
+    docked = refined_image(qtbot, view)
+    first_renderer = view.renderer
+    dock.setFloating(True)  # Qt gives the view a new window, and a new GL context
+    qtbot.waitUntil(lambda: view.renderer is not first_renderer and view.is_refined,
+                    timeout=REFINED_WITHIN_MS)
+    assert np.array_equal(refined_image(qtbot, view), docked)
