@@ -521,8 +521,9 @@ whether it was a preview; the status bar shows the first three, and a
 benchmark waits for the first preview after an edit.
 \texttt{compile\_failed} names the node of a compile error (or is empty
 when no node is to blame) with the message, \texttt{compile\_succeeded}
-follows every program that builds, and \texttt{camera\_changed} every move
-of the editor camera.
+follows every program that builds and the first good scene after a
+failure, and \texttt{camera\_changed} every move or reset of the editor
+camera.
 
 @o qde/editor/render_view.py
 @{@<Imports of the render view module@>
@@ -612,7 +613,7 @@ renderer refuses it refuses before it replaces anything
 and program stay, and with them the last good picture; the widget does
 not even ask for a repaint.  A topology that failed once is not compiled
 again for each later value edit, which cannot mend it: its key is
-remembered until the graph's shape changes.
+remembered until a compiled scene of another key comes.
 
 Before the widget is shown there is no context yet; the scene waits, and
 the first paint takes it.
