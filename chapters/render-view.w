@@ -949,13 +949,17 @@ parameters).
 \item \texttt{tests/test\_render\_view.py}, under Xvfb at $160\times90$:
   the widget refines to the picture that its renderer draws off screen,
   within one level of 8 bits, after a preview of $40\times23$ pixels and a
-  full frame reported in that order; a left drag turns the picture but
-  leaves the project's document and the scene's camera as they were, and
+  full frame reported in that order; a left drag draws only previews
+  while the mouse moves, turns the picture but leaves the project's
+  document, the scene's camera and the undo history as they were, and
   keeps the distance to the target; middle drag and Shift with the left
   button pan, the wheel dollies by $0.85$ a notch, and resetting the
-  camera brings back the first picture pixel for pixel; a value edit
-  changes the picture without a compile, and the old value brings back
-  the old picture; a debug view and the time draw again without a
+  camera brings back the first picture pixel for pixel; a value edit by
+  the application's \texttt{SetValue} command changes the picture
+  without a compile, and its undo brings back the old picture pixel for
+  pixel; the scene camera set from the view (the command of
+  Section~\ref{sec:graph-commands}) shows what the view showed, and its
+  undo the first picture; a debug view and the time draw again without a
   compile; another scene is compiled and drawn with its own camera; a
   node whose GLSL does not compile is named in \texttt{compile\_failed},
   is not compiled again for a value edit, and leaves the last picture

@@ -10,6 +10,7 @@ import pytest
 
 from qde.editor.render_view import RenderView  # imports qde.render first: EGL for PyOpenGL
 
+from qde.app import Document, commands
 from qde.compiler import compile_scene
 from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt, use_gl33_core
 from qde.model import NodeLibrary, load_project
@@ -87,8 +88,10 @@ def test_the_view_refines_to_the_off_screen_picture(qtbot, view, project):
     assert all(fps > 0.0 for *_, fps in frames)
 
 
-def test_a_drag_turns_the_view_and_leaves_the_project_alone(qtbot, view, project):
-    document = json.dumps(project_document(project))
+def test_a_drag_turns_the_view_and_leaves_the_project_alone(qtbot, view):
+    document = Document.open(DEMO)
+    project = document.project
+    saved = json.dumps(project_document(project))
     scene_camera = compile_scene(project.scenes.root).camera
     view.show_scene(project.scenes.root)
     before = refined_image(qtbot, view)
@@ -104,7 +107,8 @@ def test_a_drag_turns_the_view_and_leaves_the_project_alone(qtbot, view, project
         np.linalg.norm(np.subtract(scene_camera.position, scene_camera.target)))
     assert (after != before).any(axis=2).mean() > 0.05
     assert np.abs(after.astype(int) - offscreen(view)).max() <= 1
-    assert json.dumps(project_document(project)) == document
+    assert json.dumps(project_document(project)) == saved
+    assert not document.modified and document.history.undo_text == ""
     assert compile_scene(project.scenes.root).camera == scene_camera
 
 
@@ -136,18 +140,34 @@ def test_pan_and_zoom_move_the_editor_camera_and_reset_brings_back_the_scene(qtb
     assert np.array_equal(refined_image(qtbot, view), first)
 
 
-def test_a_value_edit_changes_the_picture_without_a_compile(qtbot, view, project):
-    view.show_scene(project.scenes.root)
+def test_a_value_edit_changes_the_picture_without_a_compile_and_undo_restores_it(qtbot, view):
+    document = Document.open(DEMO)
+    view.show_scene(document.scene)
     before = refined_image(qtbot, view)
     compiles = view.renderer.compile_count
-    project.scenes.root.graph.set_value("dome", "radius", 0.9)
+    document.do(commands.SetValue(document.scene, "dome", "radius", 0.9))
     after = refined_image(qtbot, view)
     assert view.renderer.compile_count == compiles
     assert (after != before).any(axis=2).mean() > 0.01
     assert np.abs(after.astype(int) - offscreen(view)).max() <= 1
-    project.scenes.root.graph.set_value("dome", "radius", 0.62)
+    document.undo()
     assert np.array_equal(refined_image(qtbot, view), before)
     assert view.renderer.compile_count == compiles
+
+
+def test_the_scene_camera_set_from_the_view_shows_what_the_view_showed(qtbot, view):
+    document = Document.open(DEMO)
+    view.show_scene(document.scene)
+    original = refined_image(qtbot, view)
+    drag(qtbot, view, Qt.MouseButton.LeftButton, (60, 45), (90, 60))
+    turned, turned_camera = refined_image(qtbot, view), view.view_camera()
+    document.do(commands.set_camera(document.scene, turned_camera, document.project.library))
+    assert compile_scene(document.scene).camera == turned_camera
+    view.reset_camera()  # now the scene's camera is the one the view had
+    assert view.view_camera() == turned_camera
+    assert np.abs(refined_image(qtbot, view).astype(int) - turned.astype(int)).max() <= 1
+    document.undo()  # the view follows the scene's camera back
+    assert np.array_equal(refined_image(qtbot, view), original)
 
 
 def test_a_debug_view_and_the_time_draw_again_without_a_compile(qtbot, view, project):
