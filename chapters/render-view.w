@@ -551,7 +551,7 @@ class RenderView(QOpenGLWidget):
         self._camera, self._drag = None, None
         self._view, self._time = View(), 0.0
         self._stale, self._reported = True, None
-        @<Set up the timers of the refinement@>
+        @<Set up the timers that take scenes and refine@>
         self.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
 
     @<Follow a scene through its compiler@>
@@ -615,23 +615,36 @@ not even ask for a repaint.  A topology that failed once is not compiled
 again for each later value edit, which cannot mend it: its key is
 remembered until a compiled scene of another key comes.
 
-Before the widget is shown there is no context yet; the scene waits, and
-the first paint takes it.
+A compiled scene is not taken at once but at the next turn of Qt's event
+loop, from a single-shot timer of interval zero.  One command may change
+the graph several times: the benchmark's topology edit adds a sphere and a
+union, disconnects the output and connects three times, all in one
+\texttt{Batch}, and the compiler reports a new program twice on the way.
+Only the last compiled scene of the turn is worth a program; taking each
+would build one that is thrown away at once, and a compile costs far more
+than a frame.  The timer fires whether or not the view is painted, so a
+compile error still reaches the node graph in the turn after the edit;
+a paint that comes first takes the scene itself.  Before the widget is
+shown there is no context yet, and the scene waits for the first paint.
 
 @d Take a compiled scene or keep the last good one
 @{def _offer(self, compiled):
-    if compiled.topology_key == self._broken_key:
-        return
-    if self.renderer is None:
-        self._pending = compiled
+    self._pending = compiled
+    self._taking.start()
+
+def _take_pending(self):
+    if self._pending is None or self.renderer is None:
         return
     self.makeCurrent()
     try:
-        self._take(compiled)
+        self._take()
     finally:
         self.doneCurrent()
 
-def _take(self, compiled):
+def _take(self):
+    compiled, self._pending = self._pending, None
+    if compiled.topology_key == self._broken_key:
+        return
     shown = self._with_view_camera(compiled)
     try:
         frame_uniforms(shown, 1, 1, self.tracing, self.shading, self._view, self._time)
@@ -688,8 +701,8 @@ def set_options(self, tracing=None, shading=None):
 
 @@property
 def is_refined(self):
-    """True when the picture shown is the finished full-size one."""
-    return not self._stale and self._reported == "full"
+    """True when the picture shown is the finished full-size one of the latest scene."""
+    return self._pending is None and not self._stale and self._reported == "full"
 
 def grab_image(self):
     """What the view shows, as a QImage."""
@@ -711,7 +724,7 @@ compiled scene and needs no GL context.
     """The camera the view is drawn with: the editor camera, or the scene's."""
     if self._camera is not None:
         return self._camera
-    latest = self._good or self._pending or getattr(self._compiler, "compiled", None)
+    latest = self._pending or getattr(self._compiler, "compiled", None) or self._good
     return latest.camera if latest is not None else Camera()
 
 def set_view_camera(self, camera):
@@ -767,8 +780,12 @@ idle delay again; the refinement waits until no change has come for
 \texttt{idle\_delay} seconds, a tenth of a second by default, so that
 bands are not drawn only to be thrown away between the steps of a drag.
 
-@d Set up the timers of the refinement
-@{self._bands = QtCore.QTimer(self)
+@d Set up the timers that take scenes and refine
+@{self._taking = QtCore.QTimer(self)
+self._taking.setSingleShot(True)
+self._taking.setInterval(0)
+self._taking.timeout.connect(self._take_pending)
+self._bands = QtCore.QTimer(self)
 self._bands.setInterval(0)
 self._bands.timeout.connect(self._refine_band)
 self._idle = QtCore.QTimer(self)
@@ -787,8 +804,7 @@ def resizeGL(self, width, height):
 
 def paintGL(self):
     if self._pending is not None:
-        compiled, self._pending = self._pending, None
-        self._take(compiled)
+        self._take()
     framebuffer = self.defaultFramebufferObject()
     ratio = self.devicePixelRatioF()
     width = max(1, round(self.width() * ratio))

@@ -211,6 +211,7 @@ def test_a_broken_node_keeps_the_last_picture_and_is_named(qtbot, view, tmp_path
     view.compile_failed.connect(lambda node, message: failures.append((node, message)))
     graph.add_node(project.library["wobbly_sphere"], {"radius": 0.6}, node_id="wobbly")
     graph.connect("wobbly", "dome_place", "shape")
+    qtbot.waitUntil(lambda: bool(failures))  # taken in the next turn of the event loop
     assert len(failures) == 1 and failures[0][0] == "wobbly" and "wobble" in failures[0][1]
     graph.set_value("wobbly", "radius", 0.7)  # the same broken topology: not compiled again
     qtbot.wait(100)
@@ -228,6 +229,7 @@ def test_a_camera_without_a_view_direction_is_reported_and_not_drawn(qtbot, view
     view.compile_failed.connect(lambda node, message: failures.append((node, message)))
     graph = project.scenes.root.graph
     graph.set_value("camera", "target", graph.node("camera").value("position"))
+    qtbot.waitUntil(lambda: bool(failures))
     assert failures and failures[0][0] == "" and "view direction" in failures[0][1]
     assert np.array_equal(refined_image(qtbot, view), good)
     with qtbot.waitSignal(view.compile_succeeded):
