@@ -211,7 +211,7 @@ class ProgressiveRenderer:
         self._seconds_per_pixel = None
         self._divisor = 4
         self._preview = FloatTarget(2)
-        self._full = FloatTarget(1)
+        self._full = FloatTarget(2)
         self._request = None
         self.width = self.height = self.rows_done = 0
         self.preview_size = (0, 0)
@@ -233,6 +233,15 @@ class ProgressiveRenderer:
         """Free the two targets."""
         self._preview.delete()
         self._full.delete()@| ProgressiveRenderer MAX_PREVIEW_DIVISOR @}
+
+Both targets have the two attachments of \texttt{Renderer.render},
+colour and raw data, although the full-size image needs only its colour.
+llvmpipe translates a shader into machine code at its first draw, and
+again for every layout of framebuffer it is drawn into; for the tracer
+that costs far more than a frame.  With one layout a new program is
+translated once, at its preview, and its first band is as cheap as the
+others (with a colour-only full-size target, the first band after each
+topology edit took longer than the preview before it).
 
 Starting a view draws the preview and turns its raw data into the
 prediction of equation~\eqref{eq:pixel-work}.  OpenGL counts rows from the
@@ -943,7 +952,8 @@ parameters).
   $\lceil W/4\rceil\times\lceil H/4\rceil$; a finished refinement is, bit
   for bit, \texttt{Renderer.render} at full size, both with the smallest
   bands a budget allows and with the default budget, and after a restart
-  with another view; presenting a half-refined view shows exactly the
+  with another view; preview and bands draw into targets of one layout;
+  presenting a half-refined view shows exactly the
   refined rows above exactly the scaled preview, and a finished one the
   full render; with a fake clock, the divisor follows the measured cost of
   a pixel (equation~\eqref{eq:preview-divisor}), stays while the preview

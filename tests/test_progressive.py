@@ -90,6 +90,14 @@ def test_presenting_shows_the_refined_rows_over_the_scaled_preview(demo_renderer
     progressive.delete()
 
 
+def test_preview_and_bands_draw_into_one_framebuffer_layout(demo_renderer):
+    # llvmpipe translates a shader again for every layout it draws into; one layout means
+    # that a new program is translated once, at its preview, and not again at its first band.
+    progressive = ProgressiveRenderer(demo_renderer)
+    assert progressive._preview.attachments == progressive._full.attachments == 2
+    progressive.delete()
+
+
 def test_starting_again_discards_the_refinement(demo_renderer):
     progressive = ProgressiveRenderer(demo_renderer, preview_divisor=4)
     progressive.start(WIDTH, HEIGHT)
