@@ -926,7 +926,14 @@ the first frame is one preview, whose divisor~\eqref{eq:preview-divisor}
 keeps it near one budget, plus the compiler's binding of the new values
 and a blit; if a band was being drawn when the edit came, the edit waits
 for the rest of that band, about one more budget.  A topology edit adds
-the driver's compile of the new program.  During a drag the event loop
+the driver's work on the new program, once per command however many
+steps it has, and once per program, since its first band reuses the
+translation of its preview.  That work is the one cost the view cannot
+cut into pieces: the driver compiles and links, and llvmpipe translates
+the shader into machine code at the first draw, which for the tracer
+takes longer than the compile.  Mesa keeps translated shaders in a cache
+on disk, so a topology seen before (the one an undo brings back) is
+cheap again.  During a drag the event loop
 runs one preview per paint and no band at all (the idle delay keeps the
 refinement away), so its longest stall is the dearest preview.  What the
 benchmark needs from the widget is when the first frame after a change
