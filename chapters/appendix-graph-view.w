@@ -1,1 +1,41 @@
-% Placeholder: this chapter is being written (issue 9).
+\section{The node graph view}
+
+The node graph view of chapter~\ref{chap:graph-view} takes Qt from the one
+door, \texttt{qde.editor.qt}, and the application layer's commands from
+\texttt{qde.app}; it never imports the model to change it, only to name the
+error that a refused command raises.
+
+@d Imports of the node items module
+@{from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt@}
+
+@d Imports of the node search module
+@{from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt, Signal@}
+
+@d Imports of the graph view module
+@{import math
+
+from qde.app import NODES_MIME_TYPE, commands, copy_nodes
+from qde.editor.node_items import HEADER_HEIGHT, NODE_WIDTH, EdgeItem, NodeItem, PortItem
+from qde.editor.node_search import NodeSearch
+from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt, Signal
+from qde.model import GraphError@}
+
+Tests, and other panels that want to point at a node (a future ``show in
+graph''), reach the items by node id and connection.
+
+@d Let tests and other panels reach the items
+@{def node_item(self, node_id):
+    """The item that draws the node node_id."""
+    return self._nodes[node_id]
+
+def edge_item(self, connection):
+    """The item that draws connection."""
+    return self._edges[connection]
+
+def node_items(self):
+    """The node items by node id (a copy)."""
+    return dict(self._nodes)
+
+def edge_items(self):
+    """The edge items by connection (a copy)."""
+    return dict(self._edges)@| node_item edge_item node_items edge_items @}
