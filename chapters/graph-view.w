@@ -1120,6 +1120,9 @@ the user clicks elsewhere.  It knows nothing of documents; it emits
 
 CATEGORY_ORDER = ("primitive", "operation", "transform", "replication", "material", "scene")
 TYPE_ROLE = Qt.ItemDataRole.UserRole
+MOST_ROWS = 16
+
+@<Give the search the dark look of the graph view@>
 
 
 class NodeSearch(QtWidgets.QFrame):
@@ -1145,7 +1148,8 @@ field passes the arrow keys, Enter and Esc on to it.
 @d Make the search popup
 @{def __init__(self, library, parent=None):
     super().__init__(parent, Qt.WindowType.Popup)
-    self.setFrameShape(QtWidgets.QFrame.Shape.StyledPanel)
+    self.setObjectName("nodeSearch")
+    self.setStyleSheet(SEARCH_STYLE)
     self.field = QtWidgets.QLineEdit(self)
     self.field.setPlaceholderText("Search nodes…")
     self.field.setClearButtonEnabled(True)
@@ -1159,12 +1163,26 @@ field passes the arrow keys, Enter and Esc on to it.
     layout.setSpacing(4)
     layout.addWidget(self.field)
     layout.addWidget(self.list)
-    self.resize(230, 330)
+    self.setFixedWidth(230)
     self._fill(library)
     self.field.textChanged.connect(self._filter)
     self.field.installEventFilter(self)
     self.list.itemActivated.connect(self._choose)
     self.list.itemClicked.connect(self._choose)@| field list @}
+
+The popup opens over the graph, so it takes the graph's dark colours and the
+blue of a selection, whatever style the rest of the application has.
+
+@d Give the search the dark look of the graph view
+@{SEARCH_STYLE = """
+QFrame#nodeSearch { background: #2b2d30; border: 1px solid #111213; }
+QLineEdit { background: #1e1f21; color: #e8e8e8; border: 1px solid #44484e;
+            border-radius: 3px; padding: 3px 5px; selection-background-color: #3d6fa8; }
+QTreeWidget { background: #2b2d30; color: #e0e0e0; border: none; outline: 0; }
+QTreeWidget::item { padding: 2px 0px; }
+QTreeWidget::item:selected, QTreeWidget::branch:selected { background: #3d6fa8;
+                                                         color: #ffffff; }
+"""@}
 
 The categories come in the order in which a scene is built, from shapes
 through what combines and moves them to the scene's camera and lights; a
@@ -1197,7 +1215,9 @@ A node type matches when every word typed occurs in its name, its id or its
 category, ignoring case: ``sph'' finds the sphere, ``smooth un'' the smooth
 union, ``light'' both lights, ``repl'' all the replications.  A heading
 whose types are all hidden is hidden too, and the first match is
-highlighted, ready for Enter.
+highlighted, ready for Enter.  The popup grows and shrinks with the list, up to
+sixteen rows, so that a search with two matches is a small box near the
+cursor.
 
 @d Filter the list as the user types
 @{def matches(self):
@@ -1223,7 +1243,14 @@ def _filter(self, text):
         heading.setHidden(all(heading.child(i).isHidden()
                               for i in range(heading.childCount())))
     shown = self._shown_items()
-    self.list.setCurrentItem(shown[0] if shown else None)@| matches @}
+    self.list.setCurrentItem(shown[0] if shown else None)
+    self._fit(len(shown) + sum(not self.list.topLevelItem(i).isHidden()
+                               for i in range(self.list.topLevelItemCount())))
+
+def _fit(self, rows):
+    row = max(self.list.sizeHintForRow(0), 16)
+    self.list.setFixedHeight(min(MOST_ROWS, max(rows, 1)) * row + 6)
+    self.adjustSize()@| matches @}
 
 @d Steer the list from the search field
 @{def eventFilter(self, watched, event):

@@ -349,7 +349,8 @@ def test_select_all_and_frame(view, document, qtbot):
 # Zooming and panning
 
 def wheel(view, point, steps):
-    event = QtGui.QWheelEvent(QtCore.QPointF(point), QtCore.QPointF(view.viewport().mapToGlobal(point)),
+    event = QtGui.QWheelEvent(QtCore.QPointF(point),
+                              QtCore.QPointF(view.viewport().mapToGlobal(point)),
                               QtCore.QPoint(0, 0), QtCore.QPoint(0, 120 * steps),
                               Qt.MouseButton.NoButton, NO_KEYS, Qt.ScrollPhase.NoScrollPhase, False)
     QtWidgets.QApplication.sendEvent(view.viewport(), event)
@@ -376,7 +377,8 @@ def test_the_middle_button_pans(view, document):
     drag(view, QtCore.QPoint(400, 400), QtCore.QPoint(500, 450), button=MIDDLE)
     shift = view.mapToScene(QtCore.QPoint(400, 400)) - before
     zoom = view.transform().m11()
-    assert shift.x() == pytest.approx(-100 / zoom, abs=2) and shift.y() == pytest.approx(-50 / zoom, abs=2)
+    assert shift.x() == pytest.approx(-100 / zoom, abs=2)
+    assert shift.y() == pytest.approx(-50 / zoom, abs=2)
     assert {node.id: node.position for node in graph(view).nodes} == positions
 
 
