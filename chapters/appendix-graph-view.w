@@ -3,7 +3,7 @@
 The node graph view of chapter~\ref{chap:graph-view} takes Qt from the one
 door, \texttt{qde.editor.qt}, and the application layer's commands from
 \texttt{qde.app}; it never imports the model to change it, only to name the
-error that a refused command raises.
+errors that a refused command raises.
 
 @d Imports of the node items module
 @{from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt@}
@@ -18,7 +18,7 @@ from qde.app import NODES_MIME_TYPE, commands, copy_nodes
 from qde.editor.node_items import HEADER_HEIGHT, NODE_WIDTH, EdgeItem, NodeItem, PortItem
 from qde.editor.node_search import NodeSearch
 from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt, Signal
-from qde.model import GraphError@}
+from qde.model import GraphError, SceneError@}
 
 Tests, and other panels that want to point at a node (a future ``show in
 graph''), reach the items by node id and connection.

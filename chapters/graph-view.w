@@ -349,8 +349,10 @@ whose inner control points lie level with the ends, so that the curve
 leaves the output to the right and enters the input from the left;
 $r = \max(|x_3 - x_0|/2,\ 40)$ makes it an S between nodes far apart and a
 loop that still leaves to the right when the input lies left of the output.
-The curve has the colour of the type it carries, and a connection that the
-graph would refuse is drawn dashed and red.  Curves lie below the boxes and
+The curve has the colour of the type it carries, brighter and wider when it
+touches a selected node, so that a selection shows where its node's shape
+comes from and goes to; a connection that the graph would refuse is drawn
+dashed and red.  Curves lie below the boxes and
 take no clicks: a connection is taken by its input's disc
 (section~\ref{sec:connecting}).
 
@@ -361,16 +363,28 @@ take no clicks: a connection is taken by its input's disc
     self.type = type
     self.setZValue(0)
     self.setAcceptedMouseButtons(Qt.MouseButton.NoButton)
-    self.set_refused(False)
+    self._refused = self._highlighted = False
+    self._restyle()
 
 def set_refused(self, refused):
     """Draw the curve as refused (dashed, red) or as carrying its type."""
-    if refused:
+    self._refused = refused
+    self._restyle()
+
+def set_highlighted(self, highlighted):
+    """Draw the curve brighter and wider, for a connection of a selected node."""
+    if highlighted != self._highlighted:
+        self._highlighted = highlighted
+        self._restyle()
+
+def _restyle(self):
+    if self._refused:
         pen = QtGui.QPen(QtGui.QColor(ERROR_COLOUR), 2.2, Qt.PenStyle.DashLine)
     else:
         colour = QtGui.QColor(PORT_COLOURS.get(self.type, "#cccccc"))
-        colour.setAlpha(220)
-        pen = QtGui.QPen(colour, 2.2)
+        colour = colour.lighter(135) if self._highlighted else colour
+        colour.setAlpha(255 if self._highlighted else 210)
+        pen = QtGui.QPen(colour, 3.0 if self._highlighted else 2.2)
     pen.setCapStyle(Qt.PenCapStyle.RoundCap)
     self.setPen(pen)
 
@@ -379,7 +393,7 @@ def set_ends(self, start, end):
     reach = max(abs(end.x() - start.x()) * 0.5, 40.0)
     path = QtGui.QPainterPath(start)
     path.cubicTo(start + QtCore.QPointF(reach, 0), end - QtCore.QPointF(reach, 0), end)
-    self.setPath(path)@| set_refused set_ends @}
+    self.setPath(path)@| set_refused set_highlighted set_ends @}
 
 
 \section{A view that follows the model}
@@ -535,10 +549,10 @@ are made, the view does not pass Qt's selection back to the document
     self._graph.changed.connect(self._follow)
     self._syncing = True
     try:
-        self.scene().clear()
         self._nodes.clear()
         self._edges.clear()
         self._errors.clear()
+        self.scene().clear()
         for node in self._graph.nodes:
             self._add_node_item(node)
         for connection in self._graph.connections:
@@ -592,6 +606,8 @@ def _remove_node_item(self, node_id, connections):
 
 def _add_edge_item(self, connection):
     edge = EdgeItem(self._nodes[connection.source].output.type, connection)
+    edge.set_highlighted(self._nodes[connection.source].isSelected()
+                         or self._nodes[connection.target].isSelected())
     self._edges[connection] = edge
     self.scene().addItem(edge)
     self._place_edge(edge)
@@ -616,13 +632,17 @@ and a flag keeps each direction from answering the other: when the view
 passes its selection to the document, the document's signal comes back and
 is ignored, and when the document's selection is shown on the items, the
 items' signals are ignored.  Removing a selected node's item changes Qt's
-selection, and the document hears of that as well.
+selection, and the document hears of that as well.  Every change of Qt's
+selection also lights up the curves of the selected nodes.
 
 @d Keep the selection of the view and of the document alike
 @{def _selected_ids(self):
     return [node_id for node_id, item in self._nodes.items() if item.isSelected()]
 
 def _selection_to_document(self):
+    selected = set(self._selected_ids())
+    for connection, edge in self._edges.items():
+        edge.set_highlighted(bool(selected & {connection.source, connection.target}))
     if not self._syncing:
         self._syncing = True
         try:
@@ -884,8 +904,8 @@ class _ConnectionDrag:
     drag.moved = True
     shift = self.mapToScene(view_point) - self.mapToScene(drag.start)
     positions = {i: (x + shift.x(), y + shift.y()) for i, (x, y) in drag.origins.items()}
-    self.document.do(commands.MoveNodes(self._model_scene, positions,
-                                        merge_key=("move", drag.token)))
+    self._do(commands.MoveNodes, self._model_scene, positions,
+             merge_key=("move", drag.token))
 
 def _release_nodes(self):
     drag, self._node_drag = self._node_drag, None
@@ -972,6 +992,28 @@ def _refusal(self, fixed, port, detached):
         return None
     return self._graph.refusal(*wanted)
 
+@<Run a command, or say why the model refused it@>@}
+
+Every gesture ends in a command given to the document.  The view asks
+before it offers a change, but the model has the last word, and a command
+that it refuses (a second output node, text on the clipboard that is not
+nodes) changes nothing and raises \texttt{GraphError} or
+\texttt{SceneError} with the reason, when it is made or when it is done.
+So the view makes and runs every command in one place, \texttt{\_do}, which
+passes the reason to the status bar and goes on.  An exception must not leave a Qt event handler,
+where PyQt would end the program.  A command that is done clears the
+status bar of the reason a drag gave.
+
+@d Run a command, or say why the model refused it
+@{def _do(self, kind, *arguments, **options):
+    try:
+        command = self.document.do(kind(*arguments, **options))
+    except (GraphError, SceneError) as error:
+        self._say(str(error))
+        return None
+    self._say("")
+    return command
+
 def _say(self, message):
     if message != self._message:
         self._message = message
@@ -995,16 +1037,13 @@ def _drop_connection(self):
     if port is not None and drag.reason is None:
         source, target = (drag.fixed, port) if drag.fixed.is_output else (port, drag.fixed)
         wanted = (source.node_id, target.node_id, target.name)
-        connect = commands.Connect(scene, *wanted)
         if detached is None:
-            self.document.do(connect)
+            self._do(commands.Connect, scene, *wanted)
         elif (detached.source, detached.target, detached.input) != wanted:
-            self.document.do(commands.Batch(
-                "Reconnect", [commands.Disconnect(scene, detached), connect]))
-        self._say("")
+            self._do(commands.Batch, "Reconnect", [commands.Disconnect(scene, detached),
+                                                   commands.Connect(scene, *wanted)])
     elif port is None and detached is not None:
-        self.document.do(commands.Disconnect(scene, detached))
-        self._say("")@}
+        self._do(commands.Disconnect, scene, detached)@}
 
 A gesture ends when its button is let go, when Esc is pressed, or when the
 scene it works on goes away.  Ending a connection's drag takes the rubber
@@ -1101,11 +1140,8 @@ output node); the status bar then says why.
 
 def _add_chosen(self, type_id):
     position = (self._add_at.x() - NODE_WIDTH / 2, self._add_at.y() - HEADER_HEIGHT / 2)
-    try:
-        command = self.document.do(commands.AddNode(self._model_scene, type_id, position))
-    except GraphError as error:
-        self._say(str(error))
-    else:
+    command = self._do(commands.AddNode, self._model_scene, type_id, position)
+    if command is not None:
         self._select([command.node_id])@| open_search @}
 
 The popup is a widget of its own, in the module \texttt{node\_search}.  It
@@ -1316,7 +1352,7 @@ so that a drag right after Ctrl+D moves them, not the originals.
     """Remove the selected nodes with their connections, as one command."""
     ids = self._selected_ids()
     if ids:
-        self.document.do(commands.RemoveNodes(self._model_scene, ids))
+        self._do(commands.RemoveNodes, self._model_scene, ids)
 
 def duplicate(self):
     """Copy the selected nodes with their inner connections beside them; select the copy."""
@@ -1325,13 +1361,9 @@ def duplicate(self):
         self._paste_text(copy_nodes(self._model_scene, ids))
 
 def _paste_text(self, text):
-    try:
-        command = self.document.do(commands.PasteNodes(self._model_scene, text))
-    except GraphError as error:
-        self._say(str(error))
-        return
-    self._select(command.node_ids)
-    if command.node_ids:
+    command = self._do(commands.PasteNodes, self._model_scene, text)
+    if command is not None and command.node_ids:
+        self._select(command.node_ids)
         self.ensureVisible(self._nodes[command.node_ids[-1]], 40, 40)@| delete_selection duplicate @}
 
 Copy puts the same text on the system clipboard, twice: under QDE's own
@@ -1411,12 +1443,13 @@ connection.  They check:
   cycle, an occupied input) shows the port and the rubber curve as refused,
   emits the graph's reason on \texttt{status\_message}, and leaves the graph
   and the history as they were; an output dragged to an output is refused;
+  Esc during a drag ends it without a change;
 \item a connection dragged off its input is broken, and undo brings it back;
   dragged to another input, it moves there in one undo step;
 \item a drag of two selected nodes moves both by the same amount as one undo
   step, and undo puts them back; clicks and Ctrl+clicks select, and the
-  document's selection shows on the items; a rubber band selects what it
-  touches; Ctrl+A and F select all and frame;
+  document's selection shows on the items, and the curves of the selected
+  nodes light up; a rubber band selects what it touches; Ctrl+A and F select all and frame;
 \item the wheel zooms around the cursor and stops at the limits; the middle
   button pans without moving any node;
 \item Del and Backspace delete the selection and undo restores its

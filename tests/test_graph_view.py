@@ -295,6 +295,18 @@ def test_dragging_an_edge_to_another_input_reconnects_in_one_step(view, document
     assert document.history.undo_text == undo_text, "the reconnection was one step"
 
 
+def test_esc_ends_a_connection_drag_without_a_change(view, document, qtbot, free_pair):
+    sphere, move = free_pair
+    undo_text = document.history.undo_text
+    target = port_point(view, move, "shape")
+    drag(view, port_point(view, sphere), target,
+         before_release=lambda: qtbot.keyClick(view, Qt.Key.Key_Escape))
+    assert not graph(view).connections_into(move)
+    assert document.history.undo_text == undo_text
+    assert view.node_item(move).inputs["shape"].state is None
+    assert_items_match(view)
+
+
 # Moving and selecting
 
 def test_dragging_selected_nodes_moves_them_in_one_undo_step(view, document):
@@ -324,6 +336,12 @@ def test_clicking_selects_and_the_document_selection_shows(view, document):
     assert document.selection == {"ring", "dome"}
     document.select_nodes(["plinth"])
     assert [i for i, item in view.node_items().items() if item.isSelected()] == ["plinth"]
+
+
+def test_the_connections_of_selected_nodes_are_lit(view, document):
+    document.select_nodes(["dome_place"])
+    lit = {c for c, edge in view.edge_items().items() if edge.pen().widthF() > 2.5}
+    assert lit == {c for c in graph(view).connections if "dome_place" in (c.source, c.target)}
 
 
 def test_a_rubber_band_selects_the_nodes_it_touches(view, document):
