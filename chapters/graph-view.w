@@ -114,7 +114,7 @@ class NodeItem(QtWidgets.QGraphicsItem):
 
     @<Measure a node item@>
 
-    @<Draw a node's box and title@>
+    @<Draw a node's box@>
 
     @<Draw the names of a node's ports@>
 
@@ -250,7 +250,7 @@ the node's state: orange when it is selected, red when its shader part
 failed, near black otherwise.  A name that does not fit is cut with an
 ellipsis (the tool tip has the definition's description).
 
-@d Draw a node's box and title
+@d Draw a node's box
 @{def paint(self, painter, option, widget=None):
     painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing)
     painter.setRenderHint(QtGui.QPainter.RenderHint.TextAntialiasing)
@@ -277,7 +277,14 @@ ellipsis (the tool tip has the definition's description).
     if self.error:
         self._paint_error(painter)
 
-def _paint_title(self, painter):
+@<Write a node's name and id in its header@>@}
+
+The name is the definition's, in bold; the id below it is lighter and
+smaller, since it tells apart nodes of a kind rather than saying what they
+do.
+
+@d Write a node's name and id in its header
+@{def _paint_title(self, painter):
     width = NODE_WIDTH - 14
     for text, font, colour, top, elide in (
             (self.definition.name, _font(8.2, True), TEXT_COLOUR, 3,
@@ -377,7 +384,20 @@ def set_highlighted(self, highlighted):
         self._highlighted = highlighted
         self._restyle()
 
-def _restyle(self):
+@<Choose the pen of a connection@>
+
+def set_ends(self, start, end):
+    """Draw the curve from the point start (an output) to the point end (an input)."""
+    reach = max(abs(end.x() - start.x()) * 0.5, 40.0)
+    path = QtGui.QPainterPath(start)
+    path.cubicTo(start + QtCore.QPointF(reach, 0), end - QtCore.QPointF(reach, 0), end)
+    self.setPath(path)@| set_refused set_highlighted set_ends @}
+
+A refused curve is red whatever it carries; otherwise its type gives the
+colour, and a highlight makes it lighter, opaque and wider.
+
+@d Choose the pen of a connection
+@{def _restyle(self):
     if self._refused:
         pen = QtGui.QPen(QtGui.QColor(ERROR_COLOUR), 2.2, Qt.PenStyle.DashLine)
     else:
@@ -386,14 +406,7 @@ def _restyle(self):
         colour.setAlpha(255 if self._highlighted else 210)
         pen = QtGui.QPen(colour, 3.0 if self._highlighted else 2.2)
     pen.setCapStyle(Qt.PenCapStyle.RoundCap)
-    self.setPen(pen)
-
-def set_ends(self, start, end):
-    """Draw the curve from the point start (an output) to the point end (an input)."""
-    reach = max(abs(end.x() - start.x()) * 0.5, 40.0)
-    path = QtGui.QPainterPath(start)
-    path.cubicTo(start + QtCore.QPointF(reach, 0), end - QtCore.QPointF(reach, 0), end)
-    self.setPath(path)@| set_refused set_highlighted set_ends @}
+    self.setPen(pen)@}
 
 
 \section{A view that follows the model}
