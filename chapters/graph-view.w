@@ -326,7 +326,7 @@ is not hidden by the node below.
     self.prepareGeometryChange()
     self.error = message
     lines = (message or "").splitlines()
-    self._error_text = "\n".join(lines[:6]) + ("\n…" if len(lines) > 6 else "")
+    self._error_text = "\n".join(lines[:6]) + ("\n\u2026" if len(lines) > 6 else "")
     self.setToolTip(message or self.definition.description)
     self.setZValue(3 if message else 2 if self.isSelected() else 1)
     self.update()
@@ -346,7 +346,7 @@ def _paint_error(self, painter):
     painter.setFont(_font(7.5))
     painter.drawText(rect.adjusted(6, 5, -6, -5), Qt.TextFlag.TextWordWrap, self._error_text)@| set_error @}
 
-A connection is a cubic Bézier curve from the output's disc $P_0$ to the
+A connection is a cubic B\'ezier curve from the output's disc $P_0$ to the
 input's disc $P_3$,
 \begin{equation}
 B(t) = (1-t)^3 P_0 + 3(1-t)^2 t\, P_1 + 3(1-t) t^2 P_2 + t^3 P_3,
@@ -722,7 +722,8 @@ def wheelEvent(self, event):
     self.zoom_by(WHEEL_ZOOM ** event.angleDelta().y(), event.position().toPoint())
     event.accept()@| zoom_by @}
 
-F frames the selection, or the whole graph when nothing is selected: the
+F frames the selection, or the whole graph when nothing is selected, and
+Home the whole graph, as in Blender: the
 view zooms so that the nodes fill it with a margin, but never closer than
 1.25, so that a single framed node does not fill the screen.  A scene shown
 for the first time is framed whole; if the view is not on the screen yet, it
@@ -732,6 +733,10 @@ has no size to fit, and the framing waits for the view to be shown.
 @{def frame_selection(self):
     """Fit the selected nodes (all nodes if none is selected) into the view."""
     self._frame([self._nodes[i] for i in self._selected_ids()] or list(self._nodes.values()))
+
+def frame_all(self):
+    """Fit every node of the scene into the view."""
+    self._frame(list(self._nodes.values()))
 
 def _frame(self, items):
     rect = QtCore.QRectF()
@@ -750,7 +755,7 @@ def _restore_view(self, scene):
         self.setTransform(transform)
         self.centerOn(centre)
     elif self.isVisible():
-        self._frame(list(self._nodes.values()))
+        self.frame_all()
     else:
         self._frame_pending = True
 
@@ -758,7 +763,7 @@ def showEvent(self, event):
     super().showEvent(event)
     if self._frame_pending:
         self._frame_pending = False
-        self._frame(list(self._nodes.values()))@| frame_selection @}
+        self.frame_all()@| frame_selection frame_all @}
 
 Behind the graph lies a dark grid of two weights, a fine line every 20
 units and a stronger one every 100, which gives a sense of scale and of
@@ -1081,7 +1086,7 @@ def _cancel_gestures(self):
 
 The view answers the keys that users of node editors bring along: Tab
 opens the search for a node to add; Del and Backspace delete the selection;
-Ctrl+D duplicates it; F frames it; Esc ends a drag.  Copy, cut, paste and
+Ctrl+D duplicates it; F frames it and Home the whole graph; Esc ends a drag.  Copy, cut, paste and
 select all are Qt's standard keys, so that they are Ctrl+C and Cmd+C where
 each is the rule.  Two details of Qt need care.  Qt uses Tab to move the
 focus to the next widget before any widget sees the key, so the view takes
@@ -1123,6 +1128,8 @@ def _key_action(self, event):
         return self.duplicate
     if event.key() == Qt.Key.Key_F and not held:
         return self.frame_selection
+    if event.key() == Qt.Key.Key_Home and not held:
+        return self.frame_all
     if event.key() == Qt.Key.Key_Escape and (self._connection_drag or self._node_drag):
         return self._cancel_gestures
     return None@}
@@ -1200,7 +1207,7 @@ field passes the arrow keys, Enter and Esc on to it.
     self.setObjectName("nodeSearch")
     self.setStyleSheet(SEARCH_STYLE)
     self.field = QtWidgets.QLineEdit(self)
-    self.field.setPlaceholderText("Search nodes…")
+    self.field.setPlaceholderText("Search nodes\u2026")
     self.field.setClearButtonEnabled(True)
     self.list = QtWidgets.QTreeWidget(self)
     self.list.setHeaderHidden(True)
@@ -1462,7 +1469,8 @@ connection.  They check:
 \item a drag of two selected nodes moves both by the same amount as one undo
   step, and undo puts them back; clicks and Ctrl+clicks select, and the
   document's selection shows on the items, and the curves of the selected
-  nodes light up; a rubber band selects what it touches; Ctrl+A and F select all and frame;
+  nodes light up; a rubber band selects what it touches; Ctrl+A selects
+  all, F frames the selection and Home the whole graph;
 \item the wheel zooms around the cursor and stops at the limits; the middle
   button pans without moving any node;
 \item Del and Backspace delete the selection and undo restores its

@@ -362,6 +362,9 @@ def test_select_all_and_frame(view, document, qtbot):
     qtbot.keyClick(view, Qt.Key.Key_F)
     centre = view.mapToScene(view.viewport().rect().center())
     assert view.node_item("ring").sceneBoundingRect().adjusted(-40, -40, 40, 40).contains(centre)
+    qtbot.keyClick(view, Qt.Key.Key_Home)
+    shown = view.mapToScene(view.viewport().rect()).boundingRect()
+    assert all(shown.contains(item.sceneBoundingRect()) for item in view.node_items().values())
 
 
 # Zooming and panning
