@@ -504,7 +504,8 @@ panning is the middle button's).
     self._message = ""
     self._frame_pending = False
     self._add_at = QtCore.QPointF()
-    self.search = NodeSearch(document.project.library, self)
+    self._library = document.project.library
+    self.search = NodeSearch(self._library, self)
     self.search.chosen.connect(self._add_chosen)
     self.scene().selectionChanged.connect(self._selection_to_document)
     document.scene_changed.connect(self._show_scene)
@@ -1160,7 +1161,7 @@ output node); the status bar then says why.
 
 def _add_chosen(self, type_id):
     position = (self._add_at.x() - NODE_WIDTH / 2, self._add_at.y() - HEADER_HEIGHT / 2)
-    command = self._do(commands.AddNode, self._model_scene, type_id, position)
+    command = self._do(commands.AddNode, self._model_scene, self._library[type_id], position)
     if command is not None:
         self._select([command.node_id])@| open_search @}
 
@@ -1381,7 +1382,7 @@ def duplicate(self):
         self._paste_text(copy_nodes(self._model_scene, ids))
 
 def _paste_text(self, text):
-    command = self._do(commands.PasteNodes, self._model_scene, text)
+    command = self._do(commands.PasteNodes, self._model_scene, text, self._library)
     if command is not None and command.node_ids:
         self._select(command.node_ids)
         self.ensureVisible(self._nodes[command.node_ids[-1]], 40, 40)@| delete_selection duplicate @}

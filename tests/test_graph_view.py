@@ -44,7 +44,8 @@ def view(qtbot, document):
 
 def add(document, type_id, position):
     """Add a node through a command (not through the view) and return its id."""
-    return document.do(commands.AddNode(document.scene, type_id, position)).node_id
+    definition = document.project.library[type_id]
+    return document.do(commands.AddNode(document.scene, definition, position)).node_id
 
 
 def graph(view):
@@ -179,7 +180,7 @@ def test_the_search_groups_filters_and_closes(view, document, qtbot):
     qtbot.keyClick(view.search.field, Qt.Key.Key_Down)
     qtbot.keyClick(view.search.field, Qt.Key.Key_Escape)
     assert not view.search.isVisible()
-    assert not document.history.can_undo
+    assert document.history.undo_text == ""
 
 
 def test_right_click_opens_the_search_and_down_picks_the_second(view, document, qtbot):
@@ -473,15 +474,13 @@ def test_undo_and_redo_of_every_edit_keep_the_items_in_step(view, document, qtbo
     document.select_nodes([sphere, move])
     qtbot.keyClick(view, Qt.Key.Key_D, Qt.KeyboardModifier.ControlModifier)
     qtbot.keyClick(view, Qt.Key.Key_Delete)
-    states = []
-    while document.history.can_undo:
-        states.append(snapshot(view))
-        document.undo()
+    last = snapshot(view)
+    while document.undo() is not None:
         assert_items_match(view)
-    while document.history.can_redo:
-        document.redo()
+    assert snapshot(view) != last
+    while document.redo() is not None:
         assert_items_match(view)
-    assert snapshot(view) == states[0]
+    assert snapshot(view) == last
 
 
 # Compile errors
