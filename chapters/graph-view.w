@@ -872,7 +872,8 @@ selected nodes then move with the mouse.  Each move of the mouse is a
 \texttt{MoveNodes} command that puts every selected node at its place at the
 press plus the way the mouse has gone since; all the commands of one drag
 carry the merge key \texttt{("move", token)}, with a token that the document
-gave at the press, so the history merges them into one step, and one undo
+gave at the press, so the history merges them into one step
+(section~\ref{sec:history}), and one undo
 puts the nodes back where they stood before the drag.  Because each command
 gives absolute places computed from the press, merged steps and rounding
 cannot drift.  A press that moves less than three pixels is a click: it
@@ -1362,8 +1363,9 @@ Every one of these is one command, and so one undo step, however many nodes
 it touches.  Deleting removes the selected nodes with all their connections
 (\texttt{RemoveNodes}); undoing it puts the nodes back with the connections
 they had, into and out of the rest of the graph.  Duplicating is copying and
-pasting at once, without the clipboard: \texttt{copy\_nodes} writes the
-selected nodes and the connections among them as text, and
+pasting at once, without the clipboard: \texttt{copy\_nodes}
+(section~\ref{sec:clipboard}) writes the selected nodes and the connections
+among them as text, and
 \texttt{PasteNodes} makes new nodes from the text, with new ids, a little
 below and to the right of the originals.  The copies become the selection,
 so that a drag right after Ctrl+D moves them, not the originals.
