@@ -177,8 +177,9 @@ def paint(self, painter, option, widget=None):
 A node item stands at the node's position, which is the top left corner of
 its box.  It is selectable, so that Qt's rubber band and selection work on
 it, but not movable: Qt would move it by itself, and a move must be a
-command (section~\ref{sec:moving-nodes}).  A selected node comes to the
-front, so that a node dragged over another is drawn above it.
+command (section~\ref{sec:moving-nodes}).  Each port's tool tip gives its
+name, its type and the definition's description of it.  A selected node
+comes to the front, so that a node dragged over another is drawn above it.
 
 @d Make a node item with its ports
 @{def __init__(self, node):
@@ -196,10 +197,13 @@ front, so that a node dragged over another is drawn above it.
         item = self.inputs[port.name] = PortItem(self, port.name, port.type, False,
                                                  port.many)
         item.setPos(0.0, self._row_y(row))
+        item.setToolTip(f"{port.name} ({port.type}{', many' if port.many else ''})"
+                        + (f": {port.description}" if port.description else ""))
     self.output = None
     if self.definition.output is not None:
         self.output = PortItem(self, None, self.definition.output, True)
         self.output.setPos(NODE_WIDTH, self._row_y(0))
+        self.output.setToolTip(f"output ({self.definition.output})")
 
 def itemChange(self, change, value):
     if change == QtWidgets.QGraphicsItem.GraphicsItemChange.ItemSelectedHasChanged:
@@ -1479,7 +1483,8 @@ connection.  They check:
 \item Del and Backspace delete the selection and undo restores its
   connections; Ctrl+D duplicates two connected nodes with their connection;
   Ctrl+C, a change of scene and Ctrl+V paste them with their connection into
-  the other scene; pasting text that is not nodes says why;
+  the other scene; Ctrl+X puts a node on the clipboard and deletes it, and
+  Ctrl+V brings it back; pasting text that is not nodes says why;
 \item undoing a sequence of such edits one by one, and redoing it, keeps the
   items in step with the graph at every step and ends where it began;
 \item a node marked as failing is drawn with red pixels and its message, and

@@ -456,6 +456,17 @@ def test_copy_switch_scene_paste_brings_nodes_and_inner_connections(view, docume
     assert_items_match(view)
 
 
+def test_cut_puts_the_nodes_on_the_clipboard_and_deletes_them(view, document, qtbot):
+    document.select_nodes(["ring"])
+    qtbot.keyClick(view, Qt.Key.Key_X, Qt.KeyboardModifier.ControlModifier)
+    assert "ring" not in view.node_items()
+    assert '"ring"' in QtWidgets.QApplication.clipboard().text()
+    qtbot.keyClick(view, Qt.Key.Key_V, Qt.KeyboardModifier.ControlModifier)
+    (pasted,) = document.selection
+    assert graph(view).node(pasted).definition.id == "torus"
+    assert_items_match(view)
+
+
 def test_pasting_text_that_is_not_nodes_says_why(view, document, qtbot):
     QtWidgets.QApplication.clipboard().setText("not nodes")
     messages = []
