@@ -68,8 +68,9 @@ PORT_RADIUS = 5.0
 CORNER = 6.0
 ERROR_WIDTH = 220.0
 
-CATEGORY_COLOURS = {"primitive": "#3f6fa8", "operation": "#3f8a55", "transform": "#7b55a8",
-                    "replication": "#2f8c8c", "material": "#b0672e", "scene": "#56606e"}
+CATEGORY_COLOURS = {"primitive": "#3f6fa8", "operation": "#3f8a55",
+                    "transform": "#7b55a8", "replication": "#2f8c8c",
+                    "material": "#b0672e", "scene": "#56606e"}
 OTHER_CATEGORY_COLOUR = "#5a5a5a"
 PORT_COLOURS = {"sdf": "#4fc9a4", "camera": "#e89b3c", "light": "#f0dc5a"}
 BODY_COLOUR = "#303133"
@@ -77,7 +78,8 @@ OUTLINE_COLOUR = "#121212"
 SELECTED_COLOUR = "#ffb347"
 ERROR_COLOUR = "#e0443e"
 TEXT_COLOUR = "#e8e8e8"
-DIM_TEXT_COLOUR = "#a8acb0"@| NODE_WIDTH HEADER_HEIGHT PORT_COLOURS CATEGORY_COLOURS ERROR_COLOUR @}
+DIM_TEXT_COLOUR = "#a8acb0"@| NODE_WIDTH HEADER_HEIGHT PORT_COLOURS CATEGORY_COLOURS
+ERROR_COLOUR @}
 
 The items draw their text in the application's font, at sizes of their own.
 
@@ -89,7 +91,7 @@ The items draw their text in the application's font, at sizes of their own.
     return font@}
 
 @o qde/editor/node_items.py
-@{"""The items of the node graph view: node boxes, their ports, and the edges between them."""
+@{"""Node graph items: node boxes, their ports and the edges between them."""
 
 @<Imports of the node items module@>
 
@@ -298,7 +300,8 @@ do.
         painter.setPen(QtGui.QColor(colour))
         shown = QtGui.QFontMetricsF(font).elidedText(text, elide, width)
         painter.drawText(QtCore.QRectF(7, top, width, 14),
-                         Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter, shown)@}
+                         Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter,
+                         shown)@}
 
 Each port's row names the port beside its disc; the output's row names the
 type it gives.
@@ -348,7 +351,8 @@ def _paint_error(self, painter):
     painter.drawRoundedRect(rect, 4, 4)
     painter.setPen(QtGui.QColor("#ffd9d6"))
     painter.setFont(_font(7.5))
-    painter.drawText(rect.adjusted(6, 5, -6, -5), Qt.TextFlag.TextWordWrap, self._error_text)@| set_error @}
+    painter.drawText(rect.adjusted(6, 5, -6, -5), Qt.TextFlag.TextWordWrap,
+                     self._error_text)@| set_error @}
 
 A connection is a cubic B\'ezier curve from the output's disc $P_0$ to the
 input's disc $P_3$,
@@ -429,7 +433,7 @@ marking of compile errors (\texttt{mark\_error}, \texttt{clear\_errors}) and
 one Qt signal, \texttt{status\_message}, with a line for the status bar.
 
 @o qde/editor/graph_view.py
-@{"""The node graph view: the current scene's graph drawn with QDE's own items, edited by commands."""
+@{"""The node graph view: a scene's graph in QDE's own items, edited by commands."""
 
 @<Imports of the graph view module@>
 
@@ -437,6 +441,9 @@ one Qt signal, \texttt{status\_message}, with a line for the status bar.
 
 
 @<Remember the state of a gesture@>
+
+
+@<Name the ends of a connection@>
 
 
 class GraphView(QtWidgets.QGraphicsView):
@@ -538,10 +545,11 @@ even when no button is held, to know where the cursor is when Tab is pressed.
     self.setRenderHints(QtGui.QPainter.RenderHint.Antialiasing
                         | QtGui.QPainter.RenderHint.TextAntialiasing
                         | QtGui.QPainter.RenderHint.SmoothPixmapTransform)
-    self.setViewportUpdateMode(QtWidgets.QGraphicsView.ViewportUpdateMode.FullViewportUpdate)
-    self.setTransformationAnchor(QtWidgets.QGraphicsView.ViewportAnchor.NoAnchor)
-    self.setResizeAnchor(QtWidgets.QGraphicsView.ViewportAnchor.AnchorViewCenter)
-    self.setDragMode(QtWidgets.QGraphicsView.DragMode.RubberBandDrag)
+    view = QtWidgets.QGraphicsView
+    self.setViewportUpdateMode(view.ViewportUpdateMode.FullViewportUpdate)
+    self.setTransformationAnchor(view.ViewportAnchor.NoAnchor)
+    self.setResizeAnchor(view.ViewportAnchor.AnchorViewCenter)
+    self.setDragMode(view.DragMode.RubberBandDrag)
     self.setRubberBandSelectionMode(Qt.ItemSelectionMode.IntersectsItemShape)
     self.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
     self.setVerticalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
@@ -720,8 +728,9 @@ def zoom_by(self, factor, view_point=None):
     self._scroll_by((before - self.mapToScene(view_point)) * zoom)
 
 def _scroll_by(self, shift):
-    self.horizontalScrollBar().setValue(self.horizontalScrollBar().value() + round(shift.x()))
-    self.verticalScrollBar().setValue(self.verticalScrollBar().value() + round(shift.y()))
+    for bar, step in ((self.horizontalScrollBar(), shift.x()),
+                      (self.verticalScrollBar(), shift.y())):
+        bar.setValue(bar.value() + round(step))
 
 def wheelEvent(self, event):
     self.zoom_by(WHEEL_ZOOM ** event.angleDelta().y(), event.position().toPoint())
@@ -737,7 +746,8 @@ has no size to fit, and the framing waits for the view to be shown.
 @d Frame the selection
 @{def frame_selection(self):
     """Fit the selected nodes (all nodes if none is selected) into the view."""
-    self._frame([self._nodes[i] for i in self._selected_ids()] or list(self._nodes.values()))
+    selected = [self._nodes[i] for i in self._selected_ids()]
+    self._frame(selected or list(self._nodes.values()))
 
 def frame_all(self):
     """Fit every node of the scene into the view."""
@@ -927,7 +937,8 @@ class _ConnectionDrag:
         return
     drag.moved = True
     shift = self.mapToScene(view_point) - self.mapToScene(drag.start)
-    positions = {i: (x + shift.x(), y + shift.y()) for i, (x, y) in drag.origins.items()}
+    positions = {i: (x + shift.x(), y + shift.y())
+                 for i, (x, y) in drag.origins.items()}
     self._do(commands.MoveNodes, self._model_scene, positions,
              merge_key=("move", drag.token))
 
@@ -1012,7 +1023,7 @@ def _refusal(self, fixed, port, detached):
         return f"an {side} connects to an {other}, not to another {side}"
     source, target = (fixed, port) if fixed.is_output else (port, fixed)
     wanted = (source.node_id, target.node_id, target.name)
-    if detached is not None and (detached.source, detached.target, detached.input) == wanted:
+    if detached is not None and _ends(detached) == wanted:
         return None
     return self._graph.refusal(*wanted)
 
@@ -1043,6 +1054,13 @@ def _say(self, message):
         self._message = message
         self.status_message.emit(message)@}
 
+A connection is compared with the ends a drag would give it by the three
+names that make it.
+
+@d Name the ends of a connection
+@{def _ends(connection):
+    return (connection.source, connection.target, connection.input)@}
+
 @d Drop a connection on a port
 @{def _drop_text(self, drag):
     if drag.target is None:
@@ -1059,11 +1077,12 @@ def _drop_connection(self):
     self._end_connection_drag()
     scene, port, detached = self._model_scene, drag.target, drag.detached
     if port is not None and drag.reason is None:
-        source, target = (drag.fixed, port) if drag.fixed.is_output else (port, drag.fixed)
+        source, target = ((drag.fixed, port) if drag.fixed.is_output
+                          else (port, drag.fixed))
         wanted = (source.node_id, target.node_id, target.name)
         if detached is None:
             self._do(commands.Connect, scene, *wanted)
-        elif (detached.source, detached.target, detached.input) != wanted:
+        elif _ends(detached) != wanted:
             self._do(commands.Batch, "Reconnect", [commands.Disconnect(scene, detached),
                                                    commands.Connect(scene, *wanted)])
     elif port is None and detached is not None:
@@ -1124,7 +1143,8 @@ def keyPressEvent(self, event):
 def _key_action(self, event):
     standard = QtGui.QKeySequence.StandardKey
     for key, action in ((standard.Copy, self.copy), (standard.Cut, self.cut),
-                        (standard.Paste, self.paste), (standard.SelectAll, self.select_all)):
+                        (standard.Paste, self.paste),
+                        (standard.SelectAll, self.select_all)):
         if event.matches(key):
             return action
     held = event.modifiers() & ~Qt.KeyboardModifier.KeypadModifier
@@ -1166,7 +1186,8 @@ output node); the status bar then says why.
 
 def _add_chosen(self, type_id):
     position = (self._add_at.x() - NODE_WIDTH / 2, self._add_at.y() - HEADER_HEIGHT / 2)
-    command = self._do(commands.AddNode, self._model_scene, self._library[type_id], position)
+    command = self._do(commands.AddNode, self._model_scene, self._library[type_id],
+                       position)
     if command is not None:
         self._select([command.node_id])@| open_search @}
 
@@ -1176,11 +1197,12 @@ the user clicks elsewhere.  It knows nothing of documents; it emits
 \texttt{chosen} with the id of the node type the user picked.
 
 @o qde/editor/node_search.py
-@{"""The "add node" popup of the node graph view: the library by category, searched as one types."""
+@{"""The "add node" popup: the node library by category, searched by typing."""
 
 @<Imports of the node search module@>
 
-CATEGORY_ORDER = ("primitive", "operation", "transform", "replication", "material", "scene")
+CATEGORY_ORDER = ("primitive", "operation", "transform", "replication", "material",
+                  "scene")
 TYPE_ROLE = Qt.ItemDataRole.UserRole
 MOST_ROWS = 16
 
@@ -1258,7 +1280,8 @@ after them, by name.
         groups.setdefault(definition.category, []).append(definition)
     known = len(CATEGORY_ORDER)
     order = sorted(groups, key=lambda category: (
-        CATEGORY_ORDER.index(category) if category in CATEGORY_ORDER else known, category))
+        CATEGORY_ORDER.index(category) if category in CATEGORY_ORDER else known,
+        category))
     heading_font = QtGui.QFont(self.font())
     heading_font.setBold(True)
     for category in order:
@@ -1300,8 +1323,8 @@ def _filter(self, text):
         heading = self.list.topLevelItem(index)
         for i in range(heading.childCount()):
             item = heading.child(i)
-            words_of = f"{item.text(0)} {item.data(0, TYPE_ROLE)} {heading.text(0)}".lower()
-            item.setHidden(not all(word in words_of for word in words))
+            said = f"{item.text(0)} {item.data(0, TYPE_ROLE)} {heading.text(0)}".lower()
+            item.setHidden(not all(word in said for word in words))
         heading.setHidden(all(heading.child(i).isHidden()
                               for i in range(heading.childCount())))
     shown = self._shown_items()
@@ -1382,7 +1405,7 @@ so that a drag right after Ctrl+D moves them, not the originals.
         self._do(commands.RemoveNodes, self._model_scene, ids)
 
 def duplicate(self):
-    """Copy the selected nodes with their inner connections beside them; select the copy."""
+    """Copy the selection and its inner connections beside it; select the copy."""
     ids = self._selected_ids()
     if ids:
         self._paste_text(copy_nodes(self._model_scene, ids))
@@ -1391,7 +1414,8 @@ def _paste_text(self, text):
     command = self._do(commands.PasteNodes, self._model_scene, text, self._library)
     if command is not None and command.node_ids:
         self._select(command.node_ids)
-        self.ensureVisible(self._nodes[command.node_ids[-1]], 40, 40)@| delete_selection duplicate @}
+        self.ensureVisible(self._nodes[command.node_ids[-1]], 40, 40)@| delete_selection
+duplicate @}
 
 Copy puts the same text on the system clipboard, twice: under QDE's own
 MIME type, which a paste prefers, and as plain text, which a user can paste
