@@ -322,7 +322,7 @@ type it gives.
 A node whose part of the shader fails to compile is marked in red, and the
 compiler's message stands below its box in a red panel, wrapped to a width a
 little wider than the box and cut after six lines; the whole message is the
-node's tool tip.  The render view finds the failing node and the lead's
+node's tool tip.  The render view finds the failing node and the main
 window tells the graph view (section~\ref{sec:compile-errors}); the item only
 shows it.  A failing node is drawn above its neighbours, so that its message
 is not hidden by the node below.
@@ -1515,3 +1515,9 @@ connection.  They check:
   is clean again after \texttt{clear\_errors}; the mark survives deleting the
   node and undoing that.
 \end{itemize}
+The tests can fail: with the refusal left out of the drag, the three refused
+drags fail, and with a fresh gesture token for every step of a move, the
+test of the move's single undo step fails.  Qt~5's \texttt{QTest.mouseMove}
+moves the cursor, but the move it causes carries no buttons, which would end
+Qt's rubber band; so a move with a button held is sent as Qt's own mouse
+event with the buttons, through the same event delivery as a real one.
