@@ -132,7 +132,11 @@ A port item is a child of its node's item, so that it moves with the box.  It
 knows which port it is (its node, the input's name, or \texttt{None} for the
 output) and its type.  While a connection is dragged the view gives the port
 under the mouse a \texttt{state}, \texttt{"accepted"} or
-\texttt{"refused"}, which the port shows with a white or a red ring.
+\texttt{"refused"}, which the port shows with a white or a red ring.  A
+port under the mouse grows a little, to say that it can be taken.  The port
+keeps its own note of the hover, from Qt's hover events: asking Qt whether
+the item is under the mouse asks the window system where the cursor is, and
+done for every port at every repaint it was most of the time of a frame.
 
 @d Make a port of a node
 @{def __init__(self, node_item, name, type, is_output, many=False):
@@ -143,6 +147,8 @@ under the mouse a \texttt{state}, \texttt{"accepted"} or
     self.is_output = is_output
     self.many = many
     self.state = None
+    self._hovered = False
+    self.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
     self.setAcceptHoverEvents(True)
     self.setCursor(Qt.CursorShape.CrossCursor)
     self.setZValue(2)
@@ -156,7 +162,15 @@ def set_state(self, state):
     """Show the port as a drop target: None, 'accepted' or 'refused'."""
     if state != self.state:
         self.state = state
-        self.update()@| node_id set_state @}
+        self.update()
+
+def hoverEnterEvent(self, event):
+    self._hovered = True
+    self.update()
+
+def hoverLeaveEvent(self, event):
+    self._hovered = False
+    self.update()@| node_id set_state @}
 
 @d Draw a port, showing whether it would take the dragged connection
 @{def boundingRect(self):
@@ -166,7 +180,7 @@ def set_state(self, state):
 
 def paint(self, painter, option, widget=None):
     painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing)
-    radius = PORT_RADIUS + (1.5 if self.state or self.isUnderMouse() else 0)
+    radius = PORT_RADIUS + (1.5 if self.state or self._hovered else 0)
     ring = {"refused": ERROR_COLOUR, "accepted": "#ffffff"}.get(self.state, "#151515")
     painter.setPen(QtGui.QPen(QtGui.QColor(ring), 1.6 if self.state else 1.2))
     painter.setBrush(QtGui.QColor(PORT_COLOURS.get(self.type, "#cccccc")))
@@ -182,6 +196,11 @@ it, but not movable: Qt would move it by itself, and a move must be a
 command (section~\ref{sec:moving-nodes}).  Each port's tool tip gives its
 name, its type and the definition's description of it.  A selected node
 comes to the front, so that a node dragged over another is drawn above it.
+Nodes and ports keep their picture in a pixmap at the zoom of the view
+(Qt's device coordinate cache), so that a drag, which only moves them,
+draws each box once and then copies it: with forty nodes in the view that
+takes a drag step from tens of milliseconds to a few on this machine's
+software rasteriser.
 
 @d Make a node item with its ports
 @{def __init__(self, node):
@@ -191,6 +210,7 @@ comes to the front, so that a node dragged over another is drawn above it.
     self.error = None
     self._error_text = ""
     self.setFlag(QtWidgets.QGraphicsItem.GraphicsItemFlag.ItemIsSelectable)
+    self.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
     self.setZValue(1)
     self.setPos(*node.position)
     self.setToolTip(self.definition.description)
@@ -784,11 +804,14 @@ Behind the graph lies a dark grid of two weights, a fine line every 20
 units and a stronger one every 100, which gives a sense of scale and of
 movement while panning.  A grid whose lines would come closer than seven
 pixels is left out, so that a far zoom is not a grey blur.  The lines are
-cosmetic (width 0): one pixel at every zoom.
+cosmetic (width 0): one pixel at every zoom; they run along the pixel rows
+and columns, so they are drawn without antialiasing, which would only blur
+them and slow the drawing.
 
 @d Draw the grid behind the graph
 @{def drawBackground(self, painter, rect):
     painter.fillRect(rect, QtGui.QColor(BACKGROUND_COLOUR))
+    painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing, False)
     for step, colour in GRID_COLOURS:
         if step * self._zoom() < 7:
             continue
