@@ -135,8 +135,8 @@ under the mouse a \texttt{state}, \texttt{"accepted"} or
 \texttt{"refused"}, which the port shows with a white or a red ring.  A
 port under the mouse grows a little, to say that it can be taken.  The port
 keeps its own note of the hover, from Qt's hover events: asking Qt whether
-the item is under the mouse asks the window system where the cursor is, and
-done for every port at every repaint it was most of the time of a frame.
+the item is under the mouse asks the window system where the cursor is, a
+round trip for every port at every repaint.
 
 @d Make a port of a node
 @{def __init__(self, node_item, name, type, is_output, many=False):
@@ -198,9 +198,8 @@ name, its type and the definition's description of it.  A selected node
 comes to the front, so that a node dragged over another is drawn above it.
 Nodes and ports keep their picture in a pixmap at the zoom of the view
 (Qt's device coordinate cache), so that a drag, which only moves them,
-draws each box once and then copies it: with forty nodes in the view that
-takes a drag step from tens of milliseconds to a few on this machine's
-software rasteriser.
+draws each box once and then copies it, instead of drawing every box with
+its text, shadow and ports again at every step of the mouse.
 
 @d Make a node item with its ports
 @{def __init__(self, node):
