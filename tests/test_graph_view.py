@@ -19,7 +19,7 @@ LEFT, MIDDLE, RIGHT = (Qt.MouseButton.LeftButton, Qt.MouseButton.MiddleButton,
 NO_KEYS = Qt.KeyboardModifier.NoModifier
 
 
-def QTest():
+def qtest():
     return qt_api.QtTest.QTest
 
 
@@ -91,7 +91,7 @@ def move_mouse(view, point, buttons=Qt.MouseButton.NoButton, modifier=NO_KEYS):
     causes holds no buttons, which ends a rubber band; so a move during a drag
     is sent as Qt's own mouse event, with the buttons."""
     if buttons == Qt.MouseButton.NoButton:
-        QTest().mouseMove(view.viewport(), point)
+        qtest().mouseMove(view.viewport(), point)
         return
     event = QtGui.QMouseEvent(QtCore.QEvent.Type.MouseMove, QtCore.QPointF(point),
                               QtCore.QPointF(view.viewport().mapToGlobal(point)),
@@ -101,7 +101,7 @@ def move_mouse(view, point, buttons=Qt.MouseButton.NoButton, modifier=NO_KEYS):
 
 def drag(view, start, end, button=LEFT, steps=6, modifier=NO_KEYS, before_release=None):
     """Press at start, move in steps to end, release: a real drag on the viewport."""
-    test = QTest()
+    test = qtest()
     test.mousePress(view.viewport(), button, modifier, start)
     for step in range(1, steps + 1):
         move_mouse(view, start + (end - start) * step / steps, button, modifier)
@@ -150,7 +150,7 @@ def test_scene_change_shows_the_other_graph(view, document):
 
 def test_tab_sphere_enter_adds_a_sphere_at_the_cursor(view, document, qtbot):
     spot = empty_spot(view)
-    QTest().mouseMove(view.viewport(), spot)
+    qtest().mouseMove(view.viewport(), spot)
     before = {node.id for node in graph(view).nodes}
     qtbot.keyClick(view, Qt.Key.Key_Tab)
     assert view.search.isVisible()
@@ -185,7 +185,7 @@ def test_the_search_groups_filters_and_closes(view, document, qtbot):
 
 def test_right_click_opens_the_search_and_down_picks_the_second(view, document, qtbot):
     spot = empty_spot(view)
-    QTest().mouseClick(view.viewport(), RIGHT, NO_KEYS, spot)
+    qtest().mouseClick(view.viewport(), RIGHT, NO_KEYS, spot)
     assert view.search.isVisible()
     qtbot.keyClicks(view.search.field, "box")
     first, second = view.search.matches()[:2]
@@ -330,9 +330,9 @@ def test_dragging_selected_nodes_moves_them_in_one_undo_step(view, document):
 
 
 def test_clicking_selects_and_the_document_selection_shows(view, document):
-    QTest().mouseClick(view.viewport(), LEFT, NO_KEYS, title_point(view, "ring"))
+    qtest().mouseClick(view.viewport(), LEFT, NO_KEYS, title_point(view, "ring"))
     assert document.selection == {"ring"}
-    QTest().mouseClick(view.viewport(), LEFT, Qt.KeyboardModifier.ControlModifier,
+    qtest().mouseClick(view.viewport(), LEFT, Qt.KeyboardModifier.ControlModifier,
                        title_point(view, "dome"))
     assert document.selection == {"ring", "dome"}
     document.select_nodes(["plinth"])
