@@ -532,7 +532,7 @@ panning is the middle button's).
     self._syncing = False
     self._connection_drag = self._node_drag = self._pan = self._mouse = None
     self._message = ""
-    self._frame_pending = False
+    self._fitting = False
     self._add_at = QtCore.QPointF()
     self._library = document.project.library
     self.search = NodeSearch(self._library, self)
@@ -742,6 +742,7 @@ def zoom_by(self, factor, view_point=None):
     if view_point is None:
         view_point = self.viewport().rect().center()
     before = self.mapToScene(view_point)
+    self._fitting = False
     zoom = min(MAX_ZOOM, max(MIN_ZOOM, self._zoom() * factor))
     self.setTransform(QtGui.QTransform.fromScale(zoom, zoom))
     self._scroll_by((before - self.mapToScene(view_point)) * zoom)
@@ -759,17 +760,20 @@ F frames the selection, or the whole graph when nothing is selected, and
 Home the whole graph, as in Blender: the
 view zooms so that the nodes fill it with a margin, but never closer than
 1.25, so that a single framed node does not fill the screen.  A scene shown
-for the first time is framed whole; if the view is not on the screen yet, it
-has no size to fit, and the framing waits for the view to be shown.
+for the first time is framed whole, and stays framed while the view changes
+its size (as the window lays out its docks, or the user drags a dock's
+edge), until the user zooms, pans or frames for himself.
 
 @d Frame the selection
 @{def frame_selection(self):
     """Fit the selected nodes (all nodes if none is selected) into the view."""
     selected = [self._nodes[i] for i in self._selected_ids()]
+    self._fitting = False
     self._frame(selected or list(self._nodes.values()))
 
 def frame_all(self):
     """Fit every node of the scene into the view."""
+    self._fitting = False
     self._frame(list(self._nodes.values()))
 
 def _frame(self, items):
@@ -784,20 +788,18 @@ def _frame(self, items):
     self.centerOn(rect.center())
 
 def _restore_view(self, scene):
-    if scene in self._views:
+    self._fitting = scene not in self._views
+    if self._fitting:
+        self._frame(list(self._nodes.values()))
+    else:
         transform, centre = self._views[scene]
         self.setTransform(transform)
         self.centerOn(centre)
-    elif self.isVisible():
-        self.frame_all()
-    else:
-        self._frame_pending = True
 
-def showEvent(self, event):
-    super().showEvent(event)
-    if self._frame_pending:
-        self._frame_pending = False
-        self.frame_all()@| frame_selection frame_all @}
+def resizeEvent(self, event):
+    super().resizeEvent(event)
+    if self._fitting:
+        self._frame(list(self._nodes.values()))@| frame_selection frame_all @}
 
 Behind the graph lies a dark grid of two weights, a fine line every 20
 units and a stronger one every 100, which gives a sense of scale and of
@@ -862,7 +864,7 @@ remembered, for a Tab pressed while the cursor is outside the view's window.
     self.setFocus(Qt.FocusReason.MouseFocusReason)
     button = event.button()
     if button == Qt.MouseButton.MiddleButton:
-        self._pan = event.pos()
+        self._pan, self._fitting = event.pos(), False
         self.viewport().setCursor(Qt.CursorShape.ClosedHandCursor)
     elif button == Qt.MouseButton.RightButton:
         self.open_search(event.pos())
@@ -1525,7 +1527,8 @@ connection.  They check:
   nodes light up; a rubber band selects what it touches; Ctrl+A selects
   all, F frames the selection and Home the whole graph;
 \item the wheel zooms around the cursor and stops at the limits; the middle
-  button pans without moving any node;
+  button pans without moving any node; a new view shows the whole graph, and
+  goes on doing so as it is resized, until the user zooms;
 \item Del and Backspace delete the selection and undo restores its
   connections; Ctrl+D duplicates two connected nodes with their connection;
   Ctrl+C, a change of scene and Ctrl+V paste them with their connection into

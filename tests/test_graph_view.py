@@ -364,8 +364,7 @@ def test_select_all_and_frame(view, document, qtbot):
     centre = view.mapToScene(view.viewport().rect().center())
     assert view.node_item("ring").sceneBoundingRect().adjusted(-40, -40, 40, 40).contains(centre)
     qtbot.keyClick(view, Qt.Key.Key_Home)
-    shown = view.mapToScene(view.viewport().rect()).boundingRect()
-    assert all(shown.contains(item.sceneBoundingRect()) for item in view.node_items().values())
+    assert all_shown(view)
 
 
 # Zooming and panning
@@ -391,6 +390,23 @@ def test_the_wheel_zooms_around_the_cursor_within_limits(view):
     for _ in range(80):
         wheel(view, point, -3)
     assert view.transform().m11() == pytest.approx(MIN_ZOOM)
+
+
+def all_shown(view):
+    shown = view.mapToScene(view.viewport().rect()).boundingRect()
+    return all(shown.contains(item.sceneBoundingRect()) for item in view.node_items().values())
+
+
+def test_a_new_view_fits_the_graph_until_the_user_zooms(view, qtbot):
+    assert all_shown(view)
+    view.resize(500, 300)
+    qtbot.wait(20)
+    assert all_shown(view)
+    wheel(view, QtCore.QPoint(200, 150), 3)
+    zoom = view.transform().m11()
+    view.resize(900, 700)
+    qtbot.wait(20)
+    assert view.transform().m11() == zoom
 
 
 def test_the_middle_button_pans(view, document):
