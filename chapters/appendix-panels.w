@@ -1,1 +1,29 @@
-% Placeholder: this chapter is being written (issue 9).
+\section{The panels' imports}
+
+The scene tree, the parameter view and the parameter editors take Qt from
+the one door of section~\ref{sec:qt-door} and the commands from the
+application layer.
+
+@d Imports of the scene tree module
+@{from qde.app import commands
+from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets, Signal
+from qde.model import SceneError@}
+
+@d Imports of the parameter view module
+@{import functools
+import html
+
+from qde.app import commands
+from qde.editor.parameter_editors import make_editor, parameter_label, parameter_tip
+from qde.editor.qt import Qt, QtWidgets, Signal
+from qde.model import GraphError@}
+
+The colour editor takes the display's gamma from the renderer's shading
+options, so that its swatch shows a colour as the rendered image does.
+
+@d Imports of the parameter editors module
+@{import math
+import re
+
+from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets, Signal
+from qde.render.options import ShadingOptions@}
