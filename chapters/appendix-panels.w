@@ -22,7 +22,8 @@ The colour editor takes the display's gamma from the renderer's shading
 options, so that its swatch shows a colour as the rendered image does.
 
 @d Imports of the parameter editors module
-@{import math
+@{import functools
+import math
 import re
 
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets, Signal

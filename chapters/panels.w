@@ -833,10 +833,11 @@ _NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)?([eE][+-]?\d*)?")@| NumberField @}
 
 A slider needs two ends, and many parameters have one or none: a radius
 starts at zero and has no upper limit, an angle has no limit at all.  For
-an open end the slider reaches a \emph{round} distance (1, 2 or 5 times a
-power of ten) that is at least twice the value's size and at least 1, so a
-radius of 0.62 gets a slider from 0 to 2, a shininess of 40 one from 1 to
-100 and an angle of 35 one from $-100$ to 100.  The field beside the slider
+an open end the slider reaches a \emph{round} number (1, 2 or 5 times a
+power of ten) at least twice the value's size, and at least 1, beyond zero
+or the closed end, so a radius of 0.62 gets a slider from 0 to 2, a
+shininess of 40 one from 1 to 100 and an angle of 35 one from $-100$ to
+100.  The field beside the slider
 is not bound by the span: a value typed beyond it is kept, and the slider
 takes a new span around it.  The slider has a thousand steps; a value taken
 from it is rounded to the decimals that one step resolves.
@@ -847,12 +848,14 @@ from it is rounded to the decimals that one step resolves.
     low, high = parameter.minimum, parameter.maximum
     if low is not None and high is not None:
         return float(low), float(high)
-    reach = _round_up(max(1.0, 2.0 * abs(value)))
+
+    def reach(start):
+        return _round_up(start + max(1.0, 2.0 * abs(value)))
     if low is not None:
-        return float(low), max(low, 0.0) + reach
+        return float(low), reach(max(low, 0.0))
     if high is not None:
-        return min(high, 0.0) - reach, float(high)
-    return -reach, reach
+        return -reach(max(-high, 0.0)), float(high)
+    return -reach(0.0), reach(0.0)
 
 
 def _round_up(size):
@@ -930,7 +933,9 @@ numbers begins at the first whole number inside it.
 
 A vector gets one field per component, side by side, each bound by the
 parameter's range, which applies to every component.  A field's tool tip
-names its component.  Editing one component reports the whole vector.
+names its component.  Editing one component reports the whole vector, with
+the other components as the model has them, not as the fields round them
+to three decimals.
 
 @d Build the editor of a vector parameter
 @{class VectorEditor(ParameterEditor):
@@ -941,19 +946,24 @@ names its component.  Editing one component reports the whole vector.
     def __init__(self, parameter, gesture):
         super().__init__(parameter, gesture)
         self.fields = []
-        for component in self.COMPONENTS[:parameter.size]:
+        self._value = parameter.default
+        for index, component in enumerate(self.COMPONENTS[:parameter.size]):
             field = NumberField(parameter)
             field.setToolTip(f"{parameter.name}.{component}")
             field.setMinimumWidth(field.fontMetrics().horizontalAdvance("-00.000") + 24)
-            field.valueChanged.connect(lambda _: self._report(self.value()))
+            field.valueChanged.connect(functools.partial(self._edit_component, index))
             self.row.addWidget(field, 1)
             self.fields.append(field)
 
     def value(self):
-        """The vector the fields show, as a tuple."""
-        return tuple(field.value() for field in self.fields)
+        """The vector the editor shows, as a tuple."""
+        return tuple(self._value)
+
+    def _edit_component(self, index, number):
+        self._report(self._value[:index] + (number,) + self._value[index + 1:])
 
     def _show(self, value):
+        self._value = tuple(value)
         for field, component in zip(self.fields, value):
             field.setValue(component)@| VectorEditor @}
 
@@ -963,7 +973,8 @@ colour and opens Qt's colour dialog.  Both the button and the dialog live
 in the display's encoding, not in linear values, so the editor converts:
 the swatch shows $c^{1/\gamma}$ of the linear value $c$, as the renderer
 encodes its image (section~\ref{sec:shading}), and a colour chosen in the
-dialog becomes $c = e^{\gamma}$ of its encoded component $e$.  The dialog is
+dialog becomes $c = e^{\gamma}$ of its encoded component $e$, rounded to
+the decimals the fields show.  The dialog is
 opened by a method of its own, so that a test can choose a colour without
 a modal dialog.
 
@@ -990,7 +1001,9 @@ a modal dialog.
     def _choose(self):
         chosen = self.choose_colour(self._encoded(self.value()))
         if chosen is not None:
-            self._report(tuple(round(part ** self.GAMMA, 4) for part in chosen.getRgbF()[:3]))
+            decimals = self.fields[0].decimals()
+            self._report(tuple(round(part ** self.GAMMA, decimals)
+                               for part in chosen.getRgbF()[:3]))
 
     def _encoded(self, linear):
         return QtGui.QColor.fromRgbF(*(min(max(c, 0.0), 1.0) ** (1 / self.GAMMA)
@@ -1017,6 +1030,7 @@ reports the name and finds a name's place when shown one.
         self.box = QtWidgets.QCheckBox()
         self.box.toggled.connect(self._report)
         self.row.addWidget(self.box)
+        self.row.addStretch(1)
 
     def _show(self, value):
         self.box.setChecked(value)
