@@ -485,8 +485,6 @@ self._actions = (self.create_action, self.rename_action, self.delete_action)@}
 
 @d Run the actions of the scene tree from keys and the context menu
 @{def _action_for(self, event):
-    if self.state() == QtWidgets.QAbstractItemView.State.EditingState:
-        return None
     modifiers = int(event.modifiers()) & ~int(Qt.KeyboardModifier.KeypadModifier)
     pressed = QtGui.QKeySequence(event.key() | modifiers)
     return next((action for action in self._actions for key in action.shortcuts()

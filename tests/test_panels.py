@@ -26,30 +26,29 @@ def document():
 
 
 def shown(widget, qtbot):
+    """widget, shown in an active window, with the status messages it sends kept in widget.messages."""
     qtbot.addWidget(widget)
     widget.resize(520, 420)
-    widget.show()
-    qtbot.waitExposed(widget)
-    widget.activateWindow()
-    qtbot.waitActive(widget)
+    with qtbot.waitExposed(widget):
+        widget.show()
+    with qtbot.waitActive(widget):
+        widget.activateWindow()
+    widget.messages = []
+    if hasattr(widget, "status_message"):
+        widget.status_message.connect(widget.messages.append)
     return widget
 
 
 @pytest.fixture
 def tree(qtbot, document):
     made = shown(SceneTree(document), qtbot)
-    made.messages = []
-    made.status_message.connect(made.messages.append)
     made.setFocus()
     return made
 
 
 @pytest.fixture
 def view(qtbot, document):
-    made = shown(ParameterView(document), qtbot)
-    made.messages = []
-    made.status_message.connect(made.messages.append)
-    return made
+    return shown(ParameterView(document), qtbot)
 
 
 def undo_steps(document):
@@ -272,6 +271,24 @@ def test_the_context_menu_offers_the_actions_with_their_keys(tree):
     assert [action.text() for action in tree._actions] == ["New child scene", "Rename", "Delete"]
     keys = [[key.toString() for key in action.shortcuts()] for action in tree._actions]
     assert keys == [["Ins", "Ctrl+Shift+N"], ["F2"], ["Del"]]
+
+
+def test_the_tree_keeps_its_keys_from_the_windows_shortcuts(qtbot, document):
+    window = QtWidgets.QMainWindow()
+    tree = SceneTree(document)
+    window.setCentralWidget(tree)
+    fired = []
+    delete_nodes = QtWidgets.QAction("Delete nodes", window)
+    delete_nodes.setShortcut(QtGui.QKeySequence(QtGui.QKeySequence.StandardKey.Delete))
+    delete_nodes.triggered.connect(lambda: fired.append("window"))
+    window.addAction(delete_nodes)
+    shown(window, qtbot)
+    tree.confirm_delete = lambda scene, count: True
+    click(tree, "Replication")
+    tree.setFocus()
+    qtbot.keyClick(tree, Qt.Key.Key_Delete)
+    assert not fired
+    assert [scene.name for scene in document.project.scenes] == ["Main", "Operations"]
 
 
 def test_the_tree_follows_node_counts(document, tree):
