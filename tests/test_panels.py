@@ -54,8 +54,7 @@ def view(qtbot, document):
 def undo_steps(document):
     """Undo everything; the number of undo steps there were."""
     count = 0
-    while document.history.can_undo:
-        document.undo()
+    while document.undo() is not None:
         count += 1
     return count
 
@@ -183,7 +182,7 @@ def test_a_refused_name_keeps_the_old_one_and_says_why(qtbot, tree, document, na
     assert item_of(tree, "Operations").text(0) == "Operations"
     assert [scene.name for scene in document.project.scenes] == ["Main", "Operations", "Replication"]
     assert len(tree.messages) == 1 and reason in tree.messages[0]
-    assert not document.history.can_undo
+    assert document.history.undo_text == ""
 
 
 def test_the_root_refuses_to_be_deleted_and_says_why(qtbot, tree, document):
@@ -191,7 +190,7 @@ def test_the_root_refuses_to_be_deleted_and_says_why(qtbot, tree, document):
     tree.confirm_delete = lambda scene, count: pytest.fail("the root must be refused before asking")
     qtbot.keyClick(tree, Qt.Key.Key_Delete)
     assert "root" in tree.messages[-1]
-    assert not document.history.can_undo and in_step(tree, document)
+    assert document.history.undo_text == "" and in_step(tree, document)
 
 
 def test_deleting_a_scene_with_nodes_asks_first(qtbot, tree, document):
@@ -293,7 +292,7 @@ def test_the_tree_keeps_its_keys_from_the_windows_shortcuts(qtbot, document):
 
 def test_the_tree_follows_node_counts(document, tree):
     operations = document.project.scenes.find("Operations")
-    document.do(commands.AddNode(operations, "sphere"))
+    document.do(commands.AddNode(operations, document.project.library["sphere"]))
     assert item_of(tree, "Operations").text(1) == str(len(operations.graph.nodes))
     document.undo()
     assert tree_shape(tree.topLevelItem(0)) == model_shape(document.project.scenes.root)
@@ -356,10 +355,7 @@ def test_every_parameter_of_the_library_gets_its_editor_showing_the_value(view, 
     for definition in [*document.project.library, EVERY_TYPE]:
         if definition.output is None:
             continue
-        if definition is EVERY_TYPE:
-            node_id = document.scene.graph.add_node(EVERY_TYPE).id
-        else:
-            node_id = document.do(commands.AddNode(document.scene, definition.id)).node_id
+        node_id = document.do(commands.AddNode(document.scene, definition)).node_id
         select(document, node_id)
         assert list(view.editors) == [parameter.name for parameter in definition.parameters]
         assert definition.name in view.title.text() and node_id in view.title.text()
@@ -392,7 +388,7 @@ def test_a_typed_value_is_one_undo_step_and_undo_shows_the_old_value(qtbot, view
     document.undo()
     assert node_value(document, "dome", "radius") == pytest.approx(0.62)
     assert field_of(view, "radius").value() == pytest.approx(0.62)
-    assert not document.history.can_undo
+    assert document.history.undo_text == ""
     document.redo()
     assert field_of(view, "radius").value() == 1.5 and node_value(document, "dome", "radius") == 1.5
 
@@ -482,7 +478,7 @@ def test_a_slider_stays_within_a_closed_range(qtbot, view, document):
 
 
 def test_switches_choices_whole_numbers_and_colours_edit_through_the_history(qtbot, view, document):
-    node_id = document.scene.graph.add_node(EVERY_TYPE).id
+    node_id = document.do(commands.AddNode(document.scene, EVERY_TYPE)).node_id
     select(document, node_id)
     box = view.editors["on"].box
     qtbot.mouseClick(box, Qt.MouseButton.LeftButton, pos=QtCore.QPoint(box.height() // 2, box.height() // 2))
@@ -499,9 +495,12 @@ def test_switches_choices_whole_numbers_and_colours_edit_through_the_history(qtb
     red, green, blue = node_value(document, node_id, "tint")
     assert (red, green, blue) == (1.0, 0.0, round((128 / 255) ** 2.2, 3))
     assert value_in(tint) == (red, green, blue)
-    assert undo_steps(document) == 4
+    for _ in range(4):
+        document.undo()
     assert [value_in(view.editors[name]) for name in ("on", "mode", "count")] == [True, "soft", 3]
-    assert value_in(tint) == pytest.approx((0.2, 0.4, 0.8))
+    assert value_in(view.editors["tint"]) == pytest.approx((0.2, 0.4, 0.8))
+    document.undo()                          # the node's addition: the node goes, and the view says so
+    assert not view.editors and "No node selected" in view.title.text()
 
 
 def test_the_view_follows_values_set_elsewhere_without_commands_of_its_own(view, document):
