@@ -82,7 +82,10 @@ class SceneTree(QtWidgets.QTreeWidget):
     @<Run a command of the scene tree and report a refusal@>
 
 
-@<Walk a scene and the scenes below it@>@| SceneTree SCENE_MIME_TYPE status_message @}
+@<Walk a scene and the scenes below it@>
+
+
+@<Make an action that carries its keys@>@| SceneTree SCENE_MIME_TYPE status_message @}
 
 The first column stretches, the count keeps the width of its digits.  Names
 are edited in place on a double click or F2, the keys users of file managers
@@ -470,18 +473,19 @@ focus: it claims them before the main window's shortcuts see them, so that
 Del in the tree deletes a scene and not the nodes selected in the graph.
 
 @d Make the actions of the scene tree
-@{def action(text, keys, run):
-    made = QAction(text, self)
+@{self.create_action = _action(self, "New child scene", ["Ins", "Ctrl+Shift+N"],
+                             self.create_child)
+self.rename_action = _action(self, "Rename", ["F2"], self.rename_selected)
+self.delete_action = _action(self, "Delete", [QtGui.QKeySequence.StandardKey.Delete],
+                             self.delete_selected)
+self._actions = (self.create_action, self.rename_action, self.delete_action)@}
+
+@d Make an action that carries its keys
+@{def _action(parent, text, keys, run):
+    made = QAction(text, parent)
     made.setShortcuts([QtGui.QKeySequence(key) for key in keys])
     made.triggered.connect(run)
-    return made
-
-
-self.create_action = action("New child scene", ["Ins", "Ctrl+Shift+N"], self.create_child)
-self.rename_action = action("Rename", ["F2"], self.rename_selected)
-self.delete_action = action("Delete", [QtGui.QKeySequence.StandardKey.Delete],
-                            self.delete_selected)
-self._actions = (self.create_action, self.rename_action, self.delete_action)@}
+    return made@}
 
 @d Run the actions of the scene tree from keys and the context menu
 @{def _action_for(self, event):
@@ -582,17 +586,8 @@ editors.
 
 @d Show the page of the selected node
 @{def _show_selection(self, *_):
-    graph = self.document.scene.graph
-    if graph is not self._graph:
-        self._followed.remove((self._graph.changed, self._graph_changed))
-        self._graph.changed.disconnect(self._graph_changed)
-        self._graph = graph
-        self._followed.append((graph.changed, self._graph_changed))
-        graph.changed.connect(self._graph_changed)
-    selection = self.document.selection
-    node = None
-    if len(selection) == 1 and next(iter(selection)) in (n.id for n in graph.nodes):
-        node = graph.node(next(iter(selection)))
+    self._follow_graph(self.document.scene.graph)
+    selection, node = self.document.selection, self._selected_node()
     page = QtWidgets.QWidget()
     layout = QtWidgets.QVBoxLayout(page)
     self.title = QtWidgets.QLabel()
@@ -607,7 +602,27 @@ editors.
     else:
         self._add_parameters(node, layout)
     layout.addStretch(1)
-    self.setWidget(page)@}
+    self.setWidget(page)
+
+@<Follow the graph of the current scene@>@}
+
+The view follows the graph of the current scene, and only that one; the
+node it shows is the selection's one node, if it is in that graph.
+
+@d Follow the graph of the current scene
+@{def _follow_graph(self, graph):
+    if graph is not self._graph:
+        self._followed.remove((self._graph.changed, self._graph_changed))
+        self._graph.changed.disconnect(self._graph_changed)
+        self._graph = graph
+        self._followed.append((graph.changed, self._graph_changed))
+        graph.changed.connect(self._graph_changed)
+
+def _selected_node(self):
+    present = {node.id: node for node in self._graph.nodes}
+    if len(self.document.selection) == 1:
+        return present.get(next(iter(self.document.selection)))
+    return None@}
 
 The title names the node's type and, in grey, its id.  Each editor is made
 by \texttt{make\_editor} from the parameter, shown with the node's value,
@@ -773,7 +788,30 @@ commands.
 
     def _report(self, value, merge_key=None):
         if not self._showing:
-            self.edited.emit(value, merge_key)@| ParameterEditor show_value focus_widget edited @}
+            self.edited.emit(value, merge_key)
+
+    @<Add a widget to an editor and keep the wheel for scrolling@>@| ParameterEditor show_value focus_widget edited @}
+
+An editor sits in a scroll area, and Qt's fields, sliders and lists take
+the mouse wheel whenever the pointer is over them: scrolling down a long
+list of parameters would change every value it passes.  So each widget of
+an editor takes the keyboard focus only by a click or Tab, and a wheel
+event over a widget without the focus is passed on to the scroll area; a
+widget with the focus takes the wheel as usual, each notch an undo step of
+its own.
+
+@d Add a widget to an editor and keep the wheel for scrolling
+@{def _add(self, widget, stretch=0):
+    widget.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+    widget.installEventFilter(self)
+    self.row.addWidget(widget, stretch)
+    return widget
+
+def eventFilter(self, watched, event):
+    if event.type() == QtCore.QEvent.Type.Wheel and not watched.hasFocus():
+        event.ignore()
+        return True
+    return False@}
 
 \subsection{Numbers}
 
@@ -786,9 +824,7 @@ corrects it to the nearest end of the range when the user presses Enter or
 leaves the field, so that the typed value is clamped rather than mangled.
 The field reports a typed value only when it is finished
 (\texttt{keyboardTracking} off), so a typed number is one undo step.  It
-uses the C locale, a point for the decimals on every machine, and ignores
-the mouse wheel unless it has the focus, so that scrolling the view does not
-change the values it scrolls past.
+uses the C locale, a point for the decimals on every machine.
 
 @d Enter a number within a parameter's range
 @{class NumberField(QtWidgets.QDoubleSpinBox):
@@ -804,7 +840,6 @@ change the values it scrolls past.
         high = self.FAR if parameter.maximum is None else parameter.maximum
         self.setRange(low, high)
         self.setKeyboardTracking(False)
-        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.setCorrectionMode(QtWidgets.QAbstractSpinBox.CorrectionMode.CorrectToNearestValue)
 
     def validate(self, text, position):
@@ -819,12 +854,6 @@ change the values it scrolls past.
         except ValueError:
             return super().fixup(text)
         return self.textFromValue(min(max(number, self.minimum()), self.maximum()))
-
-    def wheelEvent(self, event):
-        if self.hasFocus():
-            super().wheelEvent(event)
-        else:
-            event.ignore()
 
 
 _NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)?([eE][+-]?\d*)?")@| NumberField @}
@@ -846,14 +875,12 @@ from it is rounded to the decimals that one step resolves.
     low, high = parameter.minimum, parameter.maximum
     if low is not None and high is not None:
         return float(low), float(high)
-
-    def reach(start):
-        return _round_up(start + max(1.0, 2.0 * abs(value)))
+    reach = max(1.0, 2.0 * abs(value))
     if low is not None:
-        return float(low), reach(max(low, 0.0))
+        return float(low), _round_up(max(low, 0.0) + reach)
     if high is not None:
-        return -reach(max(-high, 0.0)), float(high)
-    return -reach(0.0), reach(0.0)
+        return -_round_up(max(-high, 0.0) + reach), float(high)
+    return -_round_up(reach), _round_up(reach)
 
 
 def _round_up(size):
@@ -880,8 +907,8 @@ an undo step of its own, as is every value typed into the field.
         self.slider = QtWidgets.QSlider(Qt.Orientation.Horizontal)
         self.slider.setRange(0, self.STEPS)
         self.slider.setPageStep(self.STEPS // 20)
-        self.row.addWidget(self.field, 2)
-        self.row.addWidget(self.slider, 3)
+        self._add(self.field, 2)
+        self._add(self.slider, 3)
         self._span, self._drag = None, None
         self.slider.sliderPressed.connect(self._press)
         self.slider.sliderReleased.connect(self._release)
@@ -921,7 +948,7 @@ numbers begins at the first whole number inside it.
             self.field.setMinimum(math.ceil(parameter.minimum))
         if parameter.maximum is not None:
             self.field.setMaximum(math.floor(parameter.maximum))
-        self.row.addWidget(self.field)
+        self._add(self.field)
         self.field.valueChanged.connect(lambda number: self._report(round(number)))
 
     def _show(self, value):
@@ -950,8 +977,7 @@ to three decimals.
             field.setToolTip(f"{parameter.name}.{component}")
             field.setMinimumWidth(field.fontMetrics().horizontalAdvance("-00.000") + 24)
             field.valueChanged.connect(functools.partial(self._edit_component, index))
-            self.row.addWidget(field, 1)
-            self.fields.append(field)
+            self.fields.append(self._add(field, 1))
 
     def value(self):
         """The vector the editor shows, as a tuple."""
@@ -989,7 +1015,7 @@ a modal dialog.
         self.button.setToolTip("Choose a colour")
         self.button.setIconSize(QtCore.QSize(28, 14))
         self.button.clicked.connect(self._choose)
-        self.row.addWidget(self.button)
+        self._add(self.button)
 
     def choose_colour(self, shown):
         """The colour the user picks starting from shown (a QColor); None if cancelled."""
@@ -1027,7 +1053,7 @@ reports the name and finds a name's place when shown one.
         super().__init__(parameter, gesture)
         self.box = QtWidgets.QCheckBox()
         self.box.toggled.connect(self._report)
-        self.row.addWidget(self.box)
+        self._add(self.box)
         self.row.addStretch(1)
 
     def _show(self, value):
@@ -1043,7 +1069,7 @@ class ChoiceEditor(ParameterEditor):
         self.box.addItems(parameter.options)
         self.box.currentIndexChanged.connect(
             lambda index: self._report(self.parameter.options[index]))
-        self.row.addWidget(self.box)
+        self._add(self.box)
 
     def _show(self, value):
         self.box.setCurrentIndex(self.parameter.options.index(value))@| SwitchEditor ChoiceEditor @}

@@ -513,6 +513,28 @@ def test_the_view_follows_values_set_elsewhere_without_commands_of_its_own(view,
     assert field_of(view, "fov_degrees").value() == 40.0
 
 
+def wheel(widget, notches):
+    """Turn the mouse wheel over widget; True if the widget took the event (else it goes to the parents)."""
+    centre = QtCore.QPointF(widget.rect().center())
+    event = QtGui.QWheelEvent(centre, QtCore.QPointF(widget.mapToGlobal(widget.rect().center())),
+                              QtCore.QPoint(), QtCore.QPoint(0, 120 * notches), Qt.MouseButton.NoButton,
+                              Qt.KeyboardModifier.NoModifier, Qt.ScrollPhase.NoScrollPhase, False)
+    QtWidgets.QApplication.sendEvent(widget, event)
+    return event.isAccepted()
+
+
+def test_the_wheel_is_left_to_the_scroll_area_unless_an_editor_has_the_focus(view, document):
+    """Qt hands an ignored wheel event from X on to the parents, the scroll area; a test's own is not."""
+    select(document, "camera")
+    slider, field = view.editors["fov_degrees"].slider, field_of(view, "position")
+    assert not wheel(slider, -1) and not wheel(field, -1)
+    assert node_value(document, "camera", "fov_degrees") == 40.0
+    assert node_value(document, "camera", "position") == (4.4, 2.7, 5.6)
+    field.setFocus()
+    assert wheel(field, 1)
+    assert node_value(document, "camera", "position")[0] == pytest.approx(5.4)
+
+
 def test_open_ranges_get_round_slider_spans():
     radius, angle, shininess = Input("r", "float", minimum=0.0), Input("a", "float"), Input("s", "float", minimum=1.0)
     assert slider_span(radius, 0.62) == (0.0, 2.0)
