@@ -30,7 +30,7 @@ model's \texttt{SceneChange}s keep them in step one change at a time,
 without rebuilding the whole tree and losing what the user has folded.
 
 @o qde/editor/scene_tree.py
-@{"""The scene tree: a project's scenes as a tree, created, renamed, deleted and moved by commands."""
+@{"""The scene tree: a project's scenes, which the user changes through commands."""
 
 @<Imports of the scene tree module@>
 
@@ -209,6 +209,9 @@ adds the nodes of the scenes below, which a delete would take along.
         item.setToolTip(0, tip)
         item.setToolTip(1, tip)@}
 
+Counting walks a scene and the scenes below it, the same walk that tells
+the tree which items a deleted scene takes along.
+
 @d Walk a scene and the scenes below it
 @{def _scene_and_below(scene):
     yield scene
@@ -260,6 +263,9 @@ for editing, so that the user's next keys name it.
         name, number = f"{base} {number}", number + 1
     return name@| free_scene_name @}
 
+The new scene's name is only a start; the rename that follows it is a
+command of its own, so one undo takes back the name and a second the scene.
+
 @d Create a child scene and start renaming it
 @{def create_child(self):
     """Create a scene below the selected one, select it and open its name for editing."""
@@ -294,6 +300,10 @@ the old one in place, and the reason goes to the status bar.
     def setModelData(self, editor, model, index):
         self.parent().rename(self.parent().itemFromIndex(index).data(
             0, Qt.ItemDataRole.UserRole), editor.text())@}
+
+The tree's \texttt{rename} is what the delegate calls, and F2 and the
+context menu open the editor for it.  A name that only differs by blanks
+around it is no change and makes no command.
 
 @d Rename a scene in place
 @{def rename(self, scene, name):
@@ -333,13 +343,13 @@ def confirm_delete(self, scene, count):
     """Ask whether scene and its count nodes should go; True for yes."""
     below = sum(1 for _ in _scene_and_below(scene)) - 1
     what = f" and the {below} scene{'s' * (below != 1)} below it" if below else ""
+    buttons = QtWidgets.QMessageBox.StandardButton
     answer = QtWidgets.QMessageBox.question(
         self, "Delete scene",
         f"Delete the scene {scene.name!r}{what}, with {_nodes(count)}?\n"
         "Edit \N{RIGHTWARDS ARROW} Undo brings it back.",
-        QtWidgets.QMessageBox.StandardButton.Yes | QtWidgets.QMessageBox.StandardButton.No,
-        QtWidgets.QMessageBox.StandardButton.No)
-    return answer == QtWidgets.QMessageBox.StandardButton.Yes@| delete_selected confirm_delete @}
+        buttons.Yes | buttons.No, buttons.No)
+    return answer == buttons.Yes@| delete_selected confirm_delete @}
 
 Every command of the tree goes through one method, which turns a refusal of
 the model into a line for the status bar.
@@ -445,6 +455,10 @@ def dragMoveEvent(self, event):
         self.status_message.emit(refusal)
     self._drag_refusal = refusal@}
 
+A drop that is not refused becomes a \texttt{MoveScene}, unless it puts
+the scene where it already is, which would be an undo step that changes
+nothing.
+
 @d Move the dropped scene through a command
 @{def dropEvent(self, event):
     dragged = self._dragged(event)
@@ -480,12 +494,21 @@ self.delete_action = _action(self, "Delete", [QtGui.QKeySequence.StandardKey.Del
                              self.delete_selected)
 self._actions = (self.create_action, self.rename_action, self.delete_action)@}
 
+An action is made with its text, its keys and what it runs.
+
 @d Make an action that carries its keys
 @{def _action(parent, text, keys, run):
     made = QAction(text, parent)
     made.setShortcuts([QtGui.QKeySequence(key) for key in keys])
     made.triggered.connect(run)
     return made@}
+
+A key press is matched against the actions' keys, with the keypad's
+flag taken off so that the Insert and Del keys of the number pad work too.
+The match is made twice: when Qt asks whether the tree wants the key before
+it tries the window's shortcuts (\texttt{ShortcutOverride}), and when the
+key arrives.  The context menu offers the actions for the scene under the
+pointer, and Delete and Rename only where they apply.
 
 @d Run the actions of the scene tree from keys and the context menu
 @{def _action_for(self, event):
@@ -537,7 +560,7 @@ and only then; a change of a value, from the view itself, from an undo or
 from anywhere else, goes to the one editor that shows it.
 
 @o qde/editor/parameters.py
-@{"""The parameter view: the selected node's parameters as editors made from its definition."""
+@{"""The parameter view: the selected node's parameters as editors made from its type."""
 
 @<Imports of the parameter view module@>
 
@@ -637,7 +660,7 @@ parameter's description and range, so a user who wonders what
                        f"<span style='color: gray'>{html.escape(node.id)}</span>"
                        f"<br><small>{html.escape(definition.description)}</small>")
     form = QtWidgets.QFormLayout()
-    form.setFieldGrowthPolicy(QtWidgets.QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
+    form.setFieldGrowthPolicy(form.FieldGrowthPolicy.AllNonFixedFieldsGrow)
     for parameter in definition.parameters:
         editor = make_editor(parameter, self.document.gesture)
         editor.show_value(node.value(parameter.name))
@@ -678,7 +701,8 @@ set back to the model's value and the reason goes to the status bar.
 @{def _edit(self, name, value, merge_key):
     scene, node_id = self.document.scene, self.node_id
     try:
-        self.document.do(commands.SetValue(scene, node_id, name, value, merge_key=merge_key))
+        self.document.do(commands.SetValue(scene, node_id, name, value,
+                                           merge_key=merge_key))
     except GraphError as error:
         self.status_message.emit(str(error))
         self.editors[name].show_value(scene.graph.node(node_id).value(name))@}
@@ -761,7 +785,7 @@ commands.
 
 @d The editor of a parameter
 @{class ParameterEditor(QtWidgets.QWidget):
-    """Shows one parameter's value and reports the user's edits as edited(value, merge_key)."""
+    """The editor of one parameter: show_value(value) in, edited(value, merge_key) out."""
 
     edited = Signal(object, object)
 
@@ -840,7 +864,8 @@ uses the C locale, a point for the decimals on every machine.
         high = self.FAR if parameter.maximum is None else parameter.maximum
         self.setRange(low, high)
         self.setKeyboardTracking(False)
-        self.setCorrectionMode(QtWidgets.QAbstractSpinBox.CorrectionMode.CorrectToNearestValue)
+        nearest = QtWidgets.QAbstractSpinBox.CorrectionMode.CorrectToNearestValue
+        self.setCorrectionMode(nearest)
 
     def validate(self, text, position):
         state, text, position = super().validate(text, position)
@@ -1019,7 +1044,8 @@ a modal dialog.
 
     def choose_colour(self, shown):
         """The colour the user picks starting from shown (a QColor); None if cancelled."""
-        chosen = QtWidgets.QColorDialog.getColor(shown, self, f"Choose {self.parameter.name}")
+        chosen = QtWidgets.QColorDialog.getColor(shown, self,
+                                                 f"Choose {self.parameter.name}")
         return chosen if chosen.isValid() else None
 
     def _choose(self):
