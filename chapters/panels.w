@@ -848,7 +848,12 @@ corrects it to the nearest end of the range when the user presses Enter or
 leaves the field, so that the typed value is clamped rather than mangled.
 The field reports a typed value only when it is finished
 (\texttt{keyboardTracking} off), so a typed number is one undo step.  It
-uses the C locale, a point for the decimals on every machine.
+uses the C locale, a point for the decimals on every machine.  Qt sizes a
+spin box to show the longest number of its range, which for an open range
+is a billion; the field asks for the width of \texttt{-0000.000} at most,
+and, being allowed to shrink below that, makes do with that of
+\texttt{-0.000}, so that all fields of the view are alike and three of
+them fit a narrow dock.
 
 @d Enter a number within a parameter's range
 @{class NumberField(QtWidgets.QDoubleSpinBox):
@@ -864,6 +869,8 @@ uses the C locale, a point for the decimals on every machine.
         high = self.FAR if parameter.maximum is None else parameter.maximum
         self.setRange(low, high)
         self.setKeyboardTracking(False)
+        self.setSizePolicy(QtWidgets.QSizePolicy.Policy.Preferred,
+                           QtWidgets.QSizePolicy.Policy.Fixed)
         nearest = QtWidgets.QAbstractSpinBox.CorrectionMode.CorrectToNearestValue
         self.setCorrectionMode(nearest)
 
@@ -879,6 +886,16 @@ uses the C locale, a point for the decimals on every machine.
         except ValueError:
             return super().fixup(text)
         return self.textFromValue(min(max(number, self.minimum()), self.maximum()))
+
+    def sizeHint(self):
+        return self._capped(super().sizeHint(), "-0000.000")
+
+    def minimumSizeHint(self):
+        return self._capped(super().minimumSizeHint(), "-0.000")
+
+    def _capped(self, hint, text):
+        room = self.fontMetrics().horizontalAdvance(text) + 28
+        return QtCore.QSize(min(hint.width(), room), hint.height())
 
 
 _NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)?([eE][+-]?\d*)?")@| NumberField @}
@@ -932,8 +949,8 @@ an undo step of its own, as is every value typed into the field.
         self.slider = QtWidgets.QSlider(Qt.Orientation.Horizontal)
         self.slider.setRange(0, self.STEPS)
         self.slider.setPageStep(self.STEPS // 20)
-        self._add(self.field, 2)
-        self._add(self.slider, 3)
+        self._add(self.field, 1)
+        self._add(self.slider, 2)
         self._span, self._drag = None, None
         self.slider.sliderPressed.connect(self._press)
         self.slider.sliderReleased.connect(self._release)
@@ -1000,7 +1017,6 @@ to three decimals.
         for index, component in enumerate(self.COMPONENTS[:parameter.size]):
             field = NumberField(parameter)
             field.setToolTip(f"{parameter.name}.{component}")
-            field.setMinimumWidth(field.fontMetrics().horizontalAdvance("-00.000") + 24)
             field.valueChanged.connect(functools.partial(self._edit_component, index))
             self.fields.append(self._add(field, 1))
 
