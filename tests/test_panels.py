@@ -12,12 +12,11 @@ from qde.app import Document, commands
 from qde.editor.parameter_editors import (PARAMETER_EDITORS, NumberEditor, SwitchEditor, VectorEditor,
                                           WholeNumberEditor, slider_span)
 from qde.editor.parameters import ParameterView
-from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets
+from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets
 from qde.editor.scene_tree import SCENE_MIME_TYPE, SceneTree, free_scene_name
 from qde.model import Input, NodeDefinition
 
 DEMO = Path(__file__).resolve().parent.parent / "build" / "qde" / "projects" / "demo.json"
-QTest = pytest.importorskip("PyQt5.QtTest").QTest
 
 
 @pytest.fixture
@@ -83,12 +82,12 @@ def item_of(tree, name):
     return found[0]
 
 
-def click(tree, name, double=False):
+def click(qtbot, tree, name, double=False):
     """Click the item of a scene; a double click is a click followed by Qt's double-click event, as from X."""
     centre = tree.visualItemRect(item_of(tree, name)).center()
-    QTest.mouseClick(tree.viewport(), Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, centre)
+    qtbot.mouseClick(tree.viewport(), Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, centre)
     if double:
-        QTest.mouseDClick(tree.viewport(), Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, centre)
+        qtbot.mouseDClick(tree.viewport(), Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, centre)
 
 
 def name_editor(tree):
@@ -115,8 +114,8 @@ def test_the_tree_shows_the_scenes_with_their_node_counts(tree, document):
     assert "with the scenes below" in main.toolTip(0)
 
 
-def test_clicking_a_scene_makes_it_the_current_scene(tree, document):
-    click(tree, "Operations")
+def test_clicking_a_scene_makes_it_the_current_scene(qtbot, tree, document):
+    click(qtbot, tree, "Operations")
     assert document.scene.name == "Operations"
     document.select_scene(document.project.scenes.find("Replication"))
     assert tree.selected_scene().name == "Replication"
@@ -124,7 +123,7 @@ def test_clicking_a_scene_makes_it_the_current_scene(tree, document):
 
 
 def test_insert_creates_a_child_scene_that_is_named_by_typing(qtbot, tree, document):
-    click(tree, "Operations")
+    click(qtbot, tree, "Operations")
     qtbot.keyClick(tree, Qt.Key.Key_Insert)
     assert tree.state() == QtWidgets.QAbstractItemView.State.EditingState
     type_name(qtbot, tree, "Intro")
@@ -158,11 +157,11 @@ def test_a_new_scene_gets_the_first_free_name(document):
 
 
 def test_f2_and_double_click_rename_in_place_and_undo_renames_back(qtbot, tree, document):
-    click(tree, "Operations")
+    click(qtbot, tree, "Operations")
     qtbot.keyClick(tree, Qt.Key.Key_F2)
     type_name(qtbot, tree, "Shapes")
     assert document.project.scenes.find("Shapes") is document.scene
-    click(tree, "Replication", double=True)
+    click(qtbot, tree, "Replication", double=True)
     type_name(qtbot, tree, "Copies")
     assert [scene.name for scene in document.project.scenes] == ["Main", "Shapes", "Copies"]
     assert in_step(tree, document)
@@ -176,7 +175,7 @@ def test_f2_and_double_click_rename_in_place_and_undo_renames_back(qtbot, tree, 
 
 @pytest.mark.parametrize("name, reason", [("Replication", "already"), ("   ", "blank")])
 def test_a_refused_name_keeps_the_old_one_and_says_why(qtbot, tree, document, name, reason):
-    click(tree, "Operations")
+    click(qtbot, tree, "Operations")
     qtbot.keyClick(tree, Qt.Key.Key_F2)
     type_name(qtbot, tree, name)
     assert item_of(tree, "Operations").text(0) == "Operations"
@@ -186,7 +185,7 @@ def test_a_refused_name_keeps_the_old_one_and_says_why(qtbot, tree, document, na
 
 
 def test_the_root_refuses_to_be_deleted_and_says_why(qtbot, tree, document):
-    click(tree, "Main")
+    click(qtbot, tree, "Main")
     tree.confirm_delete = lambda scene, count: pytest.fail("the root must be refused before asking")
     qtbot.keyClick(tree, Qt.Key.Key_Delete)
     assert "root" in tree.messages[-1]
@@ -197,7 +196,7 @@ def test_deleting_a_scene_with_nodes_asks_first(qtbot, tree, document):
     asked = []
     tree.confirm_delete = lambda scene, count: asked.append((scene.name, count)) or answers.pop(0)
     answers = [False, True]
-    click(tree, "Operations")
+    click(qtbot, tree, "Operations")
     qtbot.keyClick(tree, Qt.Key.Key_Delete)
     assert [scene.name for scene in document.project.scenes] == ["Main", "Operations", "Replication"]
     qtbot.keyClick(tree, Qt.Key.Key_Delete)
@@ -215,7 +214,7 @@ def test_deleting_an_empty_scene_does_not_ask(qtbot, tree, document):
     scenes = document.project.scenes
     document.do(commands.CreateScene(scenes, "Empty", scenes.find("Operations")))
     tree.confirm_delete = lambda scene, count: pytest.fail("an empty scene is deleted without asking")
-    click(tree, "Empty")
+    click(qtbot, tree, "Empty")
     qtbot.keyClick(tree, Qt.Key.Key_Delete)
     assert [scene.name for scene in scenes] == ["Main", "Operations", "Replication"]
     assert in_step(tree, document)
@@ -277,13 +276,13 @@ def test_the_tree_keeps_its_keys_from_the_windows_shortcuts(qtbot, document):
     tree = SceneTree(document)
     window.setCentralWidget(tree)
     fired = []
-    delete_nodes = QtWidgets.QAction("Delete nodes", window)
+    delete_nodes = QAction("Delete nodes", window)
     delete_nodes.setShortcut(QtGui.QKeySequence(QtGui.QKeySequence.StandardKey.Delete))
     delete_nodes.triggered.connect(lambda: fired.append("window"))
     window.addAction(delete_nodes)
     shown(window, qtbot)
     tree.confirm_delete = lambda scene, count: True
-    click(tree, "Replication")
+    click(qtbot, tree, "Replication")
     tree.setFocus()
     qtbot.keyClick(tree, Qt.Key.Key_Delete)
     assert not fired
@@ -419,8 +418,8 @@ def test_a_vector_component_is_typed_into_its_own_field(qtbot, view, document):
 def drag_to(widget, point):
     """Move the mouse with the left button held down to point in widget.
 
-    QTest.mouseMove of Qt 5 warps the X pointer instead, whose motion carries no button and arrives late,
-    so the move is sent as the mouse event that Qt makes of a real drag."""
+    qtbot.mouseMove (QTest.mouseMove) of Qt 5 warps the X pointer instead, whose motion carries no
+    button and arrives late, so the move is sent as the mouse event that Qt makes of a real drag."""
     QtWidgets.QApplication.sendEvent(widget, QtGui.QMouseEvent(
         QtCore.QEvent.Type.MouseMove, QtCore.QPointF(point), Qt.MouseButton.LeftButton,
         Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier))
@@ -438,12 +437,12 @@ def test_a_slider_drag_is_one_undo_step(qtbot, view, document):
     select(document, "camera")
     slider = view.editors["fov_degrees"].slider
     start = handle_centre(slider)
-    QTest.mousePress(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+    qtbot.mousePress(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
     seen = []
     for dx in range(5, 100, 5):
         drag_to(slider, QtCore.QPoint(start.x() + dx, start.y()))
         seen.append(node_value(document, "camera", "fov_degrees"))
-    QTest.mouseRelease(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+    qtbot.mouseRelease(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
                        QtCore.QPoint(start.x() + 95, start.y()))
     assert len(set(seen)) > 5 and seen == sorted(seen) and seen[-1] > 40.0
     assert field_of(view, "fov_degrees").value() == pytest.approx(seen[-1])
@@ -458,10 +457,10 @@ def test_two_slider_drags_are_two_undo_steps(qtbot, view, document):
     slider = view.editors["radius"].slider
     for dx in (30, -60):
         start = handle_centre(slider)
-        QTest.mousePress(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+        qtbot.mousePress(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
         drag_to(slider, QtCore.QPoint(start.x() + dx // 2, start.y()))
         drag_to(slider, QtCore.QPoint(start.x() + dx, start.y()))
-        QTest.mouseRelease(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+        qtbot.mouseRelease(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
                            QtCore.QPoint(start.x() + dx, start.y()))
     assert undo_steps(document) == 2
 
@@ -470,9 +469,9 @@ def test_a_slider_stays_within_a_closed_range(qtbot, view, document):
     select(document, "camera")
     slider = view.editors["fov_degrees"].slider
     start = handle_centre(slider)
-    QTest.mousePress(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+    qtbot.mousePress(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
     drag_to(slider, QtCore.QPoint(start.x() + 2000, start.y()))
-    QTest.mouseRelease(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+    qtbot.mouseRelease(slider, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
                        QtCore.QPoint(start.x() + 2000, start.y()))
     assert node_value(document, "camera", "fov_degrees") == 179.0
 
