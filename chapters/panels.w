@@ -1139,3 +1139,64 @@ def parameter_tip(parameter):
         limits = ": " + ", ".join(parameter.options)
     tip = f"{parameter.name} ({parameter.type}{limits})"
     return f"{parameter.description}\n{tip}" if parameter.description else tip@| parameter_label parameter_tip @}
+
+\section{How the panels are tested}
+\label{sec:panels-tests}
+
+The tests, in \texttt{tests/test\_panels.py}, drive the real widgets under
+Xvfb with the keys and the mouse, on the demo project opened through
+\texttt{Document.open}, and after every step compare the widgets with the
+model rather than with what the test expects the widgets to show.  For the
+scene tree, a walk over its items must give the names, order and node
+counts of a walk over the scene graph, and its selection must be the
+document's current scene.  The tests check:
+
+\begin{itemize}
+\item Insert and Ctrl+Shift+N create a child scene, selected and opened for
+  naming; typing a name and Enter names it; new scenes are called
+  \emph{Scene}, \emph{Scene 2}, and so on.  Undoing all of it, and redoing
+  part of it, keeps the tree in step.
+\item F2 and a double click rename in place; a taken or blank name keeps the
+  old one, makes no command and says why on \texttt{status\_message}.
+\item Del on the root makes no command and says why, before anything is
+  asked; Del on a scene with nodes asks (the test answers no, then yes);
+  an empty scene goes without asking; undo brings a deleted scene back
+  with the scenes below it.
+\item A drop above, below and onto a scene moves it through
+  \texttt{MoveScene}; a drop onto itself or a scene below it is refused,
+  with a message, while dragging and on the drop.  Qt's drag runs a loop of
+  its own that waits for the window system, so these tests send the drag's
+  enter, move and drop events that Qt would send.
+\item With the tree in a main window whose Delete action has the key Del,
+  Del in the tree deletes the scene and not the window's selection.
+\end{itemize}
+
+For the parameter view:
+
+\begin{itemize}
+\item A node of every type of the library, and one of a test type with a
+  parameter of each of the eight types, gets the editor the table names,
+  showing the node's values, under a title with its type and id; none or
+  two selected nodes are said so.
+\item A value typed into a field, or into one component of a vector, is one
+  undo step; undo shows the old value again in the field.  A number typed
+  beyond the range (500 for a field of view that ends at 179, $-3$, $-2$
+  for a radius) is clamped, not mangled; a radius typed beyond its
+  slider's span gets a new span.
+\item A drag of a slider's handle, pressed, moved in twenty steps and
+  released, changes the value at every step and is exactly one undo step;
+  two drags are two; a drag past the end stops at the maximum.
+\item The check box, the list of options, the whole-number field and the
+  colour button (with the dialog answered by the test) edit through the
+  history, and undo shows the old values; undoing the node's addition
+  empties the view.
+\item Values set by commands from elsewhere are shown and make no command of
+  the view's own; the mouse wheel over an editor without the focus is left
+  to the scroll area.
+\end{itemize}
+
+Each of these tests was checked once against a broken panel: without the
+flag that keeps \texttt{show\_value} silent, without the gesture of a
+slider drag, without the clamping of a typed number, without placing the
+item of a created scene, without claiming the keys before the window's
+shortcuts, and without the filter of the wheel, some of them fail.

@@ -131,7 +131,8 @@ def test_insert_creates_a_child_scene_that_is_named_by_typing(qtbot, tree, docum
     assert intro.parent.name == "Operations" and document.scene is intro
     assert in_step(tree, document)
     tree.setFocus()
-    qtbot.keyClick(tree, Qt.Key.Key_N, Qt.KeyboardModifier.ControlModifier | Qt.KeyboardModifier.ShiftModifier)
+    control_shift = Qt.KeyboardModifier.ControlModifier | Qt.KeyboardModifier.ShiftModifier
+    qtbot.keyClick(tree, Qt.Key.Key_N, control_shift)
     qtbot.keyClick(name_editor(tree), Qt.Key.Key_Escape)
     tree.setFocus()
     qtbot.keyClick(tree, Qt.Key.Key_Insert)
@@ -535,7 +536,8 @@ def test_the_wheel_is_left_to_the_scroll_area_unless_an_editor_has_the_focus(vie
 
 
 def test_open_ranges_get_round_slider_spans():
-    radius, angle, shininess = Input("r", "float", minimum=0.0), Input("a", "float"), Input("s", "float", minimum=1.0)
+    radius, angle = Input("r", "float", minimum=0.0), Input("a", "float")
+    shininess = Input("s", "float", minimum=1.0)
     assert slider_span(radius, 0.62) == (0.0, 2.0)
     assert slider_span(angle, 35.0) == (-100.0, 100.0)
     assert slider_span(shininess, 40.0) == (1.0, 100.0)
