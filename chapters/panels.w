@@ -252,7 +252,10 @@ def selected_scene(self):
 A new scene is made below the selected one and called \texttt{Scene}, or
 \texttt{Scene 2}, \texttt{Scene 3} and so on if that name is taken, as file
 managers name a new folder.  It is selected at once and its name is opened
-for editing, so that the user's next keys name it.
+for editing, so that the user's next keys name it.  The editor is opened
+when Qt has finished handling the key or the menu that asked for the scene:
+a context menu gives the focus back to the tree as it closes, and an editor
+opened before that would lose the focus and close again at once.
 
 @d Find a free name for a new scene
 @{def free_scene_name(scenes, base="Scene"):
@@ -277,7 +280,7 @@ command of its own, so one undo takes back the name and a second the scene.
         item = self._items[command.scene]
         self.setCurrentItem(item, 0)
         self.scrollToItem(item)
-        self.editItem(item, 0)
+        QtCore.QTimer.singleShot(0, lambda: self.editItem(item, 0))
     return None if command is None else command.scene@| create_child @}
 
 Editing a name in place would normally write the typed text straight into
@@ -1167,6 +1170,9 @@ document's current scene.  The tests check:
   with a message, while dragging and on the drop.  Qt's drag runs a loop of
   its own that waits for the window system, so these tests send the drag's
   enter, move and drop events that Qt would send.
+\item The context menu, opened as a right click opens it, offers the three
+  actions with their keys, Delete only below the root; choosing
+  \emph{New child scene} leaves the new name open for typing.
 \item With the tree in a main window whose Delete action has the key Del,
   Del in the tree deletes the scene and not the window's selection.
 \end{itemize}

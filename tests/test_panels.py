@@ -90,6 +90,11 @@ def click(qtbot, tree, name, double=False):
         qtbot.mouseDClick(tree.viewport(), Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, centre)
 
 
+def editing(qtbot, tree):
+    """Wait until the tree has a scene's name open for editing."""
+    qtbot.waitUntil(lambda: tree.state() == QtWidgets.QAbstractItemView.State.EditingState, timeout=2000)
+
+
 def name_editor(tree):
     """The open editor of a scene's name."""
     editors = [child for child in tree.viewport().findChildren(QtWidgets.QLineEdit) if child.isVisible()]
@@ -125,7 +130,7 @@ def test_clicking_a_scene_makes_it_the_current_scene(qtbot, tree, document):
 def test_insert_creates_a_child_scene_that_is_named_by_typing(qtbot, tree, document):
     click(qtbot, tree, "Operations")
     qtbot.keyClick(tree, Qt.Key.Key_Insert)
-    assert tree.state() == QtWidgets.QAbstractItemView.State.EditingState
+    editing(qtbot, tree)
     type_name(qtbot, tree, "Intro")
     intro = document.project.scenes.find("Intro")
     assert intro.parent.name == "Operations" and document.scene is intro
@@ -133,9 +138,11 @@ def test_insert_creates_a_child_scene_that_is_named_by_typing(qtbot, tree, docum
     tree.setFocus()
     control_shift = Qt.KeyboardModifier.ControlModifier | Qt.KeyboardModifier.ShiftModifier
     qtbot.keyClick(tree, Qt.Key.Key_N, control_shift)
+    editing(qtbot, tree)
     qtbot.keyClick(name_editor(tree), Qt.Key.Key_Escape)
     tree.setFocus()
     qtbot.keyClick(tree, Qt.Key.Key_Insert)
+    editing(qtbot, tree)
     qtbot.keyClick(name_editor(tree), Qt.Key.Key_Escape)
     assert [scene.name for scene in intro.children] == ["Scene"]
     assert [scene.name for scene in intro.children[0].children] == ["Scene 2"]
@@ -266,10 +273,36 @@ def test_a_scene_cannot_be_dropped_into_itself_or_below_itself(tree, document):
     assert tree_shape(tree.topLevelItem(0)) == model_shape(scenes.root)
 
 
-def test_the_context_menu_offers_the_actions_with_their_keys(tree):
-    assert [action.text() for action in tree._actions] == ["New child scene", "Rename", "Delete"]
-    keys = [[key.toString() for key in action.shortcuts()] for action in tree._actions]
-    assert keys == [["Ins", "Ctrl+Shift+N"], ["F2"], ["Del"]]
+def context_menu(qtbot, tree, name, choice):
+    """Open the context menu on a scene as a right click does, note what it offers, choose choice."""
+    offered = {}
+
+    def choose():
+        menu = QtWidgets.QApplication.activePopupWidget()
+        offered.update({action.text(): (action.isEnabled(), action.shortcut().toString())
+                        for action in menu.actions()})
+        menu.setActiveAction(next(action for action in menu.actions() if action.text() == choice))
+        qtbot.keyClick(menu, Qt.Key.Key_Return)
+
+    QtCore.QTimer.singleShot(0, choose)
+    centre = tree.visualItemRect(item_of(tree, name)).center()
+    QtWidgets.QApplication.sendEvent(tree.viewport(), QtGui.QContextMenuEvent(
+        QtGui.QContextMenuEvent.Reason.Mouse, centre, tree.viewport().mapToGlobal(centre)))
+    return offered
+
+
+def test_the_context_menu_offers_the_actions_with_their_keys(qtbot, tree, document):
+    offered = context_menu(qtbot, tree, "Main", "New child scene")
+    assert offered == {"New child scene": (True, "Ins"), "Rename": (True, "F2"), "Delete": (False, "Del")}
+    assert [scene.name for scene in document.project.scenes.root.children][-1] == "Scene"
+    editing(qtbot, tree)
+    qtbot.keyClick(name_editor(tree), Qt.Key.Key_Escape)
+    tree.confirm_delete = lambda scene, count: True
+    offered = context_menu(qtbot, tree, "Replication", "Delete")
+    assert offered["Delete"] == (True, "Del")
+    assert [scene.name for scene in document.project.scenes] == ["Main", "Operations", "Scene"]
+    assert in_step(tree, document)
+    assert [key.toString() for key in tree.create_action.shortcuts()] == ["Ins", "Ctrl+Shift+N"]
 
 
 def test_the_tree_keeps_its_keys_from_the_windows_shortcuts(qtbot, document):
