@@ -19,12 +19,13 @@ FORBIDDEN_IN_DOMAIN = ("PyQt5", "OpenGL")
 
 
 def layer_of(module: str, path: Path) -> int:
-    """The layer of a dotted qde module name; a package's __main__ is its command-line front end (application)."""
+    """The layer of a dotted qde module name; a package's __main__ is its command-line front end
+    (application), or the user interface's own where the package is one (qde.editor)."""
     parts = module.split(".")
     if len(parts) < 2 or parts[1] not in LAYERS:
         return 0
     if path.name == "__main__.py" and module == ".".join(parts[:2]) + ".__main__":
-        return LAYERS["app"]
+        return max(LAYERS["app"], LAYERS[parts[1]])
     return LAYERS[parts[1]]
 
 
