@@ -560,15 +560,22 @@ def about(self):
 
 def versions(self):
     """QDE's version and those of Qt, PyQt, PyOpenGL and the GL driver in use."""
-    self.render_view.makeCurrent()
-    renderer = GL.glGetString(GL.GL_RENDERER) or b"(no GL context yet)"
-    version = GL.glGetString(GL.GL_VERSION) or b""
-    self.render_view.doneCurrent()
     return (f"QDE {qde.__version__}: signed distance scenes, compiled to GLSL "
             f"and rendered by sphere tracing.\n\n"
             f"Qt {QtCore.QT_VERSION_STR}, {QT_BINDING} {QtCore.PYQT_VERSION_STR}, "
             f"PyOpenGL {OpenGL.__version__}\n"
-            f"OpenGL: {renderer.decode()} ({version.decode()})")@| versions @}
+            f"OpenGL: {self.gl_renderer()} ({self._gl_string(GL.GL_VERSION)})")
+
+def gl_renderer(self):
+    """The name of the GL driver that draws the render view."""
+    return self._gl_string(GL.GL_RENDERER)
+
+def _gl_string(self, name):
+    self.render_view.makeCurrent()
+    try:
+        return (GL.glGetString(name) or b"(no GL context yet)").decode()
+    finally:
+        self.render_view.doneCurrent()@| versions gl_renderer @}
 
 \section{The time line}
 \label{sec:timeline}
@@ -810,7 +817,12 @@ and measures three things a user feels:
   preview at reduced resolution), from a refined view;
 \item[\texttt{topology\_edit\_frame}] the same for a change of the graph's
   shape: a sphere added and joined to the scene by a new union (one
-  command of six steps), and its undo, which compiles a new program each;
+  command of six steps), twenty times, each a shape the driver has not
+  compiled before;
+\item[\texttt{topology\_edit\_frame\_cached}] the same for undo and redo
+  of those edits, shapes the driver has compiled before: Mesa keeps
+  compiled shaders in a cache on disk, which the benchmark starts empty, in
+  a folder of its own, so that the first row measures first compilations;
 \item[\texttt{drag\_longest\_stall}] the longest time the user-interface
   thread did not come back to its event loop while a parameter was dragged
   for ten seconds, sixty steps a second, measured by a timer that ticks
@@ -831,6 +843,9 @@ value edit to first frame & \editorAt{value_edit_first_frame}{median} &
   \editorAt{value_edit_first_frame}{p95} & \editorVerdict{value_edit_first_frame} \\
 topology edit to frame & \editorAt{topology_edit_frame}{median} &
   \editorAt{topology_edit_frame}{p95} & \editorVerdict{topology_edit_frame} \\
+\quad the same, compiled before & \editorAt{topology_edit_frame_cached}{median} &
+  \editorAt{topology_edit_frame_cached}{p95} &
+  \editorVerdict{topology_edit_frame_cached} \\
 longest stall in a drag & \editorAt{drag_longest_stall}{median} &
   \editorAt{drag_longest_stall}{p95} & \editorVerdict{drag_longest_stall} \\
 \bottomrule
@@ -854,12 +869,13 @@ DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "editor.csv"
 EDITS, DRAGS, DRAG_SECONDS = 20, 3, 10.0
 GOALS_MS = {"value_edit_first_frame": 50.0, "topology_edit_frame": 300.0,
-            "drag_longest_stall": 100.0}
+            "topology_edit_frame_cached": 300.0, "drag_longest_stall": 100.0}
 
 
 def main():
     """Measure the editor on the demo; write the table and the numbers for the text."""
-    server = None
+    server, cache = None, tempfile.TemporaryDirectory()
+    os.environ["MESA_SHADER_CACHE_DIR"] = cache.name
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         server = VirtualDisplay()
     try:
@@ -904,14 +920,20 @@ running the event loop, as the editor does when it waits for the user.
     value = [_edit_to_frame(application, view, lambda i=i: document.do(
         commands.SetValue(scene, "dome", "radius", 0.55 + 0.05 * (i % 2))))
         for i in range(EDITS)]
-    topology = [_edit_to_frame(application, view, (lambda: _join_a_sphere(document))
-                               if i % 2 == 0 else document.undo) for i in range(EDITS)]
+    topology = [_edit_to_frame(application, view, lambda i=i: _join_a_sphere(document, i))
+                for i in range(EDITS)]
+    cached = [_edit_to_frame(application, view, document.redo if i % 2 else document.undo)
+              for i in range(EDITS)]
+    for _ in range(EDITS):
+        document.undo()
     stalls = [_longest_stall(application, document, scene) for _ in range(DRAGS)]
     size = f"{view.width()}$\\times${view.height()}"
-    renderer = window.versions().rsplit("OpenGL: ", 1)[1].split(" (")[0]
+    renderer = window.gl_renderer()
+    while document.undo():
+        pass
     window.close()
     return {"value_edit_first_frame": value, "topology_edit_frame": topology,
-            "drag_longest_stall": stalls}, size, renderer
+            "topology_edit_frame_cached": cached, "drag_longest_stall": stalls}, size, renderer
 
 
 def _wait(application, done, seconds=60.0):
@@ -938,12 +960,13 @@ picture stale, so its next paint starts again from the changed scene.
     return 1000.0 * (frames[0] - start)
 
 
-def _join_a_sphere(document):
+def _join_a_sphere(document, number):
     scene, library = document.scene, document.project.library
     graph = scene.graph
     shape = graph.connections_into("out", "shape")[0]
-    sphere = commands.AddNode(scene, library["sphere"], (900.0, 900.0), {"radius": 0.3})
-    union = commands.AddNode(scene, library["union"], (1000.0, 900.0))
+    x = 900.0 + 100.0 * number
+    sphere = commands.AddNode(scene, library["sphere"], (x, 900.0), {"radius": 0.3})
+    union = commands.AddNode(scene, library["union"], (x, 1000.0))
     document.do(commands.Batch("Join a sphere", [
         sphere, union, commands.Disconnect(scene, shape),
         commands.Connect(scene, shape.source, union, "a"),
