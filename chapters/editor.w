@@ -42,7 +42,7 @@ A test of the architecture chapter checks that no other module imports
 @o qde/editor/qt.py
 @{"""The one door through which QDE's user interface imports Qt (PyQt5 today)."""
 
-from PyQt5 import QtCore, QtGui, QtWidgets
+from PyQt5 import QtCore, QtGui, QtTest, QtWidgets
 from PyQt5.QtCore import Qt
 from PyQt5.QtCore import pyqtSignal as Signal
 from PyQt5.QtWidgets import QAction, QActionGroup, QOpenGLWidget, QShortcut
@@ -54,7 +54,7 @@ QT_BINDING = "PyQt5"
 
 
 __all__ = ["QAction", "QActionGroup", "QOpenGLWidget", "QShortcut", "QT_BINDING", "Qt",
-           "QtCore", "QtGui", "QtWidgets", "Signal", "use_gl33_core"]@}
+           "QtCore", "QtGui", "QtTest", "QtWidgets", "Signal", "use_gl33_core"]@}
 
 The renderer's shaders are GLSL 3.30, so every GL context the editor opens
 must be an OpenGL 3.3 core-profile one.  Qt takes the format of a widget's

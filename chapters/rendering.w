@@ -130,8 +130,24 @@ A surfaceless context is made current with no draw and no read surface.
     EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
                        self._context)@}
 
+A thread has one current context at a time, and through the
+vendor-neutral GL library that holds across APIs: while the EGL context is
+current, a GLX context (a Qt window's) cannot be made current on the same
+thread. \texttt{release} leaves the thread with no current context if
+the headless one is current (asking EGL to release a context that another
+API holds is itself refused); the next \texttt{headless\_context()} makes
+it current again.
+
 @d Release the headless context
-@{def close(self):
+@{def release(self):
+    """If this context is current in the calling thread, leave the thread with none
+    (this one stays open)."""
+    address = lambda context: ctypes.cast(context, ctypes.c_void_p).value  # noqa: E731
+    if address(EGL.eglGetCurrentContext()) == address(self._context):
+        EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
+                           EGL.EGL_NO_CONTEXT)
+
+def close(self):
     """Destroy the context; GL objects made in it are gone with it."""
     EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
                        EGL.EGL_NO_CONTEXT)
@@ -152,7 +168,13 @@ def headless_context():
     if _shared_context is None:
         _shared_context = HeadlessContext()
     _shared_context.make_current()
-    return _shared_context@| headless_context @}
+    return _shared_context
+
+
+def release_headless_context():
+    """Leave the calling thread without the headless context, if one was opened."""
+    if _shared_context is not None:
+        _shared_context.release()@| headless_context release_headless_context @}
 
 \section{Off-screen float targets}
 \label{sec:targets}

@@ -6,21 +6,18 @@ import pytest
 
 pytest.importorskip("PyQt5")
 
-from pytestqt.qt_compat import qt_api  # noqa: E402
 
 from qde.app import NODES_MIME_TYPE, Document, commands  # noqa: E402
 from qde.editor.graph_view import MAX_ZOOM, MIN_ZOOM, GraphView  # noqa: E402
 from qde.editor.node_items import ERROR_COLOUR, PORT_COLOURS, NodeItem  # noqa: E402
 from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt  # noqa: E402
+from harness import (at, drag, empty_spot, move_mouse, port_point, qtest,  # noqa: E402
+                     title_point)
 
 DEMO = Path(__file__).resolve().parent.parent / "build" / "qde" / "projects" / "demo.json"
 LEFT, MIDDLE, RIGHT = (Qt.MouseButton.LeftButton, Qt.MouseButton.MiddleButton,
                        Qt.MouseButton.RightButton)
 NO_KEYS = Qt.KeyboardModifier.NoModifier
-
-
-def qtest():
-    return qt_api.QtTest.QTest
 
 
 @pytest.fixture
@@ -69,60 +66,9 @@ def snapshot(view):
             graph(view).connections)
 
 
-def at(view, scene_point):
-    """The point of the viewport where scene_point is drawn."""
-    return view.mapFromScene(scene_point)
-
-
-def port_point(view, node_id, input=None):
-    item = view.node_item(node_id)
-    port = item.output if input is None else item.inputs[input]
-    return at(view, port.scenePos())
-
-
-def title_point(view, node_id):
-    return at(view, view.node_item(node_id).scenePos() + QtCore.QPointF(50.0, 10.0))
-
-
-def move_mouse(view, point, buttons=Qt.MouseButton.NoButton, modifier=NO_KEYS):
-    """Move the mouse over the viewport to point, with buttons held down.
-
-    QTest.mouseMove of Qt 5 moves the cursor, and the event that the move
-    causes holds no buttons, which ends a rubber band; so a move during a drag
-    is sent as Qt's own mouse event, with the buttons."""
-    if buttons == Qt.MouseButton.NoButton:
-        qtest().mouseMove(view.viewport(), point)
-        return
-    event = QtGui.QMouseEvent(QtCore.QEvent.Type.MouseMove, QtCore.QPointF(point),
-                              QtCore.QPointF(view.viewport().mapToGlobal(point)),
-                              Qt.MouseButton.NoButton, buttons, modifier)
-    QtWidgets.QApplication.sendEvent(view.viewport(), event)
-
-
-def drag(view, start, end, button=LEFT, steps=6, modifier=NO_KEYS, before_release=None):
-    """Press at start, move in steps to end, release: a real drag on the viewport."""
-    test = qtest()
-    test.mousePress(view.viewport(), button, modifier, start)
-    for step in range(1, steps + 1):
-        move_mouse(view, start + (end - start) * step / steps, button, modifier)
-    if before_release is not None:
-        before_release()
-    test.mouseRelease(view.viewport(), button, modifier, end)
-
-
 def frame_on(view, *node_ids):
     view.document.select_nodes(node_ids)
     view.frame_selection()
-
-
-def empty_spot(view):
-    """A point of the viewport with no item under it."""
-    for x in range(20, view.viewport().width(), 37):
-        for y in range(20, view.viewport().height(), 41):
-            spot = QtCore.QPoint(x, y)
-            if not view.items(QtCore.QRect(spot.x() - 12, spot.y() - 12, 24, 24)):
-                return spot
-    raise AssertionError("no empty spot in the view")
 
 
 # Drawing
