@@ -218,7 +218,8 @@ def _clear_compile_errors(self):
 The menus are the four of every desktop program, with Qt's standard key
 sequences, so that the shortcuts are those the user's platform expects.
 Redo answers to all three sequences that users bring along:
-Ctrl+Shift+Z, Ctrl+Y and the platform's own.  The Edit menu's node
+Ctrl+Shift+Z, Ctrl+Y and the platform's own, each once (a key sequence
+given twice to one action would be ambiguous, and Qt would run neither).  The Edit menu's node
 commands act on the node graph; where another panel has the keyboard and
 the key means something there (Del in the scene tree, Ctrl+C in a text
 field), that panel claims the key first, by Qt's shortcut-override rule.
@@ -272,7 +273,8 @@ self._action(self.menuBar().addMenu("&Help"), "&About QDE", self.about)@}
     """Add an action called text to menu, calling slot, with the shortcuts keys."""
     action = menu.addAction(text)
     action.triggered.connect(lambda checked=False: slot())
-    action.setShortcuts([QtGui.QKeySequence(key) for key in keys])
+    sequences = {QtGui.QKeySequence(key).toString(): QtGui.QKeySequence(key) for key in keys}
+    action.setShortcuts(list(sequences.values()))
     return action
 
 
@@ -667,8 +669,8 @@ python -m qde.editor [PROJECT.json] [--screenshot PNG]
 
 starts the editor, on the project if one is named and on a new document
 otherwise, and then offers to restore the work of a crashed editor.  A
-project that cannot be opened is reported in a message box and on the
-terminal, in one line, and the editor starts with a new document.
+project that cannot be opened is reported in a message box, and the editor
+starts with a new document.
 
 With \texttt{--screenshot} the editor opens the project, waits until the
 render view has refined its picture, writes a picture of the whole window
@@ -677,8 +679,9 @@ this chapter, and how \texttt{make run} shows the editor on a machine with
 no display: there, the editor starts a virtual X server of its own, Xvfb,
 for as long as it runs.  Without \texttt{--screenshot} and without a
 display it says so in one line and exits with status~1.  The screenshot
-run uses settings of its own, so that it neither reads nor changes the
-user's layout.
+run asks nothing: it uses settings of its own, so that it neither reads nor
+changes the user's layout, and a project it cannot open ends it with the one
+line and status~1.
 
 @o qde/editor/__main__.py
 @{"""python -m qde.editor [PROJECT.json] [--screenshot PNG]: start QDE's editor."""
@@ -738,13 +741,12 @@ if __name__ == "__main__":
         data = QtCore.QStandardPaths.StandardLocation.AppDataLocation
         recovery = Recovery(Path(QtCore.QStandardPaths.writableLocation(data)) / "recovery")
     window = MainWindow(settings, recovery)
-    window.show()
-    if arguments.project is not None and not window.open_file(arguments.project):
-        print(f"qde.editor: {window.statusBar().currentMessage()}", file=sys.stderr)
-        if arguments.screenshot is not None:
-            return 1
     if arguments.screenshot is not None:
-        return _take_screenshot(application, window, arguments.screenshot)
+        window.tell = lambda title, message: print(f"qde.editor: {message}", file=sys.stderr)
+    window.show()
+    opened = arguments.project is None or window.open_file(arguments.project)
+    if arguments.screenshot is not None:
+        return _take_screenshot(application, window, arguments.screenshot) if opened else 1
     window.offer_recovery()
     return application.exec()
 
@@ -1024,3 +1026,344 @@ with open(OUTPUT.with_name(OUTPUT.name + ".partial"), "w", newline="") as file:
     csv.writer(file).writerows(table)
 os.replace(OUTPUT.with_name(OUTPUT.name + ".partial"), OUTPUT)
 print(f"wrote {OUTPUT}")@}
+
+\section{How the editor is tested}
+\label{sec:editor-tests}
+
+The editor is tested as a user uses it: through the real window, under a
+virtual X server that the test harness starts, with real key presses and
+mouse drags sent to the widgets, and by looking at the pixels the render
+view shows.  The questions that a dialog would ask (a file name, what to do
+with unsaved changes) are answered by replacing the window's one method
+for each (section~\ref{sec:main-window}); everything else runs as it runs
+for the user.  The tests of the panels are in their chapters; this one
+tests the window and a whole session.
+
+@o tests/test_editor.py
+@{"""The editor's window, driven as a user drives it (chapter 'The editor')."""
+
+@<Imports of the editor tests@>
+
+
+@<Make a window with settings and a recovery folder of its own@>
+
+
+@<Test a whole session of a user@>
+
+
+@<Test the title, the Edit menu and the questions about unsaved work@>
+
+
+@<Test that bad files are reported and nothing is lost@>
+
+
+@<Test recovery, recent files and the layout across runs@>
+
+
+@<Test the editor's command line@>@}
+
+@d Imports of the editor tests
+@{import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from harness import drag, empty_spot, port_point, qtest, title_point
+
+from qde.app import Document, Recovery, commands
+from qde.editor.qt import Qt, QtCore, QtGui, use_gl33_core
+from qde.editor.window import MainWindow
+from qde.model.project import project_document
+
+BUILD = Path(__file__).resolve().parent.parent
+DEMO = BUILD / "qde" / "projects" / "demo.json"
+CTRL, SHIFT = Qt.KeyboardModifier.ControlModifier, Qt.KeyboardModifier.ShiftModifier
+
+use_gl33_core()
+
+
+def text(document):
+    """The document as the text of its file."""
+    return json.dumps(project_document(document.project), indent=2) + "\n"
+
+
+def shown(qtbot, window):
+    """The render view's picture once refined, as (H, W, 3) bytes."""
+    view = window.render_view
+    qtbot.waitUntil(lambda: view.is_refined, timeout=120000)
+    image = view.grab_image().convertToFormat(QtGui.QImage.Format.Format_RGB888)
+    rows = np.frombuffer(image.bits().asstring(image.sizeInBytes()), np.uint8)
+    rows = rows.reshape(image.height(), image.bytesPerLine())
+    return rows[:, :3 * image.width()].reshape(image.height(), image.width(), 3).copy()@}
+
+Each test gets a window whose settings and recovery files live in a
+folder of the test's own, so that no test sees another's layout, recent
+files or autosaves.  Its messages are collected rather than shown, and
+unsaved work is discarded when the test closes it, unless a test answers
+otherwise.
+
+@d Make a window with settings and a recovery folder of its own
+@{def settings_in(folder):
+    return QtCore.QSettings(str(folder / "editor.ini"), QtCore.QSettings.Format.IniFormat)
+
+
+@@pytest.fixture
+def window(qtbot, tmp_path):
+    made = MainWindow(settings_in(tmp_path), Recovery(tmp_path / "recovery"))
+    made.told = []
+    made.tell = lambda title, message: made.told.append(message)
+    made.ask_save_changes = lambda: "discard"
+    qtbot.addWidget(made)
+    made.show()
+    made.activateWindow()
+    qtbot.waitActive(made)
+    return made
+
+
+@@pytest.fixture
+def project(tmp_path):
+    """A copy of the demo that a test may change."""
+    path = tmp_path / "demo.json"
+    shutil.copy(DEMO, path)
+    return path@}
+
+The session is the one that the editor's issue asks for: open the demo;
+Tab, ``sphere'', Enter; connect the sphere into a union, which first means
+dragging the union's second input off the shape it had; set the sphere's
+radius in the parameter view; undo three times and redo once; save;
+reopen.  The file must then be the demo with a sphere added and the
+union's input free, which a fresh document reaches by two commands.  On
+the way the render view's picture must change with the radius and come
+back to the very same pixels when the radius is undone.
+
+@d Test a whole session of a user
+@{def test_a_user_builds_edits_undoes_saves_and_reopens(qtbot, window, project):
+    window.ask_path = lambda *question, **kind: str(project)
+    qtbot.keyClick(window, Qt.Key.Key_O, CTRL)
+    graph, parameters = window.graph_view, window.parameters
+    assert window.document.path == project
+    graph.setFocus()
+    spot = empty_spot(graph)
+    qtbot.mouseMove(graph.viewport(), spot)
+    qtbot.keyClick(graph, Qt.Key.Key_Tab)
+    qtbot.keyClicks(graph.search.field, "sphere")
+    qtbot.keyClick(graph.search.field, Qt.Key.Key_Return)
+    (sphere,) = window.document.selection
+    drag(graph, port_point(graph, "join_5", "b"), empty_spot(graph))
+    drag(graph, port_point(graph, sphere), port_point(graph, "join_5", "b"))
+    assert window.document.scene.graph.connections_into("join_5", "b")[0].source == sphere
+    connected = shown(qtbot, window)
+    click(graph, title_point(graph, sphere))
+    field = parameters.editors["radius"].field
+    field.setFocus()
+    field.selectAll()
+    qtbot.keyClicks(field, "0.4")
+    qtbot.keyClick(field, Qt.Key.Key_Return)
+    assert window.document.scene.graph.node(sphere).value("radius") == 0.4
+    assert (shown(qtbot, window) != connected).any()
+    click(graph, empty_spot(graph))
+    qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
+    assert np.array_equal(shown(qtbot, window), connected)
+    qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
+    qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
+    qtbot.keyClick(window, Qt.Key.Key_Z, CTRL | SHIFT)
+    qtbot.keyClick(window, Qt.Key.Key_S, CTRL)
+    assert not window.isWindowModified()
+    @<Build the document the session should have saved@>
+    assert project.read_text() == text(expected) == text(Document.open(project))
+
+
+def click(view, point):
+    qtest().mouseClick(view.viewport(), Qt.MouseButton.LeftButton,
+                       Qt.KeyboardModifier.NoModifier, point)@}
+
+@d Build the document the session should have saved
+@{expected = Document.open(DEMO)
+scene, library = expected.scene, expected.project.library
+position = window.document.scene.graph.node(sphere).position
+expected.do(commands.AddNode(scene, library["sphere"], position))
+expected.do(commands.Disconnect(scene, scene.graph.connections_into("join_5", "b")[0]))@}
+
+The title carries the file's name and Qt's modified mark; the Edit menu
+names what Undo and Redo would do; and every way out of a modified
+document asks first, and stays when the user cancels.
+
+@d Test the title, the Edit menu and the questions about unsaved work
+@{def test_the_title_and_the_edit_menu_follow_the_document(qtbot, window, project):
+    window.open_file(project)
+    assert window.windowTitle() == "demo.json[*] — QDE" and not window.isWindowModified()
+    assert not window.undo_action.isEnabled()
+    window.document.do(commands.SetValue(window.document.scene, "dome", "radius", 0.7))
+    assert window.isWindowModified() and window.undo_action.text() == "&Undo Set dome.radius"
+    qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
+    assert not window.isWindowModified() and window.redo_action.text() == "&Redo Set dome.radius"
+    qtbot.keyClick(window, Qt.Key.Key_Y, CTRL)
+    assert window.isWindowModified()
+
+
+@@pytest.mark.parametrize("answer, stays", [("cancel", True), ("discard", False),
+                                           ("save", False)])
+def test_leaving_a_modified_document_asks_first(qtbot, window, project, answer, stays):
+    window.open_file(project)
+    window.document.do(commands.SetValue(window.document.scene, "dome", "radius", 0.7))
+    questions = []
+    window.ask_save_changes = lambda: questions.append(answer) or answer
+    window.new_document()
+    assert questions == [answer]
+    assert (window.document.path == project) is stays
+    assert (Document.open(project).scene.graph.node("dome").value("radius") == 0.7) is (
+        answer == "save")
+
+
+def test_closing_a_modified_document_that_the_user_keeps_leaves_the_window_open(window):
+    window.document.do(commands.SetValue(window.document.scene, "sphere", "radius", 2.0))
+    window.ask_save_changes = lambda: "cancel"
+    assert not window.close() and window.isVisible()@}
+
+Every kind of mistake that the loader refuses is tried on the window: the
+message names the file and the place, it is shown, and the document that
+was open stays open.  A failed save says why and leaves the old file as it
+was.  An exported picture is the one that the command line renders.
+
+@d Test that bad files are reported and nothing is lost
+@{BAD = {
+    "not JSON": ("{", "line 1, column 2"),
+    "not a project": ("[]", "expected an object"),
+    "a wrong version": ('{"version": 7, "scenes": []}', "version: expected one of 1"),
+    "no scene": ('{"version": 1, "scenes": []}', "at least one scene"),
+    "an unknown node": ('{"version": 1, "scenes": [{"name": "M", "parent": null, '
+                        '"nodes": [{"id": "a", "type": "blob"}]}]}', "scenes[0].nodes[0].type"),
+    "a bad value": ('{"version": 1, "scenes": [{"name": "M", "parent": null, "nodes": '
+                    '[{"id": "a", "type": "sphere", "inputs": {"radius": "big"}}]}]}',
+                    "scenes[0].nodes[0].inputs.radius: expected a number, got 'big'"),
+    "a cycle": ('{"version": 1, "scenes": [{"name": "M", "parent": null, "nodes": ['
+                '{"id": "a", "type": "translate"}, {"id": "b", "type": "translate"}], '
+                '"connections": [{"from": "a", "to": "b", "input": "shape"}, '
+                '{"from": "b", "to": "a", "input": "shape"}]}]}', "would close a cycle"),
+    "an unknown parent": ('{"version": 1, "scenes": [{"name": "M", "parent": null}, '
+                          '{"name": "N", "parent": "X"}]}', "no scene called 'X'"),
+}
+
+
+@@pytest.mark.parametrize("kind", BAD)
+def test_a_bad_file_is_reported_by_place_and_the_open_document_stays(window, tmp_path,
+                                                                      project, kind):
+    window.open_file(project)
+    before = text(window.document)
+    bad = tmp_path / "bad.json"
+    bad.write_text(BAD[kind][0])
+    assert not window.open_file(bad)
+    assert len(window.told) == 1 and window.told[0].startswith(f"{bad}: ")
+    assert BAD[kind][1] in window.told[0]
+    assert window.document.path == project and text(window.document) == before
+
+
+def test_a_missing_file_and_a_failed_save_are_reported_and_keep_the_old_file(window, project,
+                                                                            tmp_path):
+    assert not window.open_file(tmp_path / "missing.json")
+    assert "cannot be read" in window.told[-1]
+    window.open_file(project)
+    before = project.read_text()
+    window.document.do(commands.SetValue(window.document.scene, "dome", "radius", 0.7))
+    window.ask_path = lambda *question, **kind: str(tmp_path / "no folder" / "x.json")
+    assert not window.save_as()
+    assert "cannot be written" in window.told[-1]
+    assert window.isWindowModified() and project.read_text() == before
+
+
+def test_an_exported_picture_is_the_one_the_command_line_renders(window, project, tmp_path):
+    window.open_file(project)
+    assert window.export_image(tmp_path / "editor.png", 96, 54)
+    environment = dict(os.environ, PYTHONPATH=str(BUILD))
+    subprocess.run([sys.executable, "-m", "qde.render", str(project), "--size", "96x54",
+                    "-o", str(tmp_path / "cli.png")], env=environment, check=True)
+    exported, rendered = (QtGui.QImage(str(tmp_path / name)) for name in ("editor.png",
+                                                                          "cli.png"))
+    assert exported.size() == QtCore.QSize(96, 54) and exported == rendered@}
+
+A recovery file left by a crashed editor is offered at the next start and
+restores the edits; whatever the answer, it is asked once.  The recent
+files and the layout outlive the window, in its settings.
+
+@d Test recovery, recent files and the layout across runs
+@{@@pytest.mark.parametrize("restore", [True, False])
+def test_the_work_of_a_crashed_editor_is_offered_once(qtbot, window, tmp_path, project,
+                                                      restore):
+    crashed = Document.open(project)
+    crashed.do(commands.SetValue(crashed.scene, "dome", "radius", 0.7))
+    Recovery(tmp_path / "recovery").autosave(crashed)
+    orphan = tmp_path / "recovery" / "recovery-999999999.json"
+    (tmp_path / "recovery" / f"recovery-{os.getpid()}.json").rename(orphan)
+    window.ask_restore = lambda path: restore
+    assert window.offer_recovery() is restore
+    if restore:
+        assert window.document.modified and window.document.path == project
+        assert text(window.document) == text(crashed)
+    assert not orphan.exists() and not window.offer_recovery()
+
+
+def test_the_autosave_writes_the_changes_and_a_save_removes_them(window, project):
+    window.open_file(project)
+    window.document.do(commands.SetValue(window.document.scene, "dome", "radius", 0.7))
+    window.autosave()
+    restored = Recovery.restore(window.recovery.path)
+    assert text(restored) == text(window.document)
+    qtbot_free_save = window.save()
+    assert qtbot_free_save and not window.recovery.path.exists()
+
+
+def test_recent_files_and_the_layout_outlive_the_window(qtbot, tmp_path, project):
+    first = MainWindow(settings_in(tmp_path), Recovery(tmp_path / "recovery"))
+    qtbot.addWidget(first)
+    first.show()
+    first.open_file(project)
+    first.docks["timeline"].hide()
+    first.close()
+    second = MainWindow(settings_in(tmp_path), Recovery(tmp_path / "recovery"))
+    qtbot.addWidget(second)
+    second.show()
+    assert second.recent_files() == [str(project.resolve())]
+    assert [a.text() for a in second.recent_menu.actions()] == [str(project.resolve())]
+    assert not second.docks["timeline"].isVisible()
+    second.reset_layout()
+    assert second.docks["timeline"].isVisible()@}
+
+The command line is tested as a user starts it, in a process of its own:
+with no display and no \texttt{--screenshot} it says so in one line;
+with \texttt{--screenshot} it writes the picture of the window, here with
+a virtual X server of its own; and a bad project is one line, not a
+traceback.
+
+@d Test the editor's command line
+@{def editor(*arguments, display=None):
+    environment = {key: value for key, value in os.environ.items()
+                   if key not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    environment["PYTHONPATH"] = str(BUILD)
+    return subprocess.run([sys.executable, "-m", "qde.editor", *map(str, arguments)],
+                          env=environment, capture_output=True, text=True, timeout=300)
+
+
+def test_without_a_display_the_editor_says_so_in_one_line():
+    done = editor(DEMO)
+    assert done.returncode == 1 and done.stderr.strip().count("\n") == 0
+    assert "no display" in done.stderr
+
+
+def test_a_screenshot_shows_the_whole_window_with_the_demo(tmp_path):
+    done = editor(DEMO, "--screenshot", tmp_path / "editor.png")
+    assert done.returncode == 0, done.stderr
+    picture = QtGui.QImage(str(tmp_path / "editor.png"))
+    assert picture.width() >= 1200 and picture.height() >= 700
+
+
+def test_a_bad_project_on_the_command_line_is_one_line(tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text("{")
+    done = editor(bad, "--screenshot", tmp_path / "editor.png")
+    assert done.returncode == 1 and "Traceback" not in done.stderr
+    assert f"{bad}: line 1, column 2" in done.stderr
+    assert not (tmp_path / "editor.png").exists()@}
