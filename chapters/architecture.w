@@ -33,13 +33,14 @@ Renderer & Runs the generated shader by sphere tracing, on screen or
   headless. & \texttt{qde.render} \\
 Project files & Read and write JSON documents safely; the project format itself
   belongs to the model. & \texttt{qde.storage} \\
-Editor & The application in which scenes are built. & \texttt{qde.editor}$^*$ \\
+Application & The open document, undoable commands, clipboard and recovery. &
+  \texttt{qde.app} \\
+Editor & The application in which scenes are built. & \texttt{qde.editor} \\
 Player & Shows a finished project on its own. & \texttt{qde.player}$^*$ \\
 \bottomrule
 \end{tabular}
 
-{\footnotesize $^*$\,Not written yet: until the editor exists, \texttt{make run}
-renders the demo project headlessly to \texttt{build/demo.png}.}
+{\footnotesize $^*$\,Not written yet.}
 \end{center}
 
 Two things have changed against the original.  The compiler is a component of
@@ -61,7 +62,8 @@ are \emph{relaxed} \cite{larman-uml}.  No layer uses a layer above it.
 Layer & What lives there & Packages \\
 \midrule
 User interface & windows, views, widgets & \texttt{qde.editor}, \texttt{qde.player} \\
-Application & commands, front ends & \texttt{qde.bench}, \texttt{\_\_main\_\_} \\
+Application & documents, commands, front ends & \texttt{qde.app}, \texttt{qde.bench},
+  \texttt{\_\_main\_\_} \\
 Domain & the model and the compiler; pure Python and numpy &
   \texttt{qde.model}, \texttt{qde.compiler} \\
 Technical services & OpenGL, files & \texttt{qde.render}, \texttt{qde.storage} \\
@@ -75,6 +77,9 @@ inside other packages: a package's \texttt{\_\_main\_\_} module, which is its
 command-line front end (\texttt{python -m qde.render} loads a project, compiles
 it and renders it, and so uses every layer below), and the benchmarks of
 \texttt{qde.bench}, which drive the compiler and the renderer as a user would.
+The editor's command line (\texttt{python -m qde.editor}) and its benchmark
+are the exception that proves the rule: they open the editor's window, so
+they belong to the user interface, with the window.
 
 The placement of the technical services \emph{below} the domain looks odd at
 first: surely the renderer uses the model, not the other way round?  It does
@@ -84,8 +89,9 @@ that the domain imports neither Qt nor OpenGL.  It keeps the model testable on
 any machine, with no window and no graphics card, and it keeps the editor and
 the player two thin shells around the same core.  A test,
 \texttt{tests/test\_architecture.py}, reads every tangled module and fails when
-a module imports from a layer above its own, or when the domain imports Qt or
-OpenGL.
+a module imports from a layer above its own, when the domain imports Qt or
+OpenGL, or when any module but the editor's one door to Qt,
+\texttt{qde.editor.qt} (section~\ref{sec:qt-door}), imports PyQt.
 
 \section{The package}
 
@@ -99,7 +105,8 @@ defines it.
 Layers, each using only the layers below it:
 
 - user interface: qde.editor, qde.player (to come)
-- application: qde.bench, and each package's __main__ (its command line)
+- application: qde.app (documents, commands, undo), qde.bench, and each package's
+  __main__ (its command line)
 - domain: qde.model (node definitions, node graph, scenes), qde.compiler
 - technical services: qde.render (OpenGL), qde.storage (JSON documents on disk)
 - foundation: qde.foundation (value types, change signals)

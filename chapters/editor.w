@@ -767,8 +767,9 @@ def _take_screenshot(application, window, path):
 
 The virtual X server is started with \texttt{-displayfd}, by which Xvfb
 itself chooses a free display number and tells it through a pipe, so two
-servers started at once never collide.  The test harness uses the same
-class.
+servers started at once never collide, and with \texttt{-terminate}, by
+which it ends when its last client has gone, so that it cannot outlive the
+program that started it.  The test harness uses the same class.
 
 @o qde/editor/display.py
 @{"""A virtual X server (Xvfb) for a run with no display."""
@@ -785,7 +786,8 @@ class VirtualDisplay:
                              "(make setup installs it)")
         read, write = os.pipe()
         self._server = subprocess.Popen(
-            ["Xvfb", "-displayfd", str(write), "-screen", "0", size, "-nolisten", "tcp"],
+            ["Xvfb", "-displayfd", str(write), "-screen", "0", size, "-nolisten", "tcp",
+             "-terminate"],
             pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         os.close(write)
         number = b""

@@ -26,12 +26,12 @@ QDE is to have two faces.  The \emph{editor} is where a scene is built: a node
 graph whose nodes are primitives, operations, transforms, materials, lights and
 a camera; a scene graph that organises scenes into a tree; and a time line that
 sequences them.  The \emph{player} shows the finished work on its own, without
-the editor.  Neither face exists yet.  This document builds what both of them
-stand on, and spends most of its pages there: the model of scenes and node
-graphs, the compiler that turns a node graph into a shader, and the renderer
-that runs it, on screen or headless, together with the reference renderer and
-the measurements that check it.  Until the editor exists, \texttt{make run}
-renders the bundled demo project into a picture.
+the editor.  This document builds what both of them stand on: the model of
+scenes and node graphs, the compiler that turns a node graph into a shader,
+and the renderer that runs it, on screen or headless, together with the
+reference renderer and the measurements that check it; and then the editor
+itself, which \texttt{make run} starts on the bundled demo project.  The
+player is still to come.
 
 \section{The problem}
 
@@ -85,6 +85,9 @@ the layers they live in.  Chapter~\ref{chap:building} explains how the document
 and the program are built from the same sources.  The chapters after them
 follow the data: from the small foundation and the node definitions, through
 the node graph, scenes and the node library, to the compiler, the renderer,
-the reference renderer and the demo project.  The last two chapters measure
+the reference renderer and the demo project.  Two chapters then measure
 the renderer: its speed against its error, and its behaviour on the hard cases
-where sphere tracing is known to go wrong.
+where sphere tracing is known to go wrong.  The last chapters build the
+editor: the application layer of commands and undo
+(chapter~\ref{chap:application}), the main window
+(chapter~\ref{chap:editor}) and its panels.

@@ -27,8 +27,10 @@ def pytest_configure(config):
 
 
 def pytest_unconfigure(config):
-    """Stop the X server of the session."""
-    if _server is not None:
+    """Stop the X server of the session, unless Qt still holds a connection to it: Qt's
+    application lives until the interpreter exits, and the server (started with -terminate)
+    ends by itself when that last client goes; killing it first would make Qt abort."""
+    if _server is not None and QtWidgets.QApplication.instance() is None:
         _server.stop()
 
 
