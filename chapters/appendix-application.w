@@ -4,7 +4,8 @@ The package \texttt{qde.app} gathers the names that the user interface
 uses.
 
 @o qde/app/__init__.py
-@{"""The application layer: the open document, undoable commands, clipboard and recovery.
+@{"""The application layer: the open document, undoable commands, clipboard and
+recovery.
 
 No Qt and no OpenGL: everything here is tested without a window."""
 
@@ -14,8 +15,8 @@ from qde.app.document import Document
 from qde.app.history import Command, History
 from qde.app.recovery import Recovery
 
-__all__ = ["Command", "Document", "History", "NODES_MIME_TYPE", "Recovery", "commands",
-           "copy_nodes", "read_nodes"]@}
+__all__ = ["Command", "Document", "History", "NODES_MIME_TYPE", "Recovery",
+           "commands", "copy_nodes", "read_nodes"]@}
 
 @d Imports of the history module
 @{from qde.foundation import Signal@}

@@ -36,7 +36,8 @@ import tempfile
 import time
 from pathlib import Path
 
-import qde.render  # noqa: F401  (chooses PyOpenGL's platform before OpenGL is imported)
+# qde.render chooses PyOpenGL's platform before OpenGL is imported
+import qde.render  # noqa: F401
 from qde.app import Recovery
 from qde.editor.display import VirtualDisplay
 from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
@@ -60,7 +61,8 @@ from pathlib import Path
 import numpy
 
 import qde
-import qde.render  # noqa: F401  (chooses PyOpenGL's platform before OpenGL is imported)
+# qde.render chooses PyOpenGL's platform before OpenGL is imported
+import qde.render  # noqa: F401
 from qde.app import Recovery, commands
 from qde.bench.machine import processor
 from qde.editor.display import VirtualDisplay

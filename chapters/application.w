@@ -50,7 +50,8 @@ the document hands out once per press of the mouse
 
 
 class History:
-    """The commands done and undone, with the point at which the document was saved."""
+    """The commands done and undone, with the point at which the document was
+    saved."""
 
     def __init__(self):
         self._done = []
@@ -62,17 +63,20 @@ class History:
 
     @<Undo and redo the latest command@>
 
-    @<Say what undo and redo would do, and whether the document is saved@>@| History @}
+    @<Say what undo and redo would do, and whether the document is saved@>
+@| History @}
 
 @d The command that every change of a project is
 @{class Command:
-    """One undoable change of a project: do() makes it (again), undo() takes it back."""
+    """One undoable change of a project: do() makes it (again), undo() takes it
+    back."""
 
     text = ""
     merge_key = None
 
     def do(self):
-        """Make the change; raise GraphError or SceneError, changing nothing, if refused."""
+        """Make the change; raise GraphError or SceneError, changing nothing, if
+        refused."""
         raise NotImplementedError
 
     def undo(self):
@@ -80,7 +84,8 @@ class History:
         raise NotImplementedError
 
     def merge(self, later):
-        """Fold a later command with the same merge_key into this one; False if not."""
+        """Fold a later command with the same merge_key into this one; False if
+        not."""
         return False@| Command @}
 
 A command that the model refuses raises in \texttt{do} and is not
@@ -111,7 +116,8 @@ saved state reachable by undo.
 
 @d Undo and redo the latest command
 @{def undo(self):
-    """Take back the latest command; returns it (None when there is nothing to undo)."""
+    """Take back the latest command; returns it (None when there is nothing to
+    undo)."""
     if not self._done:
         return None
     command = self._done.pop()
@@ -161,7 +167,8 @@ was, including the order of its nodes and connections, so that the saved
 file after an undo is the file of before, byte for byte.
 
 @o qde/app/commands.py
-@{"""The undoable commands of the editor: every change of a project is one of these."""
+@{"""The undoable commands of the editor: every change of a project is one of
+these."""
 
 @<Imports of the commands module@>
 
@@ -224,8 +231,10 @@ order, then the connections, so that each lands where it was.
 
     def __init__(self, scene, node_ids):
         self.scene, self.node_ids = scene, tuple(dict.fromkeys(node_ids))
-        names = [scene.graph.node(node_id).definition.name for node_id in self.node_ids]
-        self.text = f"Delete {names[0]}" if len(names) == 1 else f"Delete {len(names)} nodes"
+        names = [scene.graph.node(node_id).definition.name
+                 for node_id in self.node_ids]
+        self.text = (f"Delete {names[0]}" if len(names) == 1
+                     else f"Delete {len(names)} nodes")
 
     def do(self):
         graph, gone = self.scene.graph, set(self.node_ids)
@@ -239,7 +248,8 @@ order, then the connections, so that each lands where it was.
     def undo(self):
         graph = self.scene.graph
         for index, node in self._nodes:
-            graph.add_node(node.definition, node.values, node.position, node.id, index)
+            graph.add_node(node.definition, node.values, node.position, node.id,
+                           index)
         for index, c in self._connections:
             graph.connect(c.source, c.target, c.input, index)@| RemoveNodes @}
 
@@ -255,7 +265,8 @@ when the connection is made.
     """Feed the output of node source into the port called input of node target."""
 
     def __init__(self, scene, source, target, input):
-        self.scene, self.source, self.target, self.input = scene, source, target, input
+        self.scene, self.source = scene, source
+        self.target, self.input = target, input
         self.text = f"Connect {_named(source)} to {_named(target)}.{input}"
 
     def do(self):
@@ -276,7 +287,8 @@ class Disconnect(Command):
 
     def __init__(self, scene, connection):
         self.scene, self.connection = scene, connection
-        self.text = f"Disconnect {connection.source} from {connection.target}.{connection.input}"
+        self.text = (f"Disconnect {connection.source} from "
+                     f"{connection.target}.{connection.input}")
 
     def do(self):
         self._index = self.scene.graph.connections.index(self.connection)
@@ -284,7 +296,8 @@ class Disconnect(Command):
 
     def undo(self):
         c = self.connection
-        self.scene.graph.connect(c.source, c.target, c.input, self._index)@| Connect Disconnect @}
+        self.scene.graph.connect(c.source, c.target, c.input,
+                                 self._index)@| Connect Disconnect @}
 
 Setting a value remembers the value of before the first time it runs.  A
 later step of the same drag of the same parameter is folded in by taking
@@ -311,7 +324,8 @@ its value; the value of before stays the one of before the drag.
         self.scene.graph.set_value(self.node_id, self.name, self._before)
 
     def merge(self, later):
-        if (later.scene, later.node_id, later.name) != (self.scene, self.node_id, self.name):
+        if ((later.scene, later.node_id, later.name)
+                != (self.scene, self.node_id, self.name)):
             return False
         self.value = later.value
         return True@| SetValue @}
@@ -361,7 +375,8 @@ is refused with the place of its mistake.  Output nodes are not copied: a
 graph has one, and a pasted second one would be refused.
 
 @o qde/app/clipboard.py
-@{"""Nodes on the clipboard: a part of a scene, as the text of a project file's scene."""
+@{"""Nodes on the clipboard: a part of a scene, as the text of a project file's
+scene."""
 
 @<Imports of the clipboard module@>
 
@@ -375,11 +390,12 @@ NODES_MIME_TYPE = "application/x-qde-nodes"
 
 @d Write copied nodes as text
 @{def copy_nodes(scene, node_ids):
-    """The nodes of node_ids in scene (not the output node) and the connections between
-    them, as clipboard text."""
+    """The nodes of node_ids in scene (not the output node) and the connections
+    between them, as clipboard text."""
     kept = {node.id for node in scene.graph.nodes
             if node.id in set(node_ids) and node.definition.output is not None}
-    return json.dumps({"qde": "nodes", **graph_document(scene.graph, kept)}, indent=1)@| copy_nodes @}
+    return json.dumps({"qde": "nodes", **graph_document(scene.graph, kept)},
+                      indent=1)@| copy_nodes @}
 
 The pasted text is read into a new, empty graph first.  Every check of the
 model runs there, and only a part that passes them all reaches the scene.
@@ -483,7 +499,9 @@ without one gets a camera node, connected to its output.
                       for name, value in values.items()])
     x, y = output.position
     adding = AddNode(scene, library["camera"], (x - 220.0, y + 120.0), values)
-    return Batch("Set Camera from View", [adding, Connect(scene, adding, output.id, "camera")])@| set_camera @}
+    return Batch("Set Camera from View",
+                 [adding,
+                  Connect(scene, adding, output.id, "camera")])@| set_camera @}
 
 \section{The commands of the scene tree}
 
@@ -518,6 +536,17 @@ it.
 @<Rename, delete and move a scene@>@| CreateScene @}
 
 @d Rename, delete and move a scene
+@{@<Rename a scene, undoably@>
+
+
+@<Delete a scene with the scenes below it, undoably@>
+
+
+@<Move a scene to another place in the tree, undoably@>@}
+
+Renaming remembers the name of before, so that undo can give it back.
+
+@d Rename a scene, undoably
 @{class RenameScene(Command):
     """Give a scene a new name."""
 
@@ -530,10 +559,13 @@ it.
         self.scenes.rename(self.scene, self.name)
 
     def undo(self):
-        self.scenes.rename(self.scene, self._before)
+        self.scenes.rename(self.scene, self._before)@| RenameScene @}
 
+Deleting remembers the place of the scene among its siblings; undo puts
+the very same scene object back there, with the scenes below it.
 
-class DeleteScene(Command):
+@d Delete a scene with the scenes below it, undoably
+@{class DeleteScene(Command):
     """Remove a scene and the scenes below it."""
 
     def __init__(self, scenes, scene):
@@ -546,14 +578,17 @@ class DeleteScene(Command):
         self.scenes.delete(self.scene)
 
     def undo(self):
-        self.scenes.restore(self.scene, self._parent, self._index)
+        self.scenes.restore(self.scene, self._parent, self._index)@| DeleteScene @}
 
+Moving remembers the parent and the place of before in the same way.
 
-class MoveScene(Command):
+@d Move a scene to another place in the tree, undoably
+@{class MoveScene(Command):
     """Put a scene at index among the children of parent."""
 
     def __init__(self, scenes, scene, parent, index):
-        self.scenes, self.scene, self.parent, self.index = scenes, scene, parent, index
+        self.scenes, self.scene = scenes, scene
+        self.parent, self.index = parent, index
         self.text = f"Move Scene {scene.name}"
 
     def do(self):
@@ -562,7 +597,7 @@ class MoveScene(Command):
         self.scenes.move(self.scene, self.index, self.parent)
 
     def undo(self):
-        self.scenes.move(self.scene, self._index, self._parent)@| RenameScene DeleteScene MoveScene @}
+        self.scenes.move(self.scene, self._index, self._parent)@| MoveScene @}
 
 \section{The open document}
 \label{sec:document}
@@ -579,7 +614,8 @@ user looks at another scene or selects other nodes, and
 Edit menu may have to change.
 
 @o qde/app/document.py
-@{"""The open document: a project with its file, history, current scene and selection."""
+@{"""The open document: a project with its file, history, current scene and
+selection."""
 
 @<Imports of the document module@>
 
@@ -642,7 +678,8 @@ steps of one drag merge.
 
 @d Run, undo and redo commands on the document
 @{def do(self, command):
-    """Run command and record it in the history; a refusal raises and changes nothing."""
+    """Run command and record it in the history; a refusal raises and changes
+    nothing."""
     self.history.push(command)
     return self._changed(command)
 
@@ -655,7 +692,8 @@ def redo(self):
     return self._changed(self.history.redo())
 
 def gesture(self):
-    """A number not handed out before: the commands of one drag share it in merge_key."""
+    """A number not handed out before: the commands of one drag share it in
+    merge_key."""
     return next(self._gestures)
 
 def _changed(self, command):
@@ -679,7 +717,8 @@ of nodes of the current scene, and it is announced only when it changes.
         self.scene_changed.emit(scene)
 
 def select_nodes(self, node_ids):
-    """Make the nodes of node_ids (those that exist in the current scene) the selection."""
+    """Make the nodes of node_ids (those that exist in the current scene) the
+    selection."""
     present = {node.id for node in self.scene.graph.nodes}
     selection = frozenset(node_id for node_id in node_ids if node_id in present)
     if selection != self.selection:
@@ -701,7 +740,8 @@ present state of the history as the saved one.
 
 @d Save the document and say whether it is modified
 @{def save(self, path=None):
-    """Write the project to path (default: its own file); ProjectError says why not."""
+    """Write the project to path (default: its own file); ProjectError says why
+    not."""
     path = Path(path) if path is not None else self.path
     if path is None:
         raise ProjectError("the document has no file yet: save it under a name")
@@ -811,7 +851,8 @@ is reported like a broken project and can be thrown away.
 @d Restore a document from a recovery file
 @{@@staticmethod
 def restore(path, library=None):
-    """The document saved in the recovery file at path (modified, with its old file)."""
+    """The document saved in the recovery file at path (modified, with its old
+    file)."""
     document = read_document(path, ProjectError)
     document.only("qde", "path", "project")
     document.field("qde").choice("recovery")
@@ -834,8 +875,8 @@ text of the saved file; the third, a long random session of the user, and
 the last, saving and recovery under \texttt{SIGKILL}.
 
 @o tests/test_application.py
-@{"""The application layer of chapter 'The application layer': commands, history, documents,
-clipboard and recovery, without a window."""
+@{"""The application layer of chapter 'The application layer': commands, history,
+documents, clipboard and recovery, without a window."""
 
 @<Imports of the application tests@>
 
@@ -887,7 +928,20 @@ def text(document):
     """The document as the text of its file."""
     return json.dumps(project_document(document.project), indent=2)@}
 
+The history is tested in two parts: the names of the commands and the saved
+state first, then the merging of the steps of a drag.
+
 @d Test the history's undo, redo, merging and saved state
+@{@<Test that undo and redo name the command and track the saved state@>
+
+
+@<Test that the steps of a drag merge into one undo step@>@}
+
+Undo and redo name the command they would run, and the document knows
+whether it is the one saved, even after the saved state was thrown away
+with the commands undone.
+
+@d Test that undo and redo name the command and track the saved state
 @{def test_undo_and_redo_name_the_command_and_track_the_saved_state(tmp_path):
     document = Document.open(DEMO)
     scene = document.scene
@@ -905,20 +959,25 @@ def text(document):
     assert document.modified and not document.history.redo_text
     while document.undo():
         pass
-    assert document.modified, "the saved state was thrown away with the redo branch"
+    assert document.modified, "the saved state was thrown away with the redo branch"@}
 
+The steps of one drag are one undo step, two drags are two, and a drag that
+goes on after a save does not fold itself into the saved state.
 
-def test_the_steps_of_one_drag_are_one_undo_step_and_two_drags_are_two():
+@d Test that the steps of a drag merge into one undo step
+@{def test_the_steps_of_one_drag_are_one_undo_step_and_two_drags_are_two():
     document = Document.open(DEMO)
     scene, before = document.scene, text(Document.open(DEMO))
     for drag in range(2):
         token = document.gesture()
         for step in range(5):
-            document.do(commands.SetValue(scene, "dome", "radius", 0.5 + 0.1 * step + drag,
+            document.do(commands.SetValue(scene, "dome", "radius",
+                                          0.5 + 0.1 * step + drag,
                                           merge_key=("value", token)))
         token = document.gesture()
         for step in range(5):
-            document.do(commands.MoveNodes(scene, {"dome": (step, drag), "blend": (0, step)},
+            document.do(commands.MoveNodes(scene,
+                                           {"dome": (step, drag), "blend": (0, step)},
                                            merge_key=("move", token)))
     assert scene.graph.node("dome").value("radius") == pytest.approx(1.9)
     for _ in range(2 * 2):
@@ -929,9 +988,11 @@ def test_the_steps_of_one_drag_are_one_undo_step_and_two_drags_are_two():
 def test_a_drag_after_a_save_does_not_merge_into_the_saved_state(tmp_path):
     document = Document.open(DEMO)
     key = ("value", document.gesture())
-    document.do(commands.SetValue(document.scene, "dome", "radius", 0.6, merge_key=key))
+    document.do(commands.SetValue(document.scene, "dome", "radius", 0.6,
+                                  merge_key=key))
     document.save(tmp_path / "saved.json")
-    document.do(commands.SetValue(document.scene, "dome", "radius", 0.7, merge_key=key))
+    document.do(commands.SetValue(document.scene, "dome", "radius", 0.7,
+                                  merge_key=key))
     document.undo()
     assert not document.modified
     assert document.scene.graph.node("dome").value("radius") == 0.6@}
@@ -941,26 +1002,49 @@ file must be the one of before, and after the redo the one after the first
 run.  A refused command changes nothing and is not recorded.
 
 @d Test that every command's undo gives back the file of before
+@{@<Make one command of every kind@>
+
+
+@<Test that undo and redo of every kind of command give back the files@>
+
+
+@<Test that a refused command changes nothing@>
+
+
+@<Test that setting the camera adds a camera where there is none@>@}
+
+There is one command of every kind, each made on the demo's main scene.
+The connection is broken first, so that connecting it again is allowed.
+
+@d Make one command of every kind
 @{def connect_what_was_disconnected(scene):
     connection = scene.graph.connections[3]
     scene.graph.disconnect(connection)
-    return commands.Connect(scene, connection.source, connection.target, connection.input)
+    return commands.Connect(scene, connection.source, connection.target,
+                            connection.input)
 
 
 CAMERA = Camera((1.0, 2.0, 3.0), (0.0, 0.5, 0.0), (0.0, 1.0, 0.0), 50.0)
 MAKERS = {
-    "add": lambda s, lib: commands.AddNode(s, lib["torus"], (10.0, 20.0), {"major_radius": 2.0}),
+    "add": lambda s, lib: commands.AddNode(s, lib["torus"], (10.0, 20.0),
+                                           {"major_radius": 2.0}),
     "remove": lambda s, lib: commands.RemoveNodes(s, ["dome", "plinth", "sun"]),
     "disconnect": lambda s, lib: commands.Disconnect(s, s.graph.connections[3]),
     "connect": lambda s, lib: connect_what_was_disconnected(s),
     "set": lambda s, lib: commands.SetValue(s, "dome", "radius", 0.25),
-    "move": lambda s, lib: commands.MoveNodes(s, {"dome": (1.0, 2.0), "plinth": (3.0, 4.0)}),
-    "paste": lambda s, lib: commands.PasteNodes(s, copy_nodes(s, ["dome", "blend"]), lib),
+    "move": lambda s, lib: commands.MoveNodes(s, {"dome": (1.0, 2.0),
+                                                  "plinth": (3.0, 4.0)}),
+    "paste": lambda s, lib: commands.PasteNodes(s, copy_nodes(s, ["dome", "blend"]),
+                                                lib),
+
     "camera": lambda s, lib: commands.set_camera(s, CAMERA, lib),
-}
+}@}
 
+Each of them changes the file; its undo gives back the file of before, and
+its redo the file of after.
 
-@@pytest.mark.parametrize("kind", MAKERS)
+@d Test that undo and redo of every kind of command give back the files
+@{@@pytest.mark.parametrize("kind", MAKERS)
 def test_undo_gives_back_the_file_of_before_and_redo_the_file_after(kind):
     document = Document.open(DEMO)
     command = MAKERS[kind](document.scene, document.project.library)
@@ -971,10 +1055,13 @@ def test_undo_gives_back_the_file_of_before_and_redo_the_file_after(kind):
     document.undo()
     assert text(document) == before
     document.redo()
-    assert text(document) == after
+    assert text(document) == after@}
 
+Commands that the model refuses leave the project as it was and do not
+show up in the history.
 
-def test_a_refused_command_changes_nothing_and_is_not_recorded():
+@d Test that a refused command changes nothing
+@{def test_a_refused_command_changes_nothing_and_is_not_recorded():
     document = Document.open(DEMO)
     before = text(document)
     for refused in (commands.Connect(document.scene, "out", "dome", "shape"),
@@ -982,10 +1069,14 @@ def test_a_refused_command_changes_nothing_and_is_not_recorded():
                     commands.SetValue(document.scene, "dome", "radius", -1.0)):
         with pytest.raises(GraphError):
             document.do(refused)
-    assert text(document) == before and not document.history.undo_text
+    assert text(document) == before and not document.history.undo_text@}
 
+Setting the camera from the view in a scene without a camera node adds one
+and connects it to the output, in one step that one undo takes back.
 
-def test_setting_the_camera_of_a_scene_without_one_adds_and_connects_a_camera():
+@d Test that setting the camera adds a camera where there is none
+@{def test_setting_the_camera_of_a_scene_without_one_adds_and_connects_a_camera():
+
     document = Document.new()
     scene, library = document.scene, document.project.library
     document.do(commands.RemoveNodes(scene, ["camera"]))
@@ -1020,7 +1111,8 @@ not QDE's, or a hand-edited one with a mistake, is refused with its place.
     ("hello", "no QDE nodes"),
     ('{"qde": "nodes", "nodes": [{"id": "a", "type": "blob"}]}',
      "clipboard: nodes[0].type: unknown node type 'blob'"),
-    ('{"qde": "nodes", "nodes": [{"id": "a", "type": "sphere", "inputs": {"radius": -2}}]}',
+    ('{"qde": "nodes", "nodes": '
+     '[{"id": "a", "type": "sphere", "inputs": {"radius": -2}}]}',
      "nodes[0].inputs.radius: -2.0 is below the minimum 0.0"),
 ])
 def test_a_bad_clipboard_is_refused_with_its_place(clipboard, message):
@@ -1050,7 +1142,8 @@ def test_create_rename_move_and_their_undo_keep_the_same_scene_objects():
     before = text(document)
     created = document.do(commands.CreateScene(scenes, "Intro", index=0))
     document.do(commands.RenameScene(scenes, created.scene, "Opening"))
-    document.do(commands.MoveScene(scenes, created.scene, scenes.find("Operations"), 0))
+    document.do(commands.MoveScene(scenes, created.scene, scenes.find("Operations"),
+                                   0))
     after = text(document)
     for _ in range(3):
         document.undo()
@@ -1073,14 +1166,31 @@ of the start and redoing everything the file of the end, byte for byte.
 NAMES = st.sampled_from(["Main", "Intro", "Outro", "Room", " ", "Room 2"])
 
 
-def random_command(document, draw):
-    """A command (or 'undo' / 'redo') of a random kind on random parts of the project."""
+@<Draw a random command of the user@>
+
+
+@<Draw a random value for a parameter@>
+
+
+@<Check that every graph of a project keeps the rules@>
+
+
+@<Test that a random session keeps the rules and undoes to the very file@>@}
+
+A step of the user is drawn in two stages: first its kind, then what it
+works on.  Undo and redo need nothing more; the commands of the scene tree
+need a scene, the others a node of the scene.
+
+@d Draw a random command of the user
+@{def random_command(document, draw):
+    """A command (or 'undo' / 'redo') of a random kind on random parts of the
+    project."""
     scenes = document.project.scenes
     scene = draw(st.sampled_from(list(scenes)))
     graph, ids = scene.graph, [node.id for node in scene.graph.nodes]
-    kind = draw(st.sampled_from(["add", "remove", "connect", "disconnect", "set", "move",
-                                 "create", "rename", "delete", "move scene", "paste",
-                                 "undo", "redo"]))
+    kind = draw(st.sampled_from(["add", "remove", "connect", "disconnect", "set",
+                                 "move", "create", "rename", "delete", "move scene",
+                                 "paste", "undo", "redo"]))
     pick = lambda items: draw(st.sampled_from(items))  # noqa: E731
     if kind in ("undo", "redo"):
         return kind
@@ -1091,33 +1201,44 @@ def random_command(document, draw):
                 "rename": lambda: commands.RenameScene(scenes, scene, draw(NAMES)),
                 "delete": lambda: commands.DeleteScene(scenes, scene),
                 "move scene": lambda: commands.MoveScene(
-                    scenes, scene, pick(list(scenes)), draw(st.integers(0, 3)))}[kind]()
-    if not ids:
-        return None
-    node = graph.node(pick(ids))
-    if kind == "remove":
-        return commands.RemoveNodes(scene, draw(st.lists(st.sampled_from(ids), min_size=1,
-                                                         max_size=3)))
-    if kind == "connect" and node.definition.ports:
-        port = pick(node.definition.ports).name
-        return commands.Connect(scene, pick(ids), node.id, port)
-    if kind == "disconnect" and graph.connections:
-        return commands.Disconnect(scene, pick(graph.connections))
-    if kind == "set" and node.definition.parameters:
-        parameter = pick(node.definition.parameters)
-        return commands.SetValue(scene, node.id, parameter.name, random_value(draw, parameter))
-    if kind == "move":
-        return commands.MoveNodes(scene, {node.id: (draw(st.integers(-99, 99)), 0.0)},
-                                  merge_key=draw(st.sampled_from([None, "drag"])))
-    if kind == "paste":
-        origin = pick([other for other in scenes if other.graph.nodes])
-        copied = draw(st.lists(st.sampled_from([n.id for n in origin.graph.nodes]),
-                               min_size=1, max_size=4))
-        return commands.PasteNodes(scene, copy_nodes(origin, copied), LIBRARY)
+                    scenes, scene, pick(list(scenes)),
+                    draw(st.integers(0, 3)))}[kind]()
+    @<Draw a random command on a node of the scene@>@}
+
+A command on a node needs a scene with nodes; a kind that does not fit the
+node drawn (a connection to a node without ports, say) is no step at all.
+
+@d Draw a random command on a node of the scene
+@{if not ids:
     return None
+node = graph.node(pick(ids))
+if kind == "remove":
+    return commands.RemoveNodes(scene, draw(st.lists(st.sampled_from(ids),
+                                                     min_size=1, max_size=3)))
+if kind == "connect" and node.definition.ports:
+    port = pick(node.definition.ports).name
+    return commands.Connect(scene, pick(ids), node.id, port)
+if kind == "disconnect" and graph.connections:
+    return commands.Disconnect(scene, pick(graph.connections))
+if kind == "set" and node.definition.parameters:
+    parameter = pick(node.definition.parameters)
+    return commands.SetValue(scene, node.id, parameter.name,
+                             random_value(draw, parameter))
+if kind == "move":
+    return commands.MoveNodes(scene, {node.id: (draw(st.integers(-99, 99)), 0.0)},
+                              merge_key=draw(st.sampled_from([None, "drag"])))
+if kind == "paste":
+    origin = pick([other for other in scenes if other.graph.nodes])
+    copied = draw(st.lists(st.sampled_from([n.id for n in origin.graph.nodes]),
+                           min_size=1, max_size=4))
+    return commands.PasteNodes(scene, copy_nodes(origin, copied), LIBRARY)
+return None@}
 
+Values are drawn of the parameter's type but often outside its range, so
+that the session also tries what the model must refuse.
 
-def random_value(draw, parameter):
+@d Draw a random value for a parameter
+@{def random_value(draw, parameter):
     """A value for parameter, often outside its range: the model must refuse those."""
     if parameter.type == "bool":
         return draw(st.booleans())
@@ -1126,14 +1247,15 @@ def random_value(draw, parameter):
     if parameter.type == "int":
         return draw(st.integers(-2, 12))
     number = st.floats(-3.0, 3.0, allow_nan=False)
-    return draw(number) if parameter.size == 1 else draw(st.lists(number, min_size=parameter.size,
-                                                                  max_size=parameter.size))
+    return (draw(number) if parameter.size == 1
+            else draw(st.lists(number, min_size=parameter.size,
+                               max_size=parameter.size)))@}
 
+The session itself runs a hundred steps, checks the rules after each, and
+then undoes and redoes all of it.
 
-@<Check that every graph of a project keeps the rules@>
-
-
-@@settings(max_examples=100, deadline=None, suppress_health_check=list(HealthCheck))
+@d Test that a random session keeps the rules and undoes to the very file
+@{@@settings(max_examples=100, deadline=None, suppress_health_check=list(HealthCheck))
 @@given(st.data())
 def test_a_random_session_keeps_the_rules_and_undoes_to_the_very_file(data):
     document = Document.open(DEMO, LIBRARY)
@@ -1147,7 +1269,9 @@ def test_a_random_session_keeps_the_rules_and_undoes_to_the_very_file(data):
             try:
                 document.do(command)
             except (GraphError, SceneError):
-                assert text(document) == before, "a refused command changed the project"
+                assert text(document) == before, (
+                    "a refused command changed the project")
+
         assert_rules_kept(document.project)
     end, steps = text(document), 0
     while document.undo():
@@ -1193,20 +1317,23 @@ versions, whole.  The same kind of killed process shows that a recovery
 file brings the edits back.
 
 @d Test saving and recovery under SIGKILL
-@{SAVER = textwrap.dedent("""
-    import sys
-    from qde.app import Document, commands
-    document = Document.open(sys.argv[1])
-    print("ready", flush=True)
-    radius = 0.5
-    while True:
-        radius = 1.25 - radius
-        document.do(commands.SetValue(document.scene, "dome", "radius", radius))
-        document.save(sys.argv[2])
-""")
+@{@<Start a child process that edits the demo@>
 
 
-def versions(radii):
+@<Test that a save killed at any moment leaves a whole file@>
+
+
+@<Test that the edits of a killed editor come back@>
+
+
+@<Test that autosaves and failed saves leave the document as it was@>@}
+
+The two versions of the demo that the saving process alternates between are
+made in the test's own process; a child process says ``ready'' once it has
+opened its document, so that it is not killed before it has started.
+
+@d Start a child process that edits the demo
+@{def versions(radii):
     found = []
     for radius in radii:
         document = Document.open(DEMO, LIBRARY)
@@ -1220,7 +1347,23 @@ def start(script, *arguments):
     child = subprocess.Popen([sys.executable, "-c", script, *map(str, arguments)],
                              stdout=subprocess.PIPE, text=True, env=environment)
     assert child.stdout.readline().strip() == "ready"
-    return child
+    return child@}
+
+The saving process alternates between the two versions as fast as it can,
+and is killed fifty times at a random moment of its work.
+
+@d Test that a save killed at any moment leaves a whole file
+@{SAVER = textwrap.dedent("""
+    import sys
+    from qde.app import Document, commands
+    document = Document.open(sys.argv[1])
+    print("ready", flush=True)
+    radius = 0.5
+    while True:
+        radius = 1.25 - radius
+        document.do(commands.SetValue(document.scene, "dome", "radius", radius))
+        document.save(sys.argv[2])
+""")
 
 
 def test_a_save_killed_at_any_moment_leaves_the_old_or_the_new_file(tmp_path):
@@ -1233,10 +1376,14 @@ def test_a_save_killed_at_any_moment_leaves_the_old_or_the_new_file(tmp_path):
         time.sleep(generator.uniform(0.0, 0.05))
         child.send_signal(signal.SIGKILL)
         child.wait()
-        assert target.read_text() in (old, new)
+        assert target.read_text() in (old, new)@}
 
+The editor that is killed has made one edit and written its recovery file;
+the restored document has the edit, is modified, and belongs to the demo's
+file.
 
-RECOVERING = textwrap.dedent("""
+@d Test that the edits of a killed editor come back
+@{RECOVERING = textwrap.dedent("""
     import sys, time
     from qde.app import Document, Recovery, commands
     document = Document.open(sys.argv[1])
@@ -1255,10 +1402,16 @@ def test_the_edits_of_a_killed_editor_come_back_from_its_recovery_file(tmp_path)
     assert len(orphans) == 1
     restored = Recovery.restore(orphans[0], LIBRARY)
     assert restored.modified and restored.path == DEMO
-    assert text(restored) + "\n" == versions([0.75])[0]
+    assert text(restored) + "\n" == versions([0.75])[0]@}
 
+An autosave writes only when something changed since the last one, and a
+saved document needs no recovery file; a save that fails says why and
+leaves the document modified.
 
-def test_an_autosave_writes_only_what_changed_and_a_saved_document_needs_none(tmp_path):
+@d Test that autosaves and failed saves leave the document as it was
+@{def test_an_autosave_writes_only_what_changed_and_a_saved_document_needs_none(
+        tmp_path):
+
     document = Document.open(DEMO, LIBRARY)
     recovery = Recovery(tmp_path)
     assert not recovery.autosave(document)

@@ -53,8 +53,9 @@ QT_BINDING = "PyQt5"
 @<Ask Qt for OpenGL 3.3 core contexts@>
 
 
-__all__ = ["QAction", "QActionGroup", "QOpenGLWidget", "QShortcut", "QT_BINDING", "Qt",
-           "QtCore", "QtGui", "QtTest", "QtWidgets", "Signal", "use_gl33_core"]@}
+__all__ = ["QAction", "QActionGroup", "QOpenGLWidget", "QShortcut", "QT_BINDING",
+           "Qt", "QtCore", "QtGui", "QtTest", "QtWidgets", "Signal",
+           "use_gl33_core"]@}
 
 The renderer's shaders are GLSL 3.30, so every GL context the editor opens
 must be an OpenGL 3.3 core-profile one.  Qt takes the format of a widget's
@@ -121,7 +122,8 @@ class MainWindow(QtWidgets.QMainWindow):
 
     @<Remember the layout and the recent files@>
 
-    @<Show the About box with the versions in use@>@| MainWindow AUTOSAVE_SECONDS RECENT_FILES @}
+    @<Show the About box with the versions in use@>
+@| MainWindow AUTOSAVE_SECONDS RECENT_FILES @}
 
 \subsection{The panels}
 
@@ -138,16 +140,19 @@ self.docks = {}
 self.render_view = RenderView()
 self.timeline = Timeline()
 self.scene_tree = self.graph_view = self.parameters = None
-for key, title, area in (("scenes", "Scene Graph", Qt.DockWidgetArea.LeftDockWidgetArea),
-                         ("graph", "Node Graph", Qt.DockWidgetArea.LeftDockWidgetArea),
-                         ("render", "Render View", Qt.DockWidgetArea.RightDockWidgetArea),
-                         ("parameters", "Parameters", Qt.DockWidgetArea.RightDockWidgetArea),
-                         ("timeline", "Time Line", Qt.DockWidgetArea.BottomDockWidgetArea)):
+side = Qt.DockWidgetArea
+for key, title, area in (("scenes", "Scene Graph", side.LeftDockWidgetArea),
+                         ("graph", "Node Graph", side.LeftDockWidgetArea),
+                         ("render", "Render View", side.RightDockWidgetArea),
+                         ("parameters", "Parameters", side.RightDockWidgetArea),
+                         ("timeline", "Time Line", side.BottomDockWidgetArea)):
     dock = self.docks[key] = QtWidgets.QDockWidget(title, self)
     dock.setObjectName(f"{key}-dock")
     self.addDockWidget(area, dock)
-self.splitDockWidget(self.docks["scenes"], self.docks["graph"], Qt.Orientation.Horizontal)
-self.splitDockWidget(self.docks["render"], self.docks["parameters"], Qt.Orientation.Vertical)
+self.splitDockWidget(self.docks["scenes"], self.docks["graph"],
+                     Qt.Orientation.Horizontal)
+self.splitDockWidget(self.docks["render"], self.docks["parameters"],
+                     Qt.Orientation.Vertical)
 self.docks["render"].setWidget(self.render_view)
 self.docks["timeline"].setWidget(self.timeline)
 self.render_view.setMinimumSize(320, 180)
@@ -238,9 +243,10 @@ self._action(menu, "&Export Image…", self.export_dialog, "Ctrl+E")
 menu.addSeparator()
 self._action(menu, "&Quit", self.close, keys.Quit)
 menu = self.menuBar().addMenu("&Edit")
-self.undo_action = self._action(menu, "&Undo", lambda: self.document.undo(), keys.Undo)
-self.redo_action = self._action(menu, "&Redo", lambda: self.document.redo(), keys.Redo,
-                                "Ctrl+Shift+Z", "Ctrl+Y")
+self.undo_action = self._action(menu, "&Undo", lambda: self.document.undo(),
+                                keys.Undo)
+self.redo_action = self._action(menu, "&Redo", lambda: self.document.redo(),
+                                keys.Redo, "Ctrl+Shift+Z", "Ctrl+Y")
 menu.addSeparator()
 for text, method, key in (("Cu&t", "cut", keys.Cut), ("&Copy", "copy", keys.Copy),
                           ("&Paste", "paste", keys.Paste),
@@ -273,7 +279,8 @@ self._action(self.menuBar().addMenu("&Help"), "&About QDE", self.about)@}
     """Add an action called text to menu, calling slot, with the shortcuts keys."""
     action = menu.addAction(text)
     action.triggered.connect(lambda checked=False: slot())
-    sequences = {QtGui.QKeySequence(key).toString(): QtGui.QKeySequence(key) for key in keys}
+    sequences = {QtGui.QKeySequence(key).toString(): QtGui.QKeySequence(key)
+                 for key in keys}
     action.setShortcuts(list(sequences.values()))
     return action
 
@@ -293,8 +300,9 @@ command they would undo or redo, and are greyed out when there is none.
     document = self.document
     self.setWindowTitle(f"{document.name}[*] — QDE")
     self.setWindowModified(document.modified)
-    for action, verb, text in ((self.undo_action, "Undo", document.history.undo_text),
-                               (self.redo_action, "Redo", document.history.redo_text)):
+    history = document.history
+    for action, verb, text in ((self.undo_action, "Undo", history.undo_text),
+                               (self.redo_action, "Redo", history.redo_text)):
         action.setText(f"&{verb} {text}".rstrip())
         action.setEnabled(bool(text))
 
@@ -342,7 +350,8 @@ def open_file(self, path):
 
 @d Save the document, under its own name or another
 @{def save(self):
-    """Save to the document's file (asking for one if it has none); True when saved."""
+    """Save to the document's file (asking for one if it has none); True when
+    saved."""
     if self.document.path is None:
         return self.save_as()
     return self._save_to(self.document.path)
@@ -420,20 +429,22 @@ dialog blocking the test.
 
 def ask_size(self):
     """(width, height) for an exported image, or None when cancelled."""
-    text, ok = QtWidgets.QInputDialog.getText(self, "Export Image", "Size (width×height):",
-                                              text="1280x720")
+    text, ok = QtWidgets.QInputDialog.getText(self, "Export Image",
+                                              "Size (width×height):", text="1280x720")
     width, _, height = text.lower().replace("×", "x").partition("x")
     if ok and width.isdigit() and height.isdigit() and int(width) * int(height) > 0:
         return int(width), int(height)
     if ok:
-        self.tell("Cannot export the image", f"expected a size such as 1280x720, got {text!r}")
+        self.tell("Cannot export the image",
+                  f"expected a size such as 1280x720, got {text!r}")
     return None
 
 def ask_save_changes(self):
     """'save', 'discard' or 'cancel' for the unsaved changes of the document."""
     buttons = QtWidgets.QMessageBox.StandardButton
     answer = QtWidgets.QMessageBox.question(
-        self, "Unsaved changes", f"{self.document.name} has unsaved changes. Save them?",
+        self, "Unsaved changes",
+        f"{self.document.name} has unsaved changes. Save them?",
         buttons.Save | buttons.Discard | buttons.Cancel, buttons.Save)
     return {buttons.Save: "save", buttons.Discard: "discard"}.get(answer, "cancel")
 
@@ -441,8 +452,9 @@ def ask_restore(self, path):
     """True when the user wants the work in the recovery file at path back."""
     buttons = QtWidgets.QMessageBox.StandardButton
     return QtWidgets.QMessageBox.question(
-        self, "Restore unsaved work", "QDE did not exit cleanly last time. Restore the "
-        "unsaved work it kept?", buttons.Yes | buttons.No, buttons.Yes) == buttons.Yes
+        self, "Restore unsaved work",
+        "QDE did not exit cleanly last time. Restore the unsaved work it kept?",
+        buttons.Yes | buttons.No, buttons.Yes) == buttons.Yes
 
 def tell(self, title, message):
     """Show an error message; it is also left in the status bar."""
@@ -508,7 +520,8 @@ self._show_recent()@}
         dock.show()
 
 def closeEvent(self, event):
-    """Close after asking about unsaved work; keep the layout, drop the recovery file."""
+    """Close after asking about unsaved work; keep the layout, drop the recovery
+    file."""
     if not self.may_leave_document():
         event.ignore()
         return
@@ -538,7 +551,8 @@ def _show_recent(self):
     for path in self.recent_files():
         action = self.recent_menu.addAction(path)
         action.triggered.connect(functools.partial(self.open_file, path))
-    self.recent_menu.setEnabled(bool(self.recent_files()))@| recent_files closeEvent @}
+    self.recent_menu.setEnabled(
+        bool(self.recent_files()))@| recent_files closeEvent @}
 
 \subsection{The camera and the About box}
 
@@ -600,7 +614,8 @@ SCRUB_SECONDS = 10.0
 
 
 class Timeline(QtWidgets.QWidget):
-    """The current time with a play/pause button and a scrubber; emits time_changed."""
+    """The current time with a play/pause button and a scrubber; emits
+    time_changed."""
 
     time_changed = Signal(float)
 
@@ -628,7 +643,8 @@ for widget in (self.play_button, self.scrubber, self.label):
     layout.addWidget(widget)
 self.setSizePolicy(QtWidgets.QSizePolicy.Policy.Preferred,
                    QtWidgets.QSizePolicy.Policy.Fixed)
-for key, slot in (("Space", self.play_button.toggle), ("Home", lambda: self.set_time(0.0))):
+for key, slot in (("Space", self.play_button.toggle),
+                  ("Home", lambda: self.set_time(0.0))):
     QShortcut(QtGui.QKeySequence(key), self).activated.connect(slot)
 self._show_time()@}
 
@@ -657,7 +673,8 @@ def _advance(self):
 def _show_time(self):
     self.label.setText(f"{self.time:7.2f} s")
     self.scrubber.blockSignals(True)
-    self.scrubber.setValue(int(round(self.time * 100)) % (self.scrubber.maximum() + 1))
+    self.scrubber.setValue(int(round(self.time * 100))
+                           % (self.scrubber.maximum() + 1))
     self.scrubber.blockSignals(False)@| set_playing set_time @}
 
 \section{Starting the editor}
@@ -697,8 +714,8 @@ def main(argv=None):
     arguments = _parser().parse_args(argv)
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         if arguments.screenshot is None:
-            print("qde.editor: no display (neither DISPLAY nor WAYLAND_DISPLAY is set)",
-                  file=sys.stderr)
+            print("qde.editor: no display "
+                  "(neither DISPLAY nor WAYLAND_DISPLAY is set)", file=sys.stderr)
             return 1
         server = VirtualDisplay()
     else:
@@ -718,7 +735,8 @@ if __name__ == "__main__":
 
 @d Parse the editor command's arguments
 @{def _parser():
-    parser = argparse.ArgumentParser(prog="python -m qde.editor", description=main.__doc__)
+    parser = argparse.ArgumentParser(prog="python -m qde.editor",
+                                     description=main.__doc__)
     parser.add_argument("project", type=Path, nargs="?", help="a project file (JSON)")
     parser.add_argument("--screenshot", type=Path, metavar="PNG",
                         help="write a picture of the window to PNG once the view is "
@@ -739,14 +757,17 @@ if __name__ == "__main__":
     else:
         settings = QtCore.QSettings()
         data = QtCore.QStandardPaths.StandardLocation.AppDataLocation
-        recovery = Recovery(Path(QtCore.QStandardPaths.writableLocation(data)) / "recovery")
+        recovery = Recovery(Path(QtCore.QStandardPaths.writableLocation(data))
+                            / "recovery")
     window = MainWindow(settings, recovery)
     if arguments.screenshot is not None:
-        window.tell = lambda title, message: print(f"qde.editor: {message}", file=sys.stderr)
+        window.tell = lambda title, message: print(f"qde.editor: {message}",
+                                                   file=sys.stderr)
     window.show()
     opened = arguments.project is None or window.open_file(arguments.project)
     if arguments.screenshot is not None:
-        return _take_screenshot(application, window, arguments.screenshot) if opened else 1
+        return (_take_screenshot(application, window, arguments.screenshot)
+                if opened else 1)
     window.offer_recovery()
     return application.exec()
 
@@ -786,8 +807,8 @@ class VirtualDisplay:
                              "(make setup installs it)")
         read, write = os.pipe()
         self._server = subprocess.Popen(
-            ["Xvfb", "-displayfd", str(write), "-screen", "0", size, "-nolisten", "tcp",
-             "-terminate"],
+            ["Xvfb", "-displayfd", str(write), "-screen", "0", size,
+             "-nolisten", "tcp", "-terminate"],
             pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         os.close(write)
         number = b""
@@ -877,7 +898,8 @@ GOALS_MS = {"value_edit_first_frame": 50.0, "topology_edit_frame": 300.0,
 
 
 def main():
-    """Measure the editor on the demo; write the table and the numbers for the text."""
+    """Measure the editor on the demo; write the table and the numbers for the
+    text."""
     server, cache = None, tempfile.TemporaryDirectory()
     os.environ["MESA_SHADER_CACHE_DIR"] = cache.name
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
@@ -924,9 +946,11 @@ running the event loop, as the editor does when it waits for the user.
     value = [_edit_to_frame(application, view, lambda i=i: document.do(
         commands.SetValue(scene, "dome", "radius", 0.55 + 0.05 * (i % 2))))
         for i in range(EDITS)]
-    topology = [_edit_to_frame(application, view, lambda i=i: _join_a_sphere(document, i))
+    topology = [_edit_to_frame(application, view,
+                               lambda i=i: _join_a_sphere(document, i))
                 for i in range(EDITS)]
-    cached = [_edit_to_frame(application, view, document.redo if i % 2 else document.undo)
+    cached = [_edit_to_frame(application, view,
+                             document.redo if i % 2 else document.undo)
               for i in range(EDITS)]
     for _ in range(EDITS):
         document.undo()
@@ -937,7 +961,8 @@ running the event loop, as the editor does when it waits for the user.
         pass
     window.close()
     return {"value_edit_first_frame": value, "topology_edit_frame": topology,
-            "topology_edit_frame_cached": cached, "drag_longest_stall": stalls}, size, renderer
+            "topology_edit_frame_cached": cached,
+            "drag_longest_stall": stalls}, size, renderer
 
 
 def _wait(application, done, seconds=60.0):
@@ -956,7 +981,8 @@ picture stale, so its next paint starts again from the changed scene.
 @{def _edit_to_frame(application, view, edit):
     _wait(application, lambda: view.is_refined)
     frames = []
-    report = view.frame_drawn.connect(lambda *frame: frames.append(time.perf_counter()))
+    report = view.frame_drawn.connect(
+        lambda *frame: frames.append(time.perf_counter()))
     start = time.perf_counter()
     edit()
     _wait(application, lambda: frames)
@@ -1004,7 +1030,8 @@ compares the median with the goal.
 @d Write the rows and numbers of the editor benchmark
 @{OUTPUT.parent.mkdir(parents=True, exist_ok=True)
 special = {c: "\\" + c for c in "&%$#_{}"}
-lines = [f"\\newcommand{{\\editorMachine}}{{{''.join(special.get(c, c) for c in machine)}}}",
+lines = [f"\\newcommand{{\\editorMachine}}"
+         f"{{{''.join(special.get(c, c) for c in machine)}}}",
          f"\\newcommand{{\\editorViewSize}}{{{size}}}",
          f"\\newcommand{{\\editorEdits}}{{{EDITS}}}",
          f"\\newcommand{{\\editorDrags}}{{{DRAGS}}}",
@@ -1100,7 +1127,8 @@ def shown(qtbot, window):
     image = view.grab_image().convertToFormat(QtGui.QImage.Format.Format_RGB888)
     rows = np.frombuffer(image.bits().asstring(image.sizeInBytes()), np.uint8)
     rows = rows.reshape(image.height(), image.bytesPerLine())
-    return rows[:, :3 * image.width()].reshape(image.height(), image.width(), 3).copy()@}
+    return rows[:, :3 * image.width()].reshape(image.height(), image.width(),
+                                                3).copy()@}
 
 Each test gets a window whose settings and recovery files live in a
 folder of the test's own, so that no test sees another's layout, recent
@@ -1110,7 +1138,9 @@ otherwise.
 
 @d Make a window with settings and a recovery folder of its own
 @{def settings_in(folder):
-    return QtCore.QSettings(str(folder / "editor.ini"), QtCore.QSettings.Format.IniFormat)
+    return QtCore.QSettings(str(folder / "editor.ini"),
+                            QtCore.QSettings.Format.IniFormat)
+
 
 
 @@pytest.fixture
@@ -1148,33 +1178,8 @@ back to the very same pixels when the radius is undone.
     qtbot.keyClick(window, Qt.Key.Key_O, CTRL)
     graph, parameters = window.graph_view, window.parameters
     assert window.document.path == project
-    graph.setFocus()
-    spot = empty_spot(graph)
-    qtbot.mouseMove(graph.viewport(), spot)
-    qtbot.keyClick(graph, Qt.Key.Key_Tab)
-    qtbot.keyClicks(graph.search.field, "sphere")
-    qtbot.keyClick(graph.search.field, Qt.Key.Key_Return)
-    (sphere,) = window.document.selection
-    drag(graph, port_point(graph, "join_5", "b"), empty_spot(graph))
-    drag(graph, port_point(graph, sphere), port_point(graph, "join_5", "b"))
-    assert window.document.scene.graph.connections_into("join_5", "b")[0].source == sphere
-    connected = shown(qtbot, window)
-    click(graph, title_point(graph, sphere))
-    field = parameters.editors["radius"].field
-    field.setFocus()
-    field.selectAll()
-    qtbot.keyClicks(field, "0.4")
-    qtbot.keyClick(field, Qt.Key.Key_Return)
-    assert window.document.scene.graph.node(sphere).value("radius") == 0.4
-    assert (shown(qtbot, window) != connected).any()
-    click(graph, empty_spot(graph))
-    qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
-    assert np.array_equal(shown(qtbot, window), connected)
-    qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
-    qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
-    qtbot.keyClick(window, Qt.Key.Key_Z, CTRL | SHIFT)
-    qtbot.keyClick(window, Qt.Key.Key_S, CTRL)
-    assert not window.isWindowModified()
+    @<Add a sphere through the search and connect it to the union's free input@>
+    @<Edit the sphere's radius, undo, redo and save with the keys@>
     @<Build the document the session should have saved@>
     assert project.read_text() == text(expected) == text(Document.open(project))
 
@@ -1183,12 +1188,54 @@ def click(view, point):
     qtest().mouseClick(view.viewport(), Qt.MouseButton.LeftButton,
                        Qt.KeyboardModifier.NoModifier, point)@}
 
+The user opens the search with Tab where the mouse is, types the node's
+name and takes it with Return; the new sphere is selected.  Two drags move
+the union's second input from its old source to the sphere.
+
+@d Add a sphere through the search and connect it to the union's free input
+@{graph.setFocus()
+spot = empty_spot(graph)
+qtbot.mouseMove(graph.viewport(), spot)
+qtbot.keyClick(graph, Qt.Key.Key_Tab)
+qtbot.keyClicks(graph.search.field, "sphere")
+qtbot.keyClick(graph.search.field, Qt.Key.Key_Return)
+(sphere,) = window.document.selection
+drag(graph, port_point(graph, "join_5", "b"), empty_spot(graph))
+drag(graph, port_point(graph, sphere), port_point(graph, "join_5", "b"))
+feeding = window.document.scene.graph.connections_into("join_5", "b")
+assert feeding[0].source == sphere
+connected = shown(qtbot, window)@}
+
+The radius is typed into the parameter panel, and the picture changes; an
+undo gives back the very pixels.  Two more undos take back the new
+connection and the breaking of the old one, a redo breaks it again, and
+Ctrl+S saves.
+
+@d Edit the sphere's radius, undo, redo and save with the keys
+@{click(graph, title_point(graph, sphere))
+field = parameters.editors["radius"].field
+field.setFocus()
+field.selectAll()
+qtbot.keyClicks(field, "0.4")
+qtbot.keyClick(field, Qt.Key.Key_Return)
+assert window.document.scene.graph.node(sphere).value("radius") == 0.4
+assert (shown(qtbot, window) != connected).any()
+click(graph, empty_spot(graph))
+qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
+assert np.array_equal(shown(qtbot, window), connected)
+qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
+qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
+qtbot.keyClick(window, Qt.Key.Key_Z, CTRL | SHIFT)
+qtbot.keyClick(window, Qt.Key.Key_S, CTRL)
+assert not window.isWindowModified()@}
+
 @d Build the document the session should have saved
 @{expected = Document.open(DEMO)
 scene, library = expected.scene, expected.project.library
 position = window.document.scene.graph.node(sphere).position
 expected.do(commands.AddNode(scene, library["sphere"], position))
-expected.do(commands.Disconnect(scene, scene.graph.connections_into("join_5", "b")[0]))@}
+expected.do(commands.Disconnect(scene,
+                                scene.graph.connections_into("join_5", "b")[0]))@}
 
 The title carries the file's name and Qt's modified mark; the Edit menu
 names what Undo and Redo would do; and every way out of a modified
@@ -1197,32 +1244,40 @@ document asks first, and stays when the user cancels.
 @d Test the title, the Edit menu and the questions about unsaved work
 @{def test_the_title_and_the_edit_menu_follow_the_document(qtbot, window, project):
     window.open_file(project)
-    assert window.windowTitle() == "demo.json[*] — QDE" and not window.isWindowModified()
+    assert window.windowTitle() == "demo.json[*] — QDE"
+    assert not window.isWindowModified()
     assert not window.undo_action.isEnabled()
-    window.document.do(commands.SetValue(window.document.scene, "dome", "radius", 0.7))
-    assert window.isWindowModified() and window.undo_action.text() == "&Undo Set dome.radius"
+    window.document.do(commands.SetValue(window.document.scene, "dome", "radius",
+                                         0.7))
+    assert window.isWindowModified()
+    assert window.undo_action.text() == "&Undo Set dome.radius"
     qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
-    assert not window.isWindowModified() and window.redo_action.text() == "&Redo Set dome.radius"
+    assert not window.isWindowModified()
+    assert window.redo_action.text() == "&Redo Set dome.radius"
     qtbot.keyClick(window, Qt.Key.Key_Y, CTRL)
     assert window.isWindowModified()
 
 
 @@pytest.mark.parametrize("answer, stays", [("cancel", True), ("discard", False),
                                            ("save", False)])
-def test_leaving_a_modified_document_asks_first(qtbot, window, project, answer, stays):
+def test_leaving_a_modified_document_asks_first(qtbot, window, project, answer,
+                                                stays):
     window.open_file(project)
-    window.document.do(commands.SetValue(window.document.scene, "dome", "radius", 0.7))
+    window.document.do(commands.SetValue(window.document.scene, "dome", "radius",
+                                         0.7))
     questions = []
     window.ask_save_changes = lambda: questions.append(answer) or answer
     window.new_document()
     assert questions == [answer]
     assert (window.document.path == project) is stays
-    assert (Document.open(project).scene.graph.node("dome").value("radius") == 0.7) is (
-        answer == "save")
+    saved = Document.open(project).scene.graph.node("dome").value("radius")
+    assert (saved == 0.7) is (answer == "save")
 
 
-def test_closing_a_modified_document_that_the_user_keeps_leaves_the_window_open(window):
-    window.document.do(commands.SetValue(window.document.scene, "sphere", "radius", 2.0))
+def test_closing_a_modified_document_that_the_user_keeps_leaves_the_window_open(
+        window):
+    window.document.do(commands.SetValue(window.document.scene, "sphere", "radius",
+                                         2.0))
     window.ask_save_changes = lambda: "cancel"
     assert not window.close() and window.isVisible()@}
 
@@ -1232,26 +1287,48 @@ was open stays open.  A failed save says why and leaves the old file as it
 was.  An exported picture is the one that the command line renders.
 
 @d Test that bad files are reported and nothing is lost
+@{@<List the kinds of bad file that the loader refuses@>
+
+
+@<Test that a bad file is reported by its place and the open document stays@>
+
+
+@<Test that a missing file and a failed save are reported@>
+
+
+@<Test that an exported picture is the one the command line renders@>@}
+
+Each kind of bad file comes with its text and a part of the message it
+must give.
+
+@d List the kinds of bad file that the loader refuses
 @{BAD = {
     "not JSON": ("{", "line 1, column 2"),
     "not a project": ("[]", "expected an object"),
     "a wrong version": ('{"version": 7, "scenes": []}', "version: expected one of 1"),
     "no scene": ('{"version": 1, "scenes": []}', "at least one scene"),
     "an unknown node": ('{"version": 1, "scenes": [{"name": "M", "parent": null, '
-                        '"nodes": [{"id": "a", "type": "blob"}]}]}', "scenes[0].nodes[0].type"),
-    "a bad value": ('{"version": 1, "scenes": [{"name": "M", "parent": null, "nodes": '
-                    '[{"id": "a", "type": "sphere", "inputs": {"radius": "big"}}]}]}',
+                        '"nodes": [{"id": "a", "type": "blob"}]}]}',
+                        "scenes[0].nodes[0].type"),
+    "a bad value": ('{"version": 1, "scenes": [{"name": "M", "parent": null, '
+                    '"nodes": [{"id": "a", "type": "sphere", '
+                    '"inputs": {"radius": "big"}}]}]}',
                     "scenes[0].nodes[0].inputs.radius: expected a number, got 'big'"),
-    "a cycle": ('{"version": 1, "scenes": [{"name": "M", "parent": null, "nodes": ['
-                '{"id": "a", "type": "translate"}, {"id": "b", "type": "translate"}], '
+    "a cycle": ('{"version": 1, "scenes": [{"name": "M", "parent": null, '
+                '"nodes": [{"id": "a", "type": "translate"}, '
+                '{"id": "b", "type": "translate"}], '
                 '"connections": [{"from": "a", "to": "b", "input": "shape"}, '
-                '{"from": "b", "to": "a", "input": "shape"}]}]}', "would close a cycle"),
+                '{"from": "b", "to": "a", "input": "shape"}]}]}',
+                "would close a cycle"),
     "an unknown parent": ('{"version": 1, "scenes": [{"name": "M", "parent": null}, '
                           '{"name": "N", "parent": "X"}]}', "no scene called 'X'"),
-}
+}@}
 
+The message names the file and the place of the mistake, it is shown once,
+and the document that was open stays open, unchanged.
 
-@@pytest.mark.parametrize("kind", BAD)
+@d Test that a bad file is reported by its place and the open document stays
+@{@@pytest.mark.parametrize("kind", BAD)
 def test_a_bad_file_is_reported_by_place_and_the_open_document_stays(window, tmp_path,
                                                                       project, kind):
     window.open_file(project)
@@ -1261,30 +1338,39 @@ def test_a_bad_file_is_reported_by_place_and_the_open_document_stays(window, tmp
     assert not window.open_file(bad)
     assert len(window.told) == 1 and window.told[0].startswith(f"{bad}: ")
     assert BAD[kind][1] in window.told[0]
-    assert window.document.path == project and text(window.document) == before
+    assert window.document.path == project and text(window.document) == before@}
 
+A file that is not there cannot be read, and a save into a folder that is
+not there cannot be written; both say so, and the old file stays as it was.
 
-def test_a_missing_file_and_a_failed_save_are_reported_and_keep_the_old_file(window, project,
-                                                                            tmp_path):
+@d Test that a missing file and a failed save are reported
+@{def test_a_missing_file_and_a_failed_save_are_reported_and_keep_the_old_file(
+        window, project, tmp_path):
     assert not window.open_file(tmp_path / "missing.json")
     assert "cannot be read" in window.told[-1]
     window.open_file(project)
     before = project.read_text()
-    window.document.do(commands.SetValue(window.document.scene, "dome", "radius", 0.7))
+    window.document.do(commands.SetValue(window.document.scene, "dome", "radius",
+                                         0.7))
     window.ask_path = lambda *question, **kind: str(tmp_path / "no folder" / "x.json")
     assert not window.save_as()
     assert "cannot be written" in window.told[-1]
-    assert window.isWindowModified() and project.read_text() == before
+    assert window.isWindowModified() and project.read_text() == before@}
 
+The editor's export and the command line of chapter~\ref{chap:rendering}
+render the same document at the same size; the pictures must be equal.
 
-def test_an_exported_picture_is_the_one_the_command_line_renders(window, project, tmp_path):
+@d Test that an exported picture is the one the command line renders
+@{def test_an_exported_picture_is_the_one_the_command_line_renders(window, project,
+                                                                 tmp_path):
     window.open_file(project)
     assert window.export_image(tmp_path / "editor.png", 96, 54)
     environment = dict(os.environ, PYTHONPATH=str(BUILD))
-    subprocess.run([sys.executable, "-m", "qde.render", str(project), "--size", "96x54",
-                    "-o", str(tmp_path / "cli.png")], env=environment, check=True)
-    exported, rendered = (QtGui.QImage(str(tmp_path / name)) for name in ("editor.png",
-                                                                          "cli.png"))
+    subprocess.run([sys.executable, "-m", "qde.render", str(project),
+                    "--size", "96x54", "-o", str(tmp_path / "cli.png")],
+                   env=environment, check=True)
+    exported, rendered = (QtGui.QImage(str(tmp_path / name))
+                          for name in ("editor.png", "cli.png"))
     assert exported.size() == QtCore.QSize(96, 54) and exported == rendered@}
 
 A recovery file left by a crashed editor is offered at the next start and
@@ -1292,9 +1378,19 @@ restores the edits; whatever the answer, it is asked once.  The recent
 files and the layout outlive the window, in its settings.
 
 @d Test recovery, recent files and the layout across runs
+@{@<Test that the work of a crashed editor is offered once@>
+
+
+@<Test that recent files and the layout outlive the window@>@}
+
+The recovery file of a crashed editor is made by hand: a document autosaved
+under the number of a process that no longer runs.  The autosave of a
+running window writes its changes, and a save removes them.
+
+@d Test that the work of a crashed editor is offered once
 @{@@pytest.mark.parametrize("restore", [True, False])
-def test_the_work_of_a_crashed_editor_is_offered_once(qtbot, window, tmp_path, project,
-                                                      restore):
+def test_the_work_of_a_crashed_editor_is_offered_once(qtbot, window, tmp_path,
+                                                      project, restore):
     crashed = Document.open(project)
     crashed.do(commands.SetValue(crashed.scene, "dome", "radius", 0.7))
     Recovery(tmp_path / "recovery").autosave(crashed)
@@ -1310,15 +1406,19 @@ def test_the_work_of_a_crashed_editor_is_offered_once(qtbot, window, tmp_path, p
 
 def test_the_autosave_writes_the_changes_and_a_save_removes_them(window, project):
     window.open_file(project)
-    window.document.do(commands.SetValue(window.document.scene, "dome", "radius", 0.7))
+    window.document.do(commands.SetValue(window.document.scene, "dome", "radius",
+                                         0.7))
     window.autosave()
     restored = Recovery.restore(window.recovery.path)
     assert text(restored) == text(window.document)
     qtbot_free_save = window.save()
-    assert qtbot_free_save and not window.recovery.path.exists()
+    assert qtbot_free_save and not window.recovery.path.exists()@}
 
+A second window with the settings of the first finds the file that the
+first opened among its recent files, and the time line that it hid hidden.
 
-def test_recent_files_and_the_layout_outlive_the_window(qtbot, tmp_path, project):
+@d Test that recent files and the layout outlive the window
+@{def test_recent_files_and_the_layout_outlive_the_window(qtbot, tmp_path, project):
     first = MainWindow(settings_in(tmp_path), Recovery(tmp_path / "recovery"))
     qtbot.addWidget(first)
     first.show()
@@ -1329,7 +1429,8 @@ def test_recent_files_and_the_layout_outlive_the_window(qtbot, tmp_path, project
     qtbot.addWidget(second)
     second.show()
     assert second.recent_files() == [str(project.resolve())]
-    assert [a.text() for a in second.recent_menu.actions()] == [str(project.resolve())]
+    assert ([a.text() for a in second.recent_menu.actions()]
+            == [str(project.resolve())])
     assert not second.docks["timeline"].isVisible()
     second.reset_layout()
     assert second.docks["timeline"].isVisible()@}
@@ -1346,7 +1447,9 @@ traceback.
                    if key not in ("DISPLAY", "WAYLAND_DISPLAY")}
     environment["PYTHONPATH"] = str(BUILD)
     return subprocess.run([sys.executable, "-m", "qde.editor", *map(str, arguments)],
-                          env=environment, capture_output=True, text=True, timeout=300)
+                          env=environment, capture_output=True, text=True,
+                          timeout=300)
+
 
 
 def test_without_a_display_the_editor_says_so_in_one_line():
