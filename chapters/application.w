@@ -1406,12 +1406,15 @@ def test_the_edits_of_a_killed_editor_come_back_from_its_recovery_file(tmp_path)
 
 An autosave writes only when something changed since the last one, and a
 saved document needs no recovery file; a save that fails says why and
-leaves the document modified.
+leaves the document modified.  The projects that QDE ships are laid out
+by hand for the reader (chapter~\ref{chap:demo}) and may leave positions
+to their defaults, so their bytes are not the saver's; what must hold is
+that a shipped project, saved, describes the same project, and is a file
+that opens and saves as itself, byte for byte.
 
 @d Test that autosaves and failed saves leave the document as it was
 @{def test_an_autosave_writes_only_what_changed_and_a_saved_document_needs_none(
         tmp_path):
-
     document = Document.open(DEMO, LIBRARY)
     recovery = Recovery(tmp_path)
     assert not recovery.autosave(document)
@@ -1427,4 +1430,14 @@ def test_a_failed_save_says_why_and_keeps_the_document_modified(tmp_path):
     document.do(commands.SetValue(document.scene, "dome", "radius", 0.75))
     with pytest.raises(ProjectError, match="cannot be written"):
         document.save(tmp_path / "no such folder" / "work.json")
-    assert document.modified and document.path == DEMO@}
+    assert document.modified and document.path == DEMO
+
+
+@@pytest.mark.parametrize("bundled", sorted(DEMO.parent.glob("*.json")),
+                         ids=lambda path: path.name)
+def test_every_bundled_project_saves_to_a_file_that_saves_as_itself(bundled, tmp_path):
+    first, second = tmp_path / "first.json", tmp_path / "second.json"
+    Document.open(bundled, LIBRARY).save(first)
+    Document.open(first, LIBRARY).save(second)
+    assert second.read_bytes() == first.read_bytes()
+    assert text(Document.open(first, LIBRARY)) == text(Document.open(bundled, LIBRARY))@}

@@ -486,25 +486,7 @@ class GraphView(QtWidgets.QGraphicsView):
 
     @<Draw the grid behind the graph@>
 
-    @<Find the port or node under the mouse@>
-
-    @<Send the mouse to the gesture it starts@>
-
-    @<Start moving nodes@>
-
-    @<Move the nodes with the mouse as one command@>
-
-    @<Pick up a connection at a port@>
-
-    @<Refuse a connection while dragging@>
-
-    @<Drop a connection on a port@>
-
-    @<End the gestures@>
-
-    @<Take the keys of the graph view@>
-
-    @<Add the node chosen in the search at the cursor@>
+    @<Turn the mouse and the keys into commands@>
 
     @<Delete and duplicate the selection@>
 
@@ -513,6 +495,30 @@ class GraphView(QtWidgets.QGraphicsView):
     @<Mark the nodes whose shader parts fail@>
 
     @<Let tests and other panels reach the items@>@| GraphView status_message @}
+
+The gestures of the mouse and the keys make the largest part of the view;
+each is a section of its own below.
+
+@d Turn the mouse and the keys into commands
+@{@<Find the port or node under the mouse@>
+
+@<Send the mouse to the gesture it starts@>
+
+@<Start moving nodes@>
+
+@<Move the nodes with the mouse as one command@>
+
+@<Pick up a connection at a port@>
+
+@<Refuse a connection while dragging@>
+
+@<Drop a connection on a port@>
+
+@<End the gestures@>
+
+@<Take the keys of the graph view@>
+
+@<Add the node chosen in the search at the cursor@>@}
 
 The view keeps a table from node ids to node items and one from connections
 to edge items; these tables are the only state it adds to the model's.  Its
