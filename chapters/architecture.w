@@ -62,8 +62,8 @@ are \emph{relaxed} \cite{larman-uml}.  No layer uses a layer above it.
 Layer & What lives there & Packages \\
 \midrule
 User interface & windows, views, widgets & \texttt{qde.editor}, \texttt{qde.player} \\
-Application & commands, front ends & \texttt{qde.app}, \texttt{qde.bench},
-  \texttt{\_\_main\_\_} \\
+Application & documents, commands, front ends & \texttt{qde.app}, \texttt{qde.bench}, \\
+  & & \texttt{\_\_main\_\_} \\
 Domain & the model and the compiler; pure Python and numpy &
   \texttt{qde.model}, \texttt{qde.compiler} \\
 Technical services & OpenGL, files & \texttt{qde.render}, \texttt{qde.storage} \\
