@@ -190,9 +190,9 @@ The render view follows the scene being edited.
     self.render_view.show_scene(document.scene)
     self._show_state()
 
-def say(self, message):
-    """Show message in the status bar for a while."""
-    self.statusBar().showMessage(message, 8000)@| set_document say @}
+def say(self, message, seconds=8):
+    """Show message in the status bar for seconds (0: until the next message)."""
+    self.statusBar().showMessage(message, 1000 * seconds)@| set_document say @}
 
 The status bar says what is happening: messages of the panels on the left,
 and on the right the frame rate the render view really reaches and the
@@ -213,7 +213,8 @@ self.statusBar().addPermanentWidget(self.frame_rate)@}
 def _show_compile_error(self, node_id, message):
     if node_id:
         self.graph_view.mark_error(node_id, message)
-    self.say(f"Compile error: {message.splitlines()[0] if message else ''}")
+    first = message.splitlines()[0] if message else ""
+    self.say(f"Compile error: {first}", seconds=0)
 
 def _clear_compile_errors(self):
     self.graph_view.clear_errors()@}
@@ -286,9 +287,6 @@ self._action(self.menuBar().addMenu("&Help"), "&About QDE", self.about)@}
 
 
 def _on_graph(self, method):
-    if method == "cut":
-        self.graph_view.copy()
-        method = "delete_selection"
     getattr(self.graph_view, method)()@}
 
 The window title names the file and carries Qt's modified mark, an
