@@ -28,11 +28,13 @@ from qde.model.formulas import Formula, FormulaError
 from qde.model.graph import Connection, GraphChange, GraphError, Node, NodeGraph
 from qde.model.project import Project, ProjectError, load_project, save_project
 from qde.model.scenes import Scene, SceneChange, SceneError, SceneGraph
+from qde.model.timeline import Clip, Tempo, Timeline, TimelineError
 
-__all__ = ["Connection", "DefinitionError", "Formula", "FormulaError", "GraphChange",
-           "GraphError", "Input", "Node", "NodeDefinition", "NodeGraph", "NodeLibrary",
-           "Project", "ProjectError", "Scene", "SceneChange", "SceneError",
-           "SceneGraph", "load_definition", "load_project", "save_project"]@}
+__all__ = ["Clip", "Connection", "DefinitionError", "Formula", "FormulaError",
+           "GraphChange", "GraphError", "Input", "Node", "NodeDefinition", "NodeGraph",
+           "NodeLibrary", "Project", "ProjectError", "Scene", "SceneChange", "SceneError",
+           "SceneGraph", "Tempo", "Timeline", "TimelineError", "load_definition",
+           "load_project", "save_project"]@}
 
 @d Imports of the formula language
 @{import ast
@@ -60,6 +62,7 @@ import re
 from dataclasses import dataclass
 
 from qde.foundation import Signal
+from qde.model.curves import Curve
 from qde.storage.documents import shown@}
 
 @d Imports of the scenes module
@@ -70,9 +73,11 @@ from qde.model.graph import NodeGraph
 from qde.storage.documents import shown@}
 
 @d Imports of the project module
-@{from qde.model.definitions import NodeLibrary
+@{from qde.model.curves import Curve, CurveError, Key
+from qde.model.definitions import NodeLibrary
 from qde.model.graph import GraphError
 from qde.model.scenes import SceneError, SceneGraph
+from qde.model.timeline import Clip, Tempo, Timeline, TimelineError
 from qde.storage.documents import DocumentError, read_document, shown, write_document@}
 
 \section{The storage package}
@@ -104,10 +109,11 @@ compiled scene and the scene compiler; the rest is its own business.
 @{"""The compiler: a scene's node graph becomes a GLSL map, uniform values, records
 and a numpy evaluator."""
 
+from qde.compiler.animation import Film, SceneAnimation
 from qde.compiler.compilation import SceneCompiler, compile_scene
 from qde.compiler.compiled import CompiledScene
 
-__all__ = ["CompiledScene", "SceneCompiler", "compile_scene"]@}
+__all__ = ["CompiledScene", "Film", "SceneAnimation", "SceneCompiler", "compile_scene"]@}
 
 @d Imports of the compiled scene
 @{from dataclasses import dataclass, field

@@ -249,7 +249,7 @@ order, then the connections, so that each lands where it was.
         graph = self.scene.graph
         for index, node in self._nodes:
             graph.add_node(node.definition, node.values, node.position, node.id,
-                           index)
+                           index, node.curves)
         for index, c in self._connections:
             graph.connect(c.source, c.target, c.input, index)@| RemoveNodes @}
 
@@ -437,7 +437,7 @@ a redo uses the same ones.
         for node in self._pasted.nodes:
             x, y = node.position
             added = graph.add_node(node.definition, node.values, (x + dx, y + dy),
-                                   next(chosen, None))
+                                   next(chosen, None), curves=node.curves)
             renamed[node.id] = added.id
         for c in self._pasted.connections:
             graph.connect(renamed[c.source], renamed[c.target], c.input)
@@ -566,19 +566,22 @@ the very same scene object back there, with the scenes below it.
 
 @d Delete a scene with the scenes below it, undoably
 @{class DeleteScene(Command):
-    """Remove a scene and the scenes below it."""
+    """Remove a scene and the scenes below it (and their clips from timeline)."""
 
-    def __init__(self, scenes, scene):
-        self.scenes, self.scene = scenes, scene
+    def __init__(self, scenes, scene, timeline=None):
+        self.scenes, self.scene, self.timeline = scenes, scene, timeline
         self.text = f"Delete Scene {scene.name}"
 
     def do(self):
         self._parent = self.scene.parent
         self._index = self._parent.children.index(self.scene) if self._parent else 0
         self.scenes.delete(self.scene)
+        @<Take the clips of the deleted scenes off the time line@>
 
     def undo(self):
-        self.scenes.restore(self.scene, self._parent, self._index)@| DeleteScene @}
+        self.scenes.restore(self.scene, self._parent, self._index)
+        for clip in self._clips:
+            self.timeline.add(clip)@| DeleteScene @}
 
 Moving remembers the parent and the place of before in the same way.
 
@@ -633,10 +636,13 @@ class Document:
         self._gestures = itertools.count(1)
         self.changed, self.scene_changed = Signal(), Signal()
         self.selection_changed, self.state_changed = Signal(), Signal()
+        self.time, self.time_changed = 0.0, Signal()
         self.history.changed.connect(self.state_changed.emit)
         project.scenes.changed.connect(self._follow_scene_tree)
 
     @<Open a document from a file, or start a new one@>
+
+    @<Move the playhead of the document@>
 
     @<Run, undo and redo commands on the document@>
 

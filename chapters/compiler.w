@@ -81,6 +81,7 @@ class CompiledScene:
     lights: tuple
     source_map: tuple
     origin: tuple
+    live: tuple
     _evaluator: object = field(repr=False)
 
     def evaluate(self, points):
@@ -477,47 +478,53 @@ the camera's position unless the caller names another
 (section~\ref{sec:origin}).
 
 @d Bind the values of a graph to its topology
-@{def bind(self, graph, origin=None):
-    """The compiled scene of this topology with the current values of graph; its GLSL
-    map works relative to origin (by default the camera's position)."""
+@{def bind(self, graph, origin=None, time=0.0):
+    """The compiled scene of this topology with the values of graph at scene time
+    time; its GLSL map works relative to origin (by default the camera's position)."""
     parameters = numpy.zeros(self.parameter_count, dtype=numpy.float32)
     environments = {}
     for reached in self.nodes:
         node = graph.node(reached.node_id)
-        environment = environments[reached.node_id] = _values(node)
+        environment = environments[reached.node_id] = _values(node, time)
         for name, (first, entry) in reached.slots.items():
             if entry is None:
                 factor = reached.definition.lipschitz.evaluate(environment)
                 value = (float(numpy.asarray(factor).reshape(-1)[0]),)
                 environment[name] = numpy.array(value)
             else:
-                value = entry.encode(node.value(name))
+                value = entry.encode(node.value_at(name, time))
             parameters[first:first + len(value)] = value
         if reached.material is not None:
             environment["material"] = numpy.array([float(reached.material)])
-    materials = [_record(graph.node(r.node_id)) for r in self.nodes if r.material]
+    materials = [_record(graph.node(r.node_id), time) for r in self.nodes if r.material]
     makers = [graph.node(node_id) for node_id in self.records]
-    cameras = [_record(n) for n in makers if n.definition.record == "camera"]
-    lights = [_record(n) for n in makers if n.definition.record == "light"]
+    cameras = [_record(n, time) for n in makers if n.definition.record == "camera"]
+    lights = [_record(n, time) for n in makers if n.definition.record == "light"]
     camera = cameras[0] if cameras else Camera()
     origin = numpy.array(camera.position if origin is None else origin, dtype=float)
     @<Write the frame origins of the folded nodes into the parameters@>
+    moving = origin is None and any(n.curves for n in makers
+                                    if n.definition.record == "camera")
     return CompiledScene(self.glsl, parameters, self.key, (Material(), *materials),
                          camera, tuple(lights), self.source_map, tuple(origin.tolist()),
-                         build_evaluator(self, environments))@}
+                         self.live_slots(graph, moving), build_evaluator(self, environments))
+
+@<Find the parameter slots that an animation changes@>@}
 
 The numpy forms see each parameter as an array of its floats, in the shape
 the formula language expects: a radius has shape $(1)$, an offset $(3)$.
 
 @d Read a node's values for its numpy form
-@{def _values(node):
-    """A node's parameter values as the arrays its numpy form reads."""
-    return {entry.name: numpy.array(entry.encode(node.value(entry.name)), dtype=float)
+@{def _values(node, time):
+    """A node's parameter values at scene time time as the arrays its numpy form
+    reads."""
+    return {entry.name: numpy.array(entry.encode(node.value_at(entry.name, time)),
+                                    dtype=float)
             for entry in node.definition.parameters}
 
 
-def _record(node):
-    return node.definition.make_record(node.values)@}
+def _record(node, time):
+    return node.definition.make_record(node.values_at(time))@}
 
 \section{Evaluating relative to the camera}
 \label{sec:origin}
@@ -760,7 +767,8 @@ Only these last two kinds of number are rounded to float32.
 for fold in self.folds:
     frame = frames[fold.node_id] = frames[fold.caller] - moved.get(fold.caller, 0.0)
     if fold.move is not None:
-        move = numpy.array(graph.node(fold.node_id).value(fold.move), dtype=float)
+        move = numpy.array(graph.node(fold.node_id).value_at(fold.move, time),
+                           dtype=float)
         moved[fold.node_id] = move
         parameters[fold.slot:fold.slot + 3] = 0.0 if fold.carries else move - frame
 for unfolding in self.unfoldings:
@@ -850,6 +858,7 @@ renderer that keeps its programs by key finds the old one.
 
     def __init__(self, scene):
         self._graph = scene.graph
+        self._time = 0.0
         self._topology = Topology.of(self._graph)
         self.compiled = self._topology.bind(self._graph)
         self.updated = Signal()
@@ -859,10 +868,15 @@ renderer that keeps its programs by key finds the old one.
         """Stop following the scene."""
         self._graph.changed.disconnect(self._follow)
 
+    @<Follow the playhead of the editor@>
+
     def _follow(self, change):
         if change.is_topology:
             self._topology = Topology.of(self._graph)
-        compiled = self._topology.bind(self._graph)
+        self._bind()
+
+    def _bind(self):
+        compiled = self._topology.bind(self._graph, time=self._time)
         need = _what_changed(self.compiled, compiled)
         self.compiled = compiled
         if need is not None:

@@ -39,6 +39,12 @@ class GraphError(ValueError):
 @<The node@>
 
 
+@<Keep an animated value in its parameter's range@>
+
+
+@<Replace one component's curve of a node's input@>
+
+
 class NodeGraph:
     """The nodes of a scene and their connections: a DAG that announces every change."""
 
@@ -64,6 +70,8 @@ class NodeGraph:
 
     @<Move a node in the graph view@>
 
+    @<Give a component of an input a curve@>
+
     @<Find whether one node feeds another@>@| GraphError NodeGraph @}
 
 \section{Nodes and connections}
@@ -77,11 +85,12 @@ offers its state for reading only; \texttt{values} returns a copy.
 @{class Node:
     """An instance of a definition: id, parameter values, place in the graph view."""
 
-    def __init__(self, node_id, definition, values, position):
+    def __init__(self, node_id, definition, values, position, curves=None):
         self.id = node_id
         self.definition = definition
         self._values = values
         self._position = position
+        self._curves = curves or {}
 
     @@property
     def values(self):
@@ -91,6 +100,8 @@ offers its state for reading only; \texttt{values} returns a copy.
     def value(self, name):
         """The value of the parameter called name."""
         return self._values[name]
+
+    @<Read a node's values at a scene time@>
 
     @@property
     def position(self):
@@ -122,7 +133,8 @@ class Connection:
 class GraphChange:
     """One change of a graph.
 
-    kind is 'added', 'removed', 'connected', 'disconnected', 'value' or 'moved'."""
+    kind is 'added', 'removed', 'connected', 'disconnected', 'value', 'curve' or
+    'moved'."""
 
     kind: str
     node: str
@@ -177,9 +189,10 @@ gives the very document of before (chapter~\ref{chap:application}).
 
 @d Add a node
 @{def add_node(self, definition, values=None, position=(0.0, 0.0), node_id=None,
-             index=None):
-    """Add and return a node of definition, with values for some parameters, at index
-    in the order of the nodes (default: last)."""
+             index=None, curves=None):
+    """Add and return a node of definition, with values for some parameters and
+    curves for some (as Node.curves gives them), at index in the order of the nodes
+    (default: last)."""
     if node_id is None:
         while f"n{self._next_number}" in self._nodes:
             self._next_number += 1
@@ -190,7 +203,8 @@ gives the very document of before (chapter~\ref{chap:application}).
     for name, value in (values or {}).items():
         checked[name] = self._checked_value(node_id, definition, name, value)
     position = self._checked_position(node_id, position)
-    node = Node(node_id, definition, checked, position)
+    curves = self._checked_curves(node_id, definition, curves)
+    node = Node(node_id, definition, checked, position, curves)
     order = list(self._nodes.items())
     order.insert(len(order) if index is None else index, (node_id, node))
     self._nodes = dict(order)

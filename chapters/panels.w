@@ -339,7 +339,8 @@ and the question says so.
         return
     count = sum(len(s.graph.nodes) for s in _scene_and_below(scene))
     if count == 0 or self.confirm_delete(scene, count):
-        self._do(commands.DeleteScene(self.document.project.scenes, scene),
+        project = self.document.project
+        self._do(commands.DeleteScene(project.scenes, scene, project.timeline),
                  f"Cannot delete {scene.name!r}")
 
 def confirm_delete(self, scene, count):

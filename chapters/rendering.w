@@ -1501,7 +1501,8 @@ last good image instead of a black window.
 
 def _program_key(self, compiled):
     if self.constant_parameters:
-        return compiled.topology_key, compiled.parameters.tobytes()
+        constants = constant_values(compiled)
+        return compiled.topology_key, constants.tobytes(), compiled.live
     return compiled.topology_key@}
 
 The tracing program is the generic \texttt{build\_program} with the
@@ -1556,8 +1557,8 @@ the run-time arithmetic would, in the last bit.)
 
 def with_constant_parameters(compiled):
     """compiled.glsl with its qde_params uniform replaced by a constant array of the
-    current values."""
-    values = np.asarray(compiled.parameters, np.float32)
+    current values, except for the live slots (chapter on the time line)."""
+    values = constant_values(compiled)
     found = _PARAMETER_DECLARATION.search(compiled.glsl)
     if found is None or int(found.group(1)) != values.size:
         raise ValueError("the map does not declare "
@@ -1567,7 +1568,11 @@ def with_constant_parameters(compiled):
     literals = ", ".join(repr(float(value)) for value in values)
     size = values.size
     declaration = f"const float qde_params[{size}] = float[{size}]({literals});"
-    return compiled.glsl[:found.start()] + declaration + compiled.glsl[found.end():]@| with_constant_parameters @}
+    return (compiled.glsl[:found.start()] + declaration
+            + with_live_slots(compiled.glsl[found.end():], compiled.live))
+
+
+@<Keep the live slots of a constant map as uniforms@>@| with_constant_parameters @}
 
 \subsection{Drawing}
 
@@ -1638,6 +1643,7 @@ $n\cdot p_{\text{rel}} = c - n\cdot o$. Directions need no change.
     origin = np.asarray(compiled.origin, np.float64)
     uniforms = [
         ("qde_params", "float", compiled.parameters),
+        ("qde_live", "float", compiled.parameters[list(compiled.live)]),
         ("render_time", "float", time),
         ("render_resolution", "vec2", (width, height)),
         ("render_eye", "vec3", camera.eye - origin),

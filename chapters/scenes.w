@@ -249,11 +249,15 @@ class ProjectError(DocumentError):
 
 
 class Project:
-    """One work made with QDE: a node library and a tree of scenes."""
+    """One work made with QDE: a node library, a tree of scenes and a time line."""
 
-    def __init__(self, library=None, scenes=None):
+    def __init__(self, library=None, scenes=None, timeline=None):
         self.library = library if library is not None else NodeLibrary.load()
         self.scenes = scenes if scenes is not None else SceneGraph()
+        self.timeline = timeline if timeline is not None else first_timeline(self.scenes)
+
+
+@<Make the time line that a project has when its file has none@>
 
 
 @<Load a project from a file@>
@@ -265,7 +269,16 @@ class Project:
 @<Write the document of a project@>
 
 
-@<Read the document of a project@>@| ProjectError Project @}
+@<Read the document of a project@>
+
+
+@<Write the time line of a project@>
+
+
+@<Read the time line of a project@>
+
+
+@<Read the curves of a node@>@| ProjectError Project @}
 
 \section{The project file}
 
@@ -304,7 +317,7 @@ or a test.
 @{def load_project(path, library=None):
     """The project in the file at path; ProjectError names the place of a mistake."""
     library = library if library is not None else NodeLibrary.load()
-    return Project(library, read_project(read_document(path, ProjectError), library))@| load_project @}
+    return read_project(read_document(path, ProjectError), library)@| load_project @}
 
 @d Save a project to a file
 @{def save_project(project, path):
@@ -322,7 +335,8 @@ clipboard holds such a part (chapter~\ref{chap:application}).
     """The project as a JSON value."""
     scenes = [{"name": scene.name, "parent": scene.parent.name if scene.parent else None,
                **graph_document(scene.graph)} for scene in project.scenes]
-    return {"version": 1, "scenes": scenes}
+    return {"version": 2, "timeline": timeline_document(project.timeline),
+            "scenes": scenes}
 
 
 def graph_document(graph, node_ids=None):
@@ -334,7 +348,8 @@ def graph_document(graph, node_ids=None):
         "nodes": [{"id": node.id, "type": node.definition.id,
                    "position": list(node.position),
                    "inputs": {name: list(v) if isinstance(v, tuple) else v
-                              for name, v in node.values.items()}}
+                              for name, v in node.values.items()},
+                   **({"animation": curves_document(node)} if node.curves else {})}
                   for node in nodes],
         "connections": [{"from": c.source, "to": c.target, "input": c.input}
                         for c in graph.connections if {c.source, c.target} <= kept]}@| project_document graph_document @}
@@ -347,9 +362,9 @@ that caused it.
 
 @d Read the document of a project
 @{def read_project(document, library):
-    """The scene graph described by a project document (a Located value)."""
-    document.only("version", "scenes")
-    document.field("version").choice(1)
+    """The project described by a project document (a Located value)."""
+    version = document.field("version").choice(1, 2)
+    document.only("version", "scenes", *(["timeline"] if version == 2 else []))
     items = document.field("scenes").items()
     if not items:
         document.field("scenes").fail("a project has at least one scene, its root")
@@ -368,7 +383,9 @@ that caused it.
             except SceneError as error:
                 item.fail(str(error))
         read_graph(item, scene.graph, library)
-    return scenes
+    located = document.field("timeline", None)
+    timeline = None if located.value is None else read_timeline(located, scenes)
+    return Project(library, scenes, timeline)
 
 
 @<Read the nodes and connections of a scene@>@| read_project read_graph @}
@@ -384,7 +401,7 @@ place, so the message reads
 @{def read_graph(item, graph, library):
     """Add the nodes and connections of a located scene document to graph."""
     for located in item.field("nodes", []).items():
-        located.only("id", "type", "position", "inputs")
+        located.only("id", "type", "position", "inputs", "animation")
         kind = located.field("type")
         if not isinstance(kind.value, str) or kind.value not in library:
             kind.fail(f"unknown node type {shown(kind.value)}")
@@ -395,8 +412,10 @@ place, so the message reads
                 value.fail(f"node type '{definition.id}' has no parameter '{name}'")
             values[name] = value.check(definition.input(name).check)
         position = [x.number() for x in located.field("position", [0, 0]).items()]
+        curves = read_curves(located.field("animation", {}), definition)
         try:
-            graph.add_node(definition, values, position, located.field("id").text())
+            graph.add_node(definition, values, position, located.field("id").text(),
+                           curves=curves)
         except GraphError as error:
             located.fail(str(error))
     for located in item.field("connections", []).items():

@@ -1,0 +1,14 @@
+\section{The time line and the animation commands}
+
+@d Imports of the time line module
+@{import bisect
+import math
+from dataclasses import dataclass
+
+from qde.foundation import Signal
+from qde.storage.documents import shown@}
+
+@d Imports of the animation commands
+@{from qde.app.history import Command
+from qde.model import GraphError
+from qde.model.curves import Curve, Key@}
