@@ -22,6 +22,7 @@ node definitions, node graphs, scenes and the project that holds them.
 @o qde/model/__init__.py
 @{"""The domain model: node definitions, graphs, scenes and projects; no Qt, no OpenGL."""
 
+from qde.model.curves import EXTRAPOLATIONS, INTERPOLATIONS, Curve, CurveError, Key
 from qde.model.definitions import (DefinitionError, Input, NodeDefinition, NodeLibrary,
                                    load_definition)
 from qde.model.formulas import Formula, FormulaError
@@ -29,8 +30,9 @@ from qde.model.graph import Connection, GraphChange, GraphError, Node, NodeGraph
 from qde.model.project import Project, ProjectError, load_project, save_project
 from qde.model.scenes import Scene, SceneChange, SceneError, SceneGraph
 
-__all__ = ["Connection", "DefinitionError", "Formula", "FormulaError", "GraphChange",
-           "GraphError", "Input", "Node", "NodeDefinition", "NodeGraph", "NodeLibrary",
+__all__ = ["Connection", "Curve", "CurveError", "DefinitionError", "EXTRAPOLATIONS",
+           "Formula", "FormulaError", "GraphChange", "GraphError", "INTERPOLATIONS",
+           "Input", "Key", "Node", "NodeDefinition", "NodeGraph", "NodeLibrary",
            "Project", "ProjectError", "Scene", "SceneChange", "SceneError",
            "SceneGraph", "load_definition", "load_project", "save_project"]@}
 
