@@ -22,7 +22,8 @@ __all__ = ["Command", "Document", "History", "NODES_MIME_TYPE", "Recovery",
 @{from qde.foundation import Signal@}
 
 @d Imports of the commands module
-@{from qde.app.clipboard import read_nodes
+@{from qde.app.animation import key_value
+from qde.app.clipboard import read_nodes
 from qde.app.history import Command
 from qde.model import GraphError, SceneError@}
 
@@ -46,6 +47,6 @@ from qde.model import Project, ProjectError, load_project, save_project@}
 from pathlib import Path
 
 from qde.app.document import Document
-from qde.model import NodeLibrary, Project, ProjectError
+from qde.model import NodeLibrary, ProjectError
 from qde.model.project import project_document, read_project
 from qde.storage.documents import read_document, write_document@}

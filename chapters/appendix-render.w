@@ -127,12 +127,13 @@ anything from OpenGL.
 
 import argparse
 import dataclasses
+import math
 import sys
 from pathlib import Path
 
 from qde.render import (VIEW_KINDS, ContextError, Renderer, ShaderError,  # first: EGL
                         TracingOptions, View, headless_context)
-from qde.compiler import compile_scene
+from qde.compiler import SceneAnimation
 from qde.model import ProjectError, load_project@}
 
 @d Imports of the render benchmark

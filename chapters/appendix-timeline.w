@@ -1,6 +1,6 @@
 \section{The time line and the animation commands}
 
-@d Imports of the time line module
+@d Imports of the time line of a project
 @{import bisect
 import math
 from dataclasses import dataclass

@@ -481,11 +481,15 @@ The editor's render view has a camera of its own, which the user moves to
 look around without changing the project
 (chapter~\ref{chap:render-view}).  ``Set scene camera from view'' copies it
 into the scene's camera node, the one connected to the output node; a scene
-without one gets a camera node, connected to its output.
+without one gets a camera node, connected to its output.  An input of the
+camera that is animated is keyed at the scene time of the playhead instead
+(chapter~\ref{chap:timeline}), since a value that a curve overrides would
+show nothing.
 
 @d Set the scene's camera from a view
-@{def set_camera(scene, camera, library):
-    """The command that makes camera (a Camera value) the camera of scene."""
+@{def set_camera(scene, camera, library, time=0.0):
+    """The command that makes camera (a Camera value) the camera of scene, keying
+    the inputs that are animated at scene time time."""
     graph = scene.graph
     output = graph.sink()
     if output is None:
@@ -494,8 +498,10 @@ without one gets a camera node, connected to its output.
               "up": tuple(camera.up), "fov_degrees": float(camera.fov_degrees)}
     feeding = graph.connections_into(output.id, "camera")
     if feeding:
+        node = graph.node(feeding[0].source)
         return Batch("Set Camera from View",
-                     [SetValue(scene, feeding[0].source, name, value)
+                     [key_value(scene, node.id, name, value, time) if name in node.curves
+                      else SetValue(scene, node.id, name, value)
                       for name, value in values.items()])
     x, y = output.position
     adding = AddNode(scene, library["camera"], (x - 220.0, y + 120.0), values)
@@ -864,8 +870,7 @@ def restore(path, library=None):
     document.field("qde").choice("recovery")
     original = document.field("path")
     library = library if library is not None else NodeLibrary.load()
-    scenes = read_project(document.field("project"), library)
-    restored = Document(Project(library, scenes),
+    restored = Document(read_project(document.field("project"), library),
                         original.text() if original.value is not None else None)
     restored.history.set_clean(False)
     return restored@| restore @}

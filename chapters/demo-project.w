@@ -31,7 +31,8 @@ renderers covers every node of the library.
 
 @o qde/projects/demo.json
 @{{
-  "version": 1,
+  "version": 2,
+  "timeline": @<The demo film's time line@>,
   "scenes": [
     {"name": "Main", "parent": null,
      "nodes": [
@@ -80,7 +81,8 @@ distance, which the tracer handles as any other bound. A glossy
 terracotta shows the highlight of the point light on the dome.
 
 @d Nodes of the demo's centrepiece
-@{{"id": "dome", "type": "sphere", "position": [0, 100], "inputs": {"radius": 0.62}},
+@{{"id": "dome", "type": "sphere", "position": [0, 100], "inputs": {"radius": 0.62},
+ "animation": @<The breathing of the demo's dome@>},
 {"id": "dome_place", "type": "translate", "position": [150, 100],
  "inputs": {"offset": [0.0, 0.95, 0.0]}},
 {"id": "plinth", "type": "rounded_box", "position": [0, 200],
@@ -110,13 +112,15 @@ of the chain is rotate, then translate). Both are exact distances.
 @{{"id": "ring", "type": "torus", "position": [0, 300],
  "inputs": {"major_radius": 0.5, "minor_radius": 0.15}},
 {"id": "ring_place", "type": "translate", "position": [150, 300],
- "inputs": {"offset": [1.85, 0.15, 0.55]}},
+ "inputs": {"offset": [1.85, 0.15, 0.55]},
+ "animation": @<The hops of the demo's ring@>},
 {"id": "ring_look", "type": "material", "position": [300, 300],
  "inputs": {"colour": [0.16, 0.42, 0.78], "specular": 0.6, "shininess": 60.0}},
 {"id": "pill", "type": "capsule", "position": [0, 400],
  "inputs": {"half_height": 0.45, "radius": 0.22}},
 {"id": "pill_tilt", "type": "rotate", "position": [150, 400],
- "inputs": {"axis": [0.0, 0.0, 1.0], "angle": 35.0}},
+ "inputs": {"axis": [0.0, 0.0, 1.0], "angle": 35.0},
+ "animation": @<The tilts of the demo's pill@>},
 {"id": "pill_place", "type": "translate", "position": [300, 400],
  "inputs": {"offset": [-1.75, 0.55, 0.6]}},
 {"id": "pill_look", "type": "material", "position": [450, 400],
@@ -228,10 +232,12 @@ the ground is darkest.
 @d The demo's camera, lights and output
 @{{"id": "camera", "type": "camera", "position": [1100, 0],
  "inputs": {"position": [4.4, 2.7, 5.6], "target": [0.0, 0.45, -0.1],
-            "up": [0.0, 1.0, 0.0], "fov_degrees": 40.0}},
+            "up": [0.0, 1.0, 0.0], "fov_degrees": 40.0},
+ "animation": @<The flight of the demo's camera@>},
 {"id": "sun", "type": "point_light", "position": [1100, 700],
  "inputs": {"position": [-4.0, 6.0, 2.5], "colour": [1.0, 0.93, 0.82],
-            "intensity": 1.15}},
+            "intensity": 1.15},
+ "animation": @<The course of the demo's sun@>},
 {"id": "sky_light", "type": "directional_light", "position": [1100, 800],
  "inputs": {"direction": [-0.7, -0.6, -0.5], "colour": [0.55, 0.65, 1.0],
             "intensity": 0.4}},
@@ -298,13 +304,15 @@ light them.
    {"id": "egg_look", "type": "material", "position": [450, 700],
     "inputs": {"colour": [0.90, 0.68, 0.20], "specular": 0.7, "shininess": 80.0}},
    {"id": "twist", "type": "twisted_box", "position": [0, 800],
-    "inputs": {"half_size": [0.22, 0.6, 0.22], "twist": 1.5}},
+    "inputs": {"half_size": [0.22, 0.6, 0.22], "twist": 1.5},
+    "animation": @<The wringing of the demo's twisted box@>},
    {"id": "twist_place", "type": "translate", "position": [150, 800],
     "inputs": {"offset": [-1.4, 0.6, -1.5]}},
    {"id": "hoop", "type": "torus", "position": [0, 900],
     "inputs": {"major_radius": 0.55, "minor_radius": 0.2}},
    {"id": "hoop_shrink", "type": "scale", "position": [150, 900],
-    "inputs": {"factor": 0.8}},
+    "inputs": {"factor": 0.8},
+    "animation": @<The swelling of the demo's hoop@>},
    {"id": "hoop_place", "type": "translate", "position": [300, 900],
     "inputs": {"offset": [1.4, 0.16, -1.5]}},
    {"id": "back", "type": "union", "position": [450, 850], "inputs": {}},
@@ -317,7 +325,8 @@ light them.
    {"id": "join_5", "type": "union", "position": [1000, 500], "inputs": {}},
    {"id": "camera", "type": "camera", "position": [1000, 0],
     "inputs": {"position": [0.5, 3.4, 4.6], "target": [0.0, 0.3, -0.6],
-               "up": [0.0, 1.0, 0.0], "fov_degrees": 45.0}},
+               "up": [0.0, 1.0, 0.0], "fov_degrees": 45.0},
+    "animation": @<The dolly of the camera of operations@>},
    {"id": "lamp", "type": "point_light", "position": [1000, 700],
     "inputs": {"position": [-3.5, 5.0, 3.5], "colour": [1.0, 0.93, 0.82],
                "intensity": 1.1}},
@@ -388,7 +397,8 @@ touches the ring or the blocks.
    {"id": "pillar_place", "type": "translate", "position": [150, 100],
     "inputs": {"offset": [1.3, 0.47, 0.0]}},
    {"id": "pillars", "type": "polar_repetition", "position": [300, 100],
-    "inputs": {"count": 8}},
+    "inputs": {"count": 8},
+    "animation": @<The growing ring of pillars@>},
    {"id": "pillars_look", "type": "material", "position": [450, 100],
     "inputs": {"colour": [0.90, 0.68, 0.20], "specular": 0.7, "shininess": 80.0}},
    {"id": "block", "type": "box", "position": [0, 200],
@@ -403,7 +413,8 @@ touches the ring or the blocks.
    {"id": "field", "type": "infinite_repetition", "position": [150, 300],
     "inputs": {"spacing": [1.2, 1000.0, 1.2]}},
    {"id": "field_place", "type": "translate", "position": [300, 300],
-    "inputs": {"offset": [0.6, 0.15, 0.6]}},
+    "inputs": {"offset": [0.6, 0.15, 0.6]},
+    "animation": @<The drift of the field of beads@>},
    {"id": "field_look", "type": "material", "position": [450, 300],
     "inputs": {"colour": [0.85, 0.85, 0.82], "specular": 0.8, "shininess": 100.0}},
    {"id": "join_1", "type": "union", "position": [600, 100], "inputs": {}},
@@ -411,7 +422,8 @@ touches the ring or the blocks.
    {"id": "join_3", "type": "union", "position": [700, 300], "inputs": {}},
    {"id": "camera", "type": "camera", "position": [700, 0],
     "inputs": {"position": [3.2, 2.4, 4.2], "target": [0.0, 0.3, 0.0],
-               "up": [0.0, 1.0, 0.0], "fov_degrees": 45.0}},
+               "up": [0.0, 1.0, 0.0], "fov_degrees": 45.0},
+    "animation": @<The orbit of the camera of replications@>},
    {"id": "lamp", "type": "point_light", "position": [700, 400],
     "inputs": {"position": [-3.0, 5.5, 3.0], "colour": [1.0, 0.93, 0.82],
                "intensity": 1.1}},
@@ -442,3 +454,120 @@ touches the ring or the blocks.
    {"from": "lamp", "to": "out", "input": "lights"},
    {"from": "fill", "to": "out", "input": "lights"}
  ]}@}
+
+\section{The film}
+\label{sec:demo-film}
+
+The demo is also a film of twenty seconds, which \texttt{make run} and the
+player show (chapters~\ref{chap:timeline} and~\ref{chap:curves}).  Its time
+line shows the three scenes one after another, \texttt{Main} for eight
+seconds, then \texttt{Operations} and \texttt{Replication} for six each, at
+30 frames per second and a tempo of 120 beats per minute, so that every
+scene change falls on a bar line.  Each scene starts at its own time zero,
+where every curve has the value that the node's input holds, so the still
+pictures of the scenes, which the tests and the thesis show, are the first
+frames of their clips.
+
+@d The demo film's time line
+@{{"fps": 30, "tempo": {"bpm": 120, "beats_per_bar": 4}, "loop": null,
+ "clips": [{"scene": "Main", "start": 0, "duration": 8, "offset": 0},
+           {"scene": "Operations", "start": 8, "duration": 6, "offset": 0},
+           {"scene": "Replication", "start": 14, "duration": 6, "offset": 0}]}@}
+
+In \texttt{Main} the camera swings a third of the way around the
+centrepiece on smooth curves, which ease into the middle key and never
+overshoot it; the dome breathes, a B\'ezier curve with flat handles that
+cycles every four seconds; the ring hops on a smooth curve that cycles
+every second; the pill snaps from one tilt to the next on constant keys;
+and the sun moves across the sky at a constant speed, on a linear curve,
+so that the shadows sweep the ground.
+
+@d The flight of the demo's camera
+@{{"position": [
+  {"keys": [{"time": 0, "value": 4.4}, {"time": 4, "value": 0.0},
+            {"time": 8, "value": -3.6}]},
+  {"keys": [{"time": 0, "value": 2.7}, {"time": 4, "value": 3.3},
+            {"time": 8, "value": 2.6}]},
+  {"keys": [{"time": 0, "value": 5.6}, {"time": 4, "value": 7.1},
+            {"time": 8, "value": 6.2}]}]}@}
+
+@d The breathing of the demo's dome
+@{{"radius": [
+  {"keys": [{"time": 0, "value": 0.62, "interpolation": "bezier"},
+            {"time": 2, "value": 0.72, "interpolation": "bezier"},
+            {"time": 4, "value": 0.62, "interpolation": "bezier"}],
+   "after": "cycle"}]}@}
+
+@d The hops of the demo's ring
+@{{"offset": [null,
+  {"keys": [{"time": 0, "value": 0.15}, {"time": 0.5, "value": 0.55},
+            {"time": 1, "value": 0.15}],
+   "after": "cycle"},
+  null]}@}
+
+@d The tilts of the demo's pill
+@{{"angle": [
+  {"keys": [{"time": 0, "value": 35, "interpolation": "constant"},
+            {"time": 2, "value": 0, "interpolation": "constant"},
+            {"time": 4, "value": -35, "interpolation": "constant"},
+            {"time": 6, "value": 0, "interpolation": "constant"}]}]}@}
+
+@d The course of the demo's sun
+@{{"position": [
+  {"keys": [{"time": 0, "value": -4.0, "interpolation": "linear"},
+            {"time": 8, "value": 4.0, "interpolation": "linear"}]},
+  null, null]}@}
+
+In \texttt{Operations} the camera dollies to the left on linear keys, the
+twisted box wrings itself one way and back on smooth keys, which changes
+its Lipschitz factor with it, and the hoop swells on a B\'ezier curve whose
+handles are set, slow out of the first key and quick into the next.
+
+@d The dolly of the camera of operations
+@{{"position": [
+  {"keys": [{"time": 0, "value": 0.5, "interpolation": "linear"},
+            {"time": 6, "value": -1.5, "interpolation": "linear"}]},
+  {"keys": [{"time": 0, "value": 3.4, "interpolation": "linear"},
+            {"time": 6, "value": 2.6, "interpolation": "linear"}]},
+  null]}@}
+
+@d The wringing of the demo's twisted box
+@{{"twist": [
+  {"keys": [{"time": 0, "value": 1.5}, {"time": 3, "value": -1.5},
+            {"time": 6, "value": 1.5}]}]}@}
+
+@d The swelling of the demo's hoop
+@{{"factor": [
+  {"keys": [{"time": 0, "value": 0.8, "interpolation": "bezier",
+             "right": [2.0, 0.0]},
+            {"time": 3, "value": 1.05, "interpolation": "bezier",
+             "left": [-0.3, -0.1], "right": [1.0, 0.0]},
+            {"time": 6, "value": 0.8, "interpolation": "bezier",
+             "left": [-1.0, 0.0]}]}]}@}
+
+In \texttt{Replication} the camera orbits the ring on smooth keys, the
+ring gains pillars, a whole number on a linear curve that the node rounds,
+and the field of beads drifts one cell of $1.2$ units every two seconds,
+a linear curve that cycles, seamless because the repetition looks the same
+one cell on.
+
+@d The orbit of the camera of replications
+@{{"position": [
+  {"keys": [{"time": 0, "value": 3.2}, {"time": 3, "value": -1.0},
+            {"time": 6, "value": -4.2}]},
+  {"keys": [{"time": 0, "value": 2.4}, {"time": 3, "value": 3.4},
+            {"time": 6, "value": 2.4}]},
+  {"keys": [{"time": 0, "value": 4.2}, {"time": 3, "value": 5.2},
+            {"time": 6, "value": 3.0}]}]}@}
+
+@d The growing ring of pillars
+@{{"count": [
+  {"keys": [{"time": 0, "value": 8, "interpolation": "linear"},
+            {"time": 6, "value": 12, "interpolation": "linear"}]}]}@}
+
+@d The drift of the field of beads
+@{{"offset": [
+  {"keys": [{"time": 0, "value": 0.6, "interpolation": "linear"},
+            {"time": 2, "value": 1.8, "interpolation": "linear"}],
+   "after": "cycle"},
+  null, null]}@}

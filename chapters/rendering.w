@@ -1873,7 +1873,10 @@ if __name__ == "__main__":
     sys.exit(main())
 @}
 
-The size is given as \texttt{WIDTHxHEIGHT}; the tracing options default to
+The size is given as \texttt{WIDTHxHEIGHT} and the time as a finite
+number of seconds, at which the scene's animation is bound
+(chapter~\ref{chap:timeline}) and which the shader sees as
+\texttt{render\_time}; the tracing options default to
 those of \texttt{TracingOptions}, so the command line and the library
 cannot disagree about the defaults.
 
@@ -1884,6 +1887,16 @@ cannot disagree about the defaults.
         raise argparse.ArgumentTypeError(
             f"expected WIDTHxHEIGHT such as 640x360, got {text!r}")
     return int(width), int(height)
+
+
+def _seconds(text):
+    try:
+        seconds = float(text)
+    except ValueError:
+        seconds = math.nan
+    if not math.isfinite(seconds):
+        raise argparse.ArgumentTypeError(f"expected a time in seconds, got {text!r}")
+    return seconds
 
 
 def _switch(text):
@@ -1898,7 +1911,8 @@ def _parser():
     parser.add_argument("--scene", help="the scene to render (default: the root scene)")
     parser.add_argument("--size", type=_size, default=(640, 360),
                         help="WIDTHxHEIGHT (default 640x360)")
-    parser.add_argument("--time", type=float, default=0.0, help="scene time in seconds")
+    parser.add_argument("--time", type=_seconds, default=0.0,
+                        help="scene time in seconds: the animation's and the shader's")
     parser.add_argument("--view", choices=VIEW_KINDS, default="shaded")
     for field in dataclasses.fields(TracingOptions):
         default = getattr(defaults, field.name)
@@ -1911,7 +1925,8 @@ def _parser():
 
 @d Render the requested scene to the output file
 @{scenes = load_project(arguments.project).scenes
-compiled = compile_scene(scenes.find(arguments.scene) if arguments.scene else scenes.root)
+scene = scenes.find(arguments.scene) if arguments.scene else scenes.root
+compiled = SceneAnimation(scene).at(arguments.time)
 tracing = TracingOptions(**{field.name: getattr(arguments, field.name)
                             for field in dataclasses.fields(TracingOptions)})
 headless_context()

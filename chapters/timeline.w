@@ -39,7 +39,7 @@ the \emph{local time}
 @o qde/model/timeline.py
 @{"""The time line: clips that show scenes one after another, a tempo, a loop range."""
 
-@<Imports of the time line module@>
+@<Imports of the time line of a project@>
 
 
 class TimelineError(ValueError):
@@ -353,12 +353,9 @@ its curves, from a file, a paste or an undo.
         self.changed.emit(GraphChange("curve", node_id, input=name))
 
 def _checked_curves(self, node_id, definition, curves):
-    checked, known = {}, {entry.name: entry for entry in definition.parameters}
+    checked = {}
     for name, parts in (curves or {}).items():
-        entry = known.get(name)
-        if entry is None or entry.type not in ANIMATABLE_TYPES:
-            raise GraphError(f"{node_id}.{name}: only number and vector parameters "
-                             "can be animated")
+        entry = _animatable(node_id, definition, name)
         parts = tuple(parts)
         if len(parts) != entry.size or not all(
                 part is None or isinstance(part, Curve) for part in parts):
@@ -369,8 +366,16 @@ def _checked_curves(self, node_id, definition, curves):
     return checked@| set_curve @}
 
 @d Replace one component's curve of a node's input
-@{def _with_component(node, name, component, curve):
-    size = node.definition.input(name).size
+@{def _animatable(node_id, definition, name):
+    entry = next((e for e in definition.parameters if e.name == name), None)
+    if entry is None or entry.type not in ANIMATABLE_TYPES:
+        raise GraphError(f"{node_id}.{name}: only number and vector parameters of "
+                         f"node type '{definition.id}' can be animated")
+    return entry
+
+
+def _with_component(node, name, component, curve):
+    size = _animatable(node.id, node.definition, name).size
     if not isinstance(component, int) or not 0 <= component < size:
         raise GraphError(f"{node.id}.{name} has components 0..{size - 1}, "
                          f"not {shown(component)}")
@@ -466,7 +471,7 @@ keys out of order (2.0 after 3.0)}
                                      count.check(_whole_number)))
         if loop.value is not None:
             timeline.set_loop(tuple(end.number() for end in loop.items()))
-    except (TimelineError, ValueError) as error:
+    except TimelineError as error:
         located.fail(str(error))
     for item in located.field("clips", []).items():
         item.only("scene", "start", "duration", "offset")
@@ -730,8 +735,8 @@ line."""
 
 
 def _curve(graph, node_id, name, component):
-    parts = graph.node(node_id).curves.get(name)
-    return parts[component] if parts else None@| SetCurves @}
+    parts = graph.node(node_id).curves.get(name, ())
+    return parts[component] if 0 <= component < len(parts) else None@| SetCurves @}
 
 A key button keys an input at the playhead with the value it has there;
 editing an animated input keys the value typed.  Both key every component,
@@ -969,6 +974,7 @@ version~2 and its errors, the upgrade of version~1, and the live slots.
 
 import dataclasses
 import json
+import re
 
 import numpy
 import pytest
@@ -1039,7 +1045,7 @@ def test_an_animated_value_stays_in_its_range_and_a_whole_number_is_rounded():
 @@pytest.mark.parametrize("name, component, curve, message", [
     ("radius", 1, ramp((0, 1)), r"ball\.radius has components 0\.\.0, not 1"),
     ("radius", 0, "fast", r"ball\.radius: expected 1 curves or None"),
-    ("size", 0, ramp((0, 1)), "has no input 'size'")])
+    ("size", 0, ramp((0, 1)), r"ball\.size: only number and vector parameters")])
 def test_a_bad_curve_is_refused_and_changes_nothing(name, component, curve, message):
     graph = Project(LIBRARY).scenes.root.graph
     ball = graph.add_node(LIBRARY["sphere"], node_id="ball")
@@ -1079,12 +1085,12 @@ BAD = [
      "timeline.clips[0]: no scene called 'Nowhere'"),
     (lambda d: d["timeline"].update(fps="fast"), "timeline.fps: expected a number"),
     (lambda d: _keys(d)[1].update(time=-1.0),
-     CURVE + r".keys\[1\].time: keys out of order \(-1.0 after 0.0\)"),
+     CURVE + ".keys[1].time: keys out of order (-1.0 after 0.0)"),
     (lambda d: _keys(d)[0].update(time=float("nan")),
-     CURVE + r".keys\[0\].time: expected a number, got nan"),
+     CURVE + ".keys[0].time: expected a number, got nan"),
     (lambda d: _keys(d)[0].update(interpolation="cubic"),
-     CURVE + r".keys\[0\]: unknown interpolation 'cubic'"),
-    (lambda d: _keys(d)[0].update(speed=2), CURVE + r".keys\[0\]: unknown field"),
+     CURVE + ": keys[0].interpolation: unknown interpolation 'cubic'"),
+    (lambda d: _keys(d)[0].update(speed=2), CURVE + ".keys[0]: unknown field 'speed'"),
 ]
 
 
@@ -1100,7 +1106,7 @@ def test_a_bad_time_line_or_curve_gets_one_message_at_its_place(tmp_path, spoil,
     spoil(document)
     path = tmp_path / "bad.json"
     path.write_text(json.dumps(document))
-    with pytest.raises(ProjectError, match=message):
+    with pytest.raises(ProjectError, match=re.escape(message)):
         load_project(path, LIBRARY)@}
 
 The live slots are those the curves reach, and no others: binding at two
@@ -1146,3 +1152,95 @@ def test_a_program_with_live_uniforms_draws_what_a_constant_one_draws():
         assert numpy.array_equal(live.render(48, 27).colour,
                                  constant.render(48, 27).colour)
     assert live.compile_count == 1@}
+
+The third group runs the commands through a document, as the editor does,
+and checks that undoing all of them gives back the very file of before.
+
+@o tests/test_animation_commands.py
+@{"""The commands of animation: keys, clips and the time line, undone byte for byte."""
+
+import json
+
+import pytest
+
+from qde.app import Document
+from qde.app.animation import (AddClip, ChangeClip, RemoveClip, SetCurves, SetTimeline,
+                               key_input, key_value, unkey_input)
+from qde.app.commands import DeleteScene
+from qde.model import Clip, GraphError, Tempo, TimelineError
+from qde.model.project import project_document
+
+
+def text(document):
+    return json.dumps(project_document(document.project))
+
+
+def test_keys_set_and_removed_through_commands_undo_to_the_file_of_before():
+    document = Document.new()
+    scene, before = document.scene, text(document)
+    document.do(key_input(scene, "sphere", "radius", 0.0))
+    document.do(key_value(scene, "sphere", "radius", 2.0, 1.0))
+    ball = scene.graph.node("sphere")
+    assert ball.value_at("radius", 0.5) == pytest.approx(1.5)
+    document.do(key_value(scene, "point_light", "position", (0.0, 9.0, 0.0), 1.0))
+    assert len(scene.graph.node("point_light").curves["position"]) == 3
+    document.do(unkey_input(scene, "sphere", "radius", 1.0))
+    assert ball.value_at("radius", 0.5) == 1.0
+    assert unkey_input(scene, "sphere", "radius", 7.0) is None
+    while document.undo():
+        pass
+    assert text(document) == before
+
+
+def test_a_drag_of_a_key_is_one_step_and_a_refusal_changes_nothing():
+    document = Document.new()
+    scene = document.scene
+    document.do(key_value(scene, "sphere", "radius", 1.0, 0.0))
+    keyed = text(document)
+    gesture = document.gesture()
+    for value in (1.2, 1.4, 1.6):
+        document.do(key_value(scene, "sphere", "radius", value, 0.0, ("drag", gesture)))
+    assert scene.graph.node("sphere").value_at("radius", 0.0) == 1.6
+    document.undo()
+    assert text(document) == keyed
+    curve = scene.graph.node("sphere").curves["radius"][0]
+    with pytest.raises(GraphError):
+        document.do(SetCurves(scene, {("sphere", "radius", 0): None,
+                                      ("sphere", "radius", 5): curve}, "Bad"))
+    assert text(document) == keyed
+
+
+def test_clips_are_added_moved_removed_and_put_back():
+    document = Document.new()
+    timeline, root = document.project.timeline, document.project.scenes.root
+    before = text(document)
+    intro = document.project.scenes.create("Intro")
+    second = Clip(intro, 10.0, 5.0)
+    document.do(AddClip(timeline, second))
+    with pytest.raises(TimelineError, match="would overlap"):
+        document.do(AddClip(timeline, Clip(intro, 12.0, 5.0)))
+    gesture, clip = document.gesture(), second
+    for start in (11.0, 12.0, 13.0):
+        moved = Clip(intro, start, 5.0)
+        document.do(ChangeClip(timeline, clip, moved, ("clip", gesture)))
+        clip = moved
+    assert timeline.clip_at(17.5).scene is intro
+    document.undo()
+    assert timeline.clips[-1] is second
+    document.do(RemoveClip(timeline, timeline.clips[0]))
+    document.do(SetTimeline(timeline, fps=24.0, tempo=Tempo(90.0), loop=(1.0, 2.0)))
+    assert (timeline.fps, timeline.loop) == (24.0, (1.0, 2.0))
+    document.do(DeleteScene(document.project.scenes, intro, timeline))
+    assert timeline.clips == ()
+    while document.undo():
+        pass
+    document.project.scenes.delete(intro)
+    assert text(document) == before and timeline.clips[0].scene is root
+
+
+def test_the_playhead_moves_without_a_step_in_the_history():
+    document, times = Document.new(), []
+    document.time_changed.connect(times.append)
+    document.set_time(2.5)
+    document.set_time(2.5)
+    assert times == [2.5] and not document.modified@}

@@ -51,6 +51,7 @@ class HandScene:
     materials: tuple = (Material((0.8, 0.2, 0.1), 0.5, 40.0), Material((0.2, 0.5, 0.8), 0.3, 20.0),
                         Material((0.7, 0.7, 0.7), 0.0, 1.0))
     origin: tuple = (0.0, 0.0, 0.0)  # the hand-written map works in world coordinates
+    live: tuple = ()  # no slot is animated
 
     def evaluate(self, points):
         radius, half = (float(v) for v in self.parameters)

@@ -48,7 +48,7 @@ def test_a_value_change_re_renders_without_a_compile():
     renderer = Renderer()
     renderer.set_scene(follower.compiled)
     before = renderer.render(80, 45)
-    scene.graph.set_value("dome", "radius", 0.8)
+    scene.graph.set_value("ground_look", "colour", (0.3, 0.5, 0.3))
     assert needs == ["uniforms"] and renderer.set_scene(follower.compiled) == "uniforms"
     after = renderer.render(80, 45)
     assert renderer.compile_count == 1

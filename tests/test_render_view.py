@@ -145,7 +145,7 @@ def test_a_value_edit_changes_the_picture_without_a_compile_and_undo_restores_it
     view.show_scene(document.scene)
     before = refined_image(qtbot, view)
     compiles = view.renderer.compile_count
-    document.do(commands.SetValue(document.scene, "dome", "radius", 0.9))
+    document.do(commands.SetValue(document.scene, "ground_look", "colour", (0.3, 0.5, 0.3)))
     after = refined_image(qtbot, view)
     assert view.renderer.compile_count == compiles
     assert (after != before).any(axis=2).mean() > 0.01

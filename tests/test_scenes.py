@@ -141,7 +141,7 @@ BAD_PROJECTS = [
     (lambda d: d["scenes"][1].update(name="Main"), "scenes[1]: there is already a scene called 'Main'"),
     (lambda d: d["scenes"][0].update(parent="Intro"),
      "scenes[0].parent: the first scene is the root and has no parent"),
-    (lambda d: d.update(version=2), "version: expected one of 1, got 2"),
+    (lambda d: d.update(version=3), "version: expected one of 1, 2, got 3"),
     (lambda d: d.update(scenes=[]), "scenes: a project has at least one scene, its root"),
     (lambda d: d.update(author="me"), "unknown field 'author'"),
 ]
