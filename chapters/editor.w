@@ -942,7 +942,7 @@ running the event loop, as the editor does when it waits for the user.
     _wait(application, lambda: view.is_refined)
     document, scene = window.document, window.document.scene
     value = [_edit_to_frame(application, view, lambda i=i: document.do(
-        commands.SetValue(scene, "dome", "radius", 0.55 + 0.05 * (i % 2))))
+        commands.SetValue(scene, "blend", "k", 0.25 + 0.05 * (i % 2))))
         for i in range(EDITS)]
     topology = [_edit_to_frame(application, view,
                                lambda i=i: _join_a_sphere(document, i))
@@ -1011,7 +1011,7 @@ def _join_a_sphere(document, number):
     stepper.setInterval(16)
     start = time.perf_counter()
     stepper.timeout.connect(lambda: document.do(commands.SetValue(
-        scene, "dome", "radius", 0.6 + 0.2 * math.sin(time.perf_counter() - start),
+        scene, "blend", "k", 0.3 + 0.1 * math.sin(time.perf_counter() - start),
         merge_key=("value", token))))
     ticker.start()
     stepper.start()

@@ -975,10 +975,12 @@ version~2 and its errors, the upgrade of version~1, and the live slots.
 import dataclasses
 import json
 import re
+from pathlib import Path
 
 import numpy
 import pytest
 
+import qde
 from qde.compiler import Film, SceneAnimation, compile_scene
 from qde.model import (Clip, GraphError, NodeLibrary, Project, ProjectError, Timeline,
                        load_project, save_project)
@@ -986,6 +988,7 @@ from qde.model.curves import Curve, Key
 from qde.model.project import project_document
 
 LIBRARY = NodeLibrary.load()
+DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
 
 
 def ramp(*points, kind="linear"):
@@ -1125,6 +1128,18 @@ as uniforms equals the frame of a program with every value constant.
     assert early.live == late.live and early.origin == late.origin
     still = compile_scene(project.scenes.find("Still"))
     assert still.live == ()
+
+
+def test_the_demo_film_starts_each_scene_at_the_values_of_its_still_picture():
+    project = load_project(DEMO, LIBRARY)
+    kinds = set()
+    for clip in project.timeline.clips:
+        for node in clip.scene.graph.nodes:
+            assert node.values_at(clip.local_time(clip.start)) == node.values
+            kinds.update(key.interpolation for parts in node.curves.values()
+                         for curve in parts if curve for key in curve.keys)
+    assert kinds == {"constant", "linear", "smooth", "bezier"}
+    assert Film(project).duration == 20.0 and len(project.timeline.clips) == 3
 
 
 def test_a_film_shows_each_clip_at_its_local_time():
