@@ -52,7 +52,8 @@ check-tangle: tangle
 
 # What the thesis shows: the demo picture and the measurements of the benchmarks it quotes.
 THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/bench/render.csv \
-	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv
+	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
+	$(BUILD)/figures/curves.pdf
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle $(THESIS_INPUTS)
@@ -108,6 +109,10 @@ bench: setup tangle
 $(BUILD)/bench/editor.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.editor.benchmark
+
+# The figures of the chapters are drawn from the code they show.
+$(BUILD)/figures/curves.pdf: $(PACKAGE_FILES)
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.curve_plots $@
 
 $(BUILD)/bench/%.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench

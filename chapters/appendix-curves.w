@@ -26,3 +26,25 @@ from hypothesis import strategies as st
 
 from qde.model import EXTRAPOLATIONS, INTERPOLATIONS, Curve, CurveError, Key
 from qde.model.curves import _bezier_parameter, _hermite@}
+
+The figure of the curves chooses matplotlib's Agg back end, which draws into
+files, before it imports \texttt{pyplot}, and uses two private functions of
+the curves module: the Hermite polynomial, for the Catmull--Rom curve, and
+the handles of a Bézier segment as the evaluation uses them.
+
+@d Imports of the figure of the curves
+@{"""python -m qde.bench.curve_plots [PATH]: the figure of chapter 'Animation curves',
+one curve per interpolation, written to build/figures/curves.pdf."""
+
+import sys
+from pathlib import Path
+
+import matplotlib
+import numpy as np
+
+import qde
+from qde.model import INTERPOLATIONS, Curve, Key
+from qde.model.curves import _bezier_handles, _hermite
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (after the choice of back end)@}

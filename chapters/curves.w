@@ -28,8 +28,10 @@ answers one need of an animator:
 \end{description}
 Outside its keys a curve either \emph{holds} the value of its end key or
 \emph{cycles}, repeating the keys over and over with the period
-$t_n - t_0$, for a light that blinks or a shape that breathes.
-
+$t_n - t_0$, for a light that blinks or a shape that breathes.  A cycle
+starts each period at the first key's value, so it runs on without a jump
+where the last key repeats the first one's value.  Figure~\ref{fig:curves}
+shows the four interpolations on the same keys.
 \paragraph{Vectors animate per component.}
 A parameter of a vector type (a position, a size, a colour) has one curve
 per component, not one curve of vectors.  This is Blender's way: an
@@ -43,10 +45,10 @@ $x$ and $z$, and keys its height at other times than its sideways drift.
 And the per-component curves keep every promise of this chapter: a smooth
 curve of each component stays in the range of its keys, so a smoothly
 animated position stays within the box of its two neighbouring keys.  A
-vector whose components are all keyed at the same times with the same
-interpolation behaves exactly as a curve of vectors would for constant,
-linear and smooth; only hand-made Bézier handles differ per component, and
-that is the point of them.
+vector whose components are all keyed at the same times moves, with
+constant and linear keys, exactly as a curve of vectors would; a smooth
+curve that never overshoots is defined for numbers only, and so is made of
+its components anyway.
 
 @o qde/model/curves.py
 @{"""Animation curves: keys in time, the interpolation from each key to the next, and
@@ -84,6 +86,18 @@ EXTRAPOLATIONS = ("hold", "cycle")
 
 @<Solve the Bézier segment for its parameter@>@}
 
+\begin{figure}[ht]
+\centering
+\includegraphics[width=\textwidth]{figures/curves.pdf}
+\caption{The four interpolations through the same four keys (black), held
+before the first key and cycled after the last (grey), where each period
+starts again at the first key's value.  The smooth curve
+stays flat between the two keys of equal value, where the Catmull--Rom
+curve (dotted) overshoots them; the Bézier curve follows its handles
+(orange), automatic at the second key.}
+\label{fig:curves}
+\end{figure}
+
 \section{Keys and curves}
 
 A key is a small frozen value, like the other values of the domain: a
@@ -115,8 +129,10 @@ documents do (chapter~\ref{chap:node-definitions}): the place, such as
 \texttt{keys[2].time}, and the reason.  It keeps the two apart as well, so
 that the reader of a project file can put the place of the curve in the
 file in front, as in
-\texttt{scenes[0].nodes[3].animation.radius[0].keys[2].time: keys out of
-order (2.0 after 3.0)}.
+\begin{quote}
+\texttt{scenes[0].nodes[3].animation.radius[0].keys[2].time:}\\
+\texttt{keys out of order (2.0 after 3.0)}
+\end{quote}
 
 @d The curve error
 @{class CurveError(ValueError):
@@ -306,7 +322,7 @@ p(s) = H_{00}(s)\,v_i + H_{10}(s)\,h_i m_i + H_{01}(s)\,v_{i+1}
 \end{equation}
 Neighbouring segments share the slope at their common key, so the curve
 is $C^1$ wherever two smooth segments meet, whatever the slopes are.  The
-slopes decide the rest, and the usual choice of animation systems, the
+slopes decide the rest, and a common choice of animation systems, the
 Catmull--Rom slope $(v_{i+1} - v_{i-1})/(t_{i+1} - t_{i-1})$, is a bad one
 for an animator: it overshoots.  A ball keyed at rest on the floor and then
 lifted dips below the floor before it rises; a light keyed to stay at full
@@ -357,13 +373,15 @@ w_1 = 2h_k + h_{k-1}, \quad w_2 = h_k + 2h_{k-1},
 \end{equation}
 when the two secants have the same sign, and $m_k = 0$ when they do not
 (the key is a local extremum) or one of them is $0$.  The mean has the sign
-of the secants, so $\alpha, \beta \ge 0$.  Leaving out either term of the
-denominator can only increase it, so
-$m_k \le \frac{w_1 + w_2}{w_1}\Delta_{k-1} \le 3\Delta_{k-1}$ and likewise
-$m_k \le 3\Delta_k$ (for positive secants; negative ones alike), because
-$(w_1 + w_2)/w_1 = 3(h_{k-1} + h_k)/(2h_k + h_{k-1}) \le 3$: the slope is
-at most three times either secant, and~\eqref{eq:monotone} holds on both
-sides of the key.  At the first and the last key there is one secant only,
+of the secants, so $\alpha, \beta \ge 0$.  For positive secants (negative
+ones alike), leaving out a term of the denominator makes the fraction
+larger, so
+\[
+m_k \le \frac{w_1 + w_2}{w_1}\,\Delta_{k-1}
+    = \frac{3(h_{k-1} + h_k)}{2h_k + h_{k-1}}\,\Delta_{k-1} \le 3\,\Delta_{k-1},
+\]
+and in the same way $m_k \le 3\Delta_k$: the slope is at most three times
+either secant, and~\eqref{eq:monotone} holds on both sides of the key.  At the first and the last key there is one secant only,
 and the slope is that secant, $\alpha = 1$ or $\beta = 1$; a curve of two
 smooth keys is therefore a straight line.  A segment between two keys of
 equal value has a zero secant, hence zero slopes at both ends, and is flat.
@@ -449,8 +467,7 @@ When $a + b \le 1$ all three terms of $x'$ are non-negative, and they
 vanish together nowhere inside $(0, 1)$, so $x$ increases strictly from
 $0$ to $1$ and each time has exactly one parameter $u$.  Handles whose
 lengths in time add up to more than the segment are therefore scaled down
-together, both by the factor $h_i/(h_i a + h_i b)$, which keeps their
-directions, and with them the tangents at the keys.  This is the correction
+together, both by the factor $1/(a + b)$, which keeps their directions, and with them the tangents at the keys.  This is the correction
 that Blender applies to the two handles of an F-curve segment before it
 evaluates it (\texttt{BKE\_fcurve\_correct\_bezpart}), in the form that
 scales both by one factor~\cite{blender-fcurves}.  The stored handles are
@@ -465,16 +482,17 @@ left as the user set them, so that moving a key back restores the curve.
     reach = right[0] - left[0]
     if reach > span:
         scale = span / reach
-        right, left = (right[0] * scale, right[1] * scale), (left[0] * scale,
-                                                             left[1] * scale)
+        right = (right[0] * scale, right[1] * scale)
+        left = (left[0] * scale, left[1] * scale)
     return right, left@| _bezier_handles @}
 
 \subsection{Solving for the parameter}
 
 The value at a time $t$ needs the parameter $u$ with
-$x(u) = (t - t_i)/h_i$.  The cubic could be solved in closed form, but
-Cardano's formulas lose precision when a handle is short and the cubic
-nearly degenerates.  QDE solves it by Newton's method, safeguarded by
+$x(u) = (t - t_i)/h_i$.  The cubic could be solved in closed form, but its
+leading coefficient, $3(a + b) - 2$, vanishes for automatic handles, the
+most common case, and is small near them, where Cardano's formulas divide
+by it and lose their precision.  QDE solves it by Newton's method, safeguarded by
 bisection: since $x$ increases, the root stays in a bracket
 $[\mathit{low}, \mathit{high}]$ that every evaluation narrows, and a Newton
 step that would leave the bracket, or a zero derivative at a handle of
@@ -551,7 +569,7 @@ def _indices(self, indices):
     """indices as a set, every one that of a key of this curve."""
     indices = set(indices)
     for index in indices:
-        if (isinstance(index, bool) or not isinstance(index, int)
+        if (isinstance(index, bool) or not isinstance(index, numbers.Integral)
                 or not 0 <= index < len(self.keys)):
             raise CurveError(f"no key {shown(index)} in a curve of "
                              f"{len(self.keys)} keys")
@@ -560,9 +578,9 @@ def _indices(self, indices):
 A drag in the dope sheet or the curve view moves the selected keys
 together, by the same time and value.  Keys may not pass each other or
 meet: the user would lose track of which is which, and the curve's
-segments would change their interpolations under the mouse.  The editor
-stops a drag at the neighbouring key; the curve refuses a move that goes
-past it.
+segments would change their interpolations under the mouse.  It is for
+the view to stop a drag before the neighbouring key; the curve refuses a
+move that goes past it.
 
 @d Move keys in time and value
 @{def moved_keys(self, indices, dt, dv):
@@ -598,6 +616,121 @@ def with_handles(self, index, left=None, right=None):
     keys[index] = dataclasses.replace(keys[index], left=left, right=right)
     return dataclasses.replace(self, keys=tuple(keys))@| with_interpolation with_handles @}
 
+
+\section{The figure of the interpolations}
+\label{sec:curve-figure}
+
+Figure~\ref{fig:curves} is drawn by \texttt{python -m qde.bench.curve\_plots},
+which \texttt{make pdf} runs when the code has changed.  It evaluates the
+curves of this chapter, not a copy of them, so that the figure shows what
+QDE computes.  All four panels have the same keys, held before the first
+and cycled after the last, and differ in the interpolation of every key
+only.  The keys are chosen to show the differences: a rise, two keys of
+equal value, and a fall.
+
+@o qde/bench/curve_plots.py
+@{@<Imports of the figure of the curves@>
+
+KEY_TIMES = (1.0, 2.0, 3.0, 4.5)
+KEY_VALUES = (0.0, 2.0, 2.0, 0.5)
+SHOWN = (0.0, 8.0)
+HANDLES = ((None, (0.35, 1.4)), (None, None), (None, (1.0, 0.9)), ((-0.8, 1.0), None))
+FIGURE = Path(qde.__file__).resolve().parent.parent / "figures" / "curves.pdf"
+
+
+def example_curve(interpolation):
+    """The curve of one panel: the figure's keys, all with interpolation."""
+    handles = HANDLES if interpolation == "bezier" else ((None, None),) * 4
+    keys = tuple(Key(time, value, interpolation, *handle)
+                 for time, value, handle in zip(KEY_TIMES, KEY_VALUES, handles))
+    return Curve(keys, before="hold", after="cycle")
+
+
+@<Plot one curve per interpolation@>
+
+
+@<Draw what lies outside the keys@>
+
+
+@<Draw the Catmull-Rom curve that the smooth one avoids@>
+
+
+@<Draw the handles of the Bézier segments@>
+
+
+if __name__ == "__main__":
+    plot_curves(Path(sys.argv[1]) if len(sys.argv) > 1 else FIGURE)@}
+
+Each panel samples its curve at $1601$ times and marks the keys; the
+smooth panel adds, dotted, the Catmull--Rom curve through the same keys,
+and the Bézier panel the handles as the evaluation uses them.
+
+@d Plot one curve per interpolation
+@{def plot_curves(path):
+    """Write the figure of the four interpolations to path (PDF, or PNG)."""
+    figure, panels = plt.subplots(2, 2, figsize=(6.3, 3.7), sharex=True, sharey=True)
+    times = np.linspace(*SHOWN, 1601)
+    for axes, interpolation in zip(panels.flat, INTERPOLATIONS):
+        curve = example_curve(interpolation)
+        _draw_outside(axes, curve)
+        if interpolation == "smooth":
+            _draw_catmull_rom(axes, curve)
+        if interpolation == "bezier":
+            _draw_handles(axes, curve)
+        axes.plot(times, [curve.value(t) for t in times], color="tab:blue",
+                  linewidth=1.3)
+        axes.plot(KEY_TIMES, KEY_VALUES, "o", color="black", markersize=3.5, zorder=4)
+        extra = " (dotted: Catmull-Rom)" if interpolation == "smooth" else ""
+        axes.set_title(interpolation + extra, fontsize=9)
+        axes.tick_params(labelsize=7)
+        axes.set_ylim(-0.4, 2.9)
+    for axes in panels[1]:
+        axes.set_xlabel("time (s)", fontsize=8)
+    for axes in panels[:, 0]:
+        axes.set_ylabel("value", fontsize=8)
+    figure.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path)
+    plt.close(figure)@| plot_curves @}
+
+@d Draw what lies outside the keys
+@{def _draw_outside(axes, curve):
+    first, last = curve.keys[0].time, curve.keys[-1].time
+    for start, end, name in ((SHOWN[0], first, curve.before),
+                             (last, SHOWN[1], curve.after)):
+        axes.axvspan(start, end, color="0.92", zorder=0)
+        axes.text((start + end) / 2, 2.7, name, fontsize=7, ha="center", va="center",
+                  color="0.35")@}
+
+The Catmull--Rom slope at an interior key is the secant of its two
+neighbours; at the ends it is the one secant, as for the smooth
+interpolation.  Between the two keys of equal value it bulges above them.
+
+@d Draw the Catmull-Rom curve that the smooth one avoids
+@{def _draw_catmull_rom(axes, curve):
+    keys = curve.keys
+    slopes = [(b.value - a.value) / (b.time - a.time) for a, b in zip(keys, keys[2:])]
+    slopes = [curve._slopes[0], *slopes, curve._slopes[-1]]
+    for i, (start, end) in enumerate(zip(keys, keys[1:])):
+        span = end.time - start.time
+        s = np.linspace(0.0, 1.0, 200)
+        d0, d1 = slopes[i] * span, slopes[i + 1] * span
+        path = _hermite(start.value, end.value, d0, d1, s)
+        axes.plot(start.time + s * span, path, ":", color="tab:red", linewidth=1.1)@}
+
+The handles drawn are those of the evaluation, automatic ones made and long
+ones scaled (section~\ref{sec:bezier}); the right handle of the third key
+reaches into the segment that the fourth key's handle also reaches into,
+and the two are shortened together.
+
+@d Draw the handles of the Bézier segments
+@{def _draw_handles(axes, curve):
+    for start, end in zip(curve.keys, curve.keys[1:]):
+        right, left = _bezier_handles(start, end, end.time - start.time)
+        for key, (dt, dv) in ((start, right), (end, left)):
+            axes.plot((key.time, key.time + dt), (key.value, key.value + dv), "-s",
+                      color="tab:orange", linewidth=0.9, markersize=3,
+                      markevery=[1], zorder=3)@}
 
 \section{How the curves are tested}
 \label{sec:curve-tests}
