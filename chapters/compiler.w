@@ -465,6 +465,7 @@ it belongs to; a helper's lines belong to the first node that uses it.
     return "\n".join(lines) + "\n", tuple(source_map)@| generate_glsl @}
 
 \section{Binding the values}
+\label{sec:binding}
 
 The second half of a compilation reads the graph's current values into a
 topology.  Each parameter that has slots is encoded into them; the Lipschitz
@@ -507,7 +508,8 @@ the camera's position unless the caller names another
                                     if n.definition.record == "camera")
     return CompiledScene(self.glsl, parameters, self.key, (Material(), *materials),
                          camera, tuple(lights), self.source_map, tuple(origin.tolist()),
-                         self.live_slots(graph, moving), build_evaluator(self, environments))
+                         self.live_slots(graph, moving),
+                         build_evaluator(self, environments))
 
 @<Find the parameter slots that an animation changes@>@}
 

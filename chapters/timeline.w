@@ -512,7 +512,8 @@ def read_curve(located):
             item.field("time").fail(f"keys out of order ({time} after {previous})")
         previous = time
         handles = {side: tuple(x.number() for x in item.field(side).items())
-                   for side in ("left", "right") if item.field(side, None).value is not None}
+                   for side in ("left", "right")
+                   if item.field(side, None).value is not None}
         try:
             keys.append(Key(time, item.field("value").number(),
                             item.field("interpolation", "smooth").value, **handles))
@@ -909,7 +910,13 @@ def film():
     return Timeline([Clip(B, 5.0, 3.0), Clip(A, 0.0, 4.0, offset=1.0)])
 
 
-@@pytest.mark.parametrize("time, scene, local", [
+@<Test which clip shows a time@>
+
+
+@<Test the refusals of the time line and the tempo@>@}
+
+@d Test which clip shows a time
+@{@@pytest.mark.parametrize("time, scene, local", [
     (0.0, A, 1.0), (3.999, A, 4.999), (4.0, None, None), (4.5, None, None),
     (5.0, B, 0.0), (7.5, B, 2.5), (8.0, None, None), (-0.1, None, None)])
 def test_the_clip_at_a_time_and_its_local_time(time, scene, local):
@@ -923,10 +930,10 @@ def test_clips_that_meet_share_no_time():
     timeline = Timeline([Clip(A, 0.0, 2.0), Clip(B, 2.0, 2.0)])
     assert timeline.clip_at(2.0).scene is B
     assert timeline.clip_at(math.nextafter(2.0, 0.0)).scene is A
-    assert [c.scene for c in timeline.clips] == [A, B] and timeline.length == 4.0
+    assert [c.scene for c in timeline.clips] == [A, B] and timeline.length == 4.0@}
 
-
-def test_an_overlap_is_refused_with_both_clips_named_and_nothing_changes():
+@d Test the refusals of the time line and the tempo
+@{def test_an_overlap_is_refused_with_both_clips_named_and_nothing_changes():
     timeline, changes = film(), []
     timeline.changed.connect(lambda: changes.append(1))
     with pytest.raises(TimelineError, match=r"the clip of 'A' at 3\.\.6 s would "
@@ -1190,7 +1197,13 @@ def text(document):
     return json.dumps(project_document(document.project))
 
 
-def test_keys_set_and_removed_through_commands_undo_to_the_file_of_before():
+@<Test the commands that key inputs@>
+
+
+@<Test the commands of the time line@>@}
+
+@d Test the commands that key inputs
+@{def test_keys_set_and_removed_through_commands_undo_to_the_file_of_before():
     document = Document.new()
     scene, before = document.scene, text(document)
     document.do(key_input(scene, "sphere", "radius", 0.0))
@@ -1222,10 +1235,10 @@ def test_a_drag_of_a_key_is_one_step_and_a_refusal_changes_nothing():
     with pytest.raises(GraphError):
         document.do(SetCurves(scene, {("sphere", "radius", 0): None,
                                       ("sphere", "radius", 5): curve}, "Bad"))
-    assert text(document) == keyed
+    assert text(document) == keyed@}
 
-
-def test_clips_are_added_moved_removed_and_put_back():
+@d Test the commands of the time line
+@{def test_clips_are_added_moved_removed_and_put_back():
     document = Document.new()
     timeline, root = document.project.timeline, document.project.scenes.root
     before = text(document)
