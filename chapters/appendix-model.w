@@ -56,7 +56,7 @@ from pathlib import Path
 
 from qde.foundation import Camera, Light, Material
 from qde.model.formulas import CONSTANTS, FUNCTIONS, Formula, FormulaError
-from qde.storage.documents import DocumentError, read_document, shown@}
+from qde.storage.documents import DocumentError, finite_number, read_document, shown@}
 
 @d Imports of the graph module
 @{import math
@@ -72,7 +72,7 @@ from qde.storage.documents import shown@}
 
 from qde.foundation import Signal
 from qde.model.graph import NodeGraph
-from qde.storage.documents import shown@}
+from qde.storage.documents import shown, visible@}
 
 @d Imports of the project module
 @{from qde.model.curves import Curve, CurveError, Key

@@ -174,14 +174,16 @@ place and puts it in front, so the same check serves
             raise ValueError(f"expected one of {choices}, got {shown(value)}")
         return value
     if self.type == "int":
-        if not isinstance(value, int) or isinstance(value, bool):
-            raise ValueError(f"expected a whole number, got {shown(value)}")
+        if not isinstance(value, int) or isinstance(value, bool) \
+                or abs(value) > 2 ** 24:
+            raise ValueError(f"expected a whole number within ±16777216, "
+                             f"got {shown(value)}")
         return self._within_range(value)
     if self.size == 1:
-        return self._within_range(_number(value))
+        return self._within_range(finite_number(value))
     if not isinstance(value, (list, tuple)) or len(value) != self.size:
         raise ValueError(f"expected a list of {self.size} numbers, got {shown(value)}")
-    return tuple(self._within_range(_number(component)) for component in value)
+    return tuple(self._within_range(finite_number(component)) for component in value)
 
 def _within_range(self, number):
     if self.minimum is not None and number < self.minimum:
@@ -190,17 +192,11 @@ def _within_range(self, number):
         raise ValueError(f"{number} is above the maximum {self.maximum}")
     return number@}
 
-A number is an \texttt{int} or a \texttt{float} of Python, but not a
-\texttt{bool} (which Python counts as a number) and not one of the
-non-finite values that Python's JSON reader accepts although JSON has none.
+A number is read by \texttt{finite\_number} of the storage layer
+(section~\ref{sec:documents}), which every number of a document passes.
+A whole number must also be one that the shader's floats hold exactly,
+$|n| \le 2^{24}$, since the shader reads it from a float.
 
-@d Read a finite number
-@{def _number(value):
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"expected a number, got {shown(value)}")
-    if not math.isfinite(value):
-        raise ValueError(f"expected a finite number, got {value}")
-    return float(value)@}
 
 In the shader every parameter is a run of floats in one uniform array.  A
 boolean becomes 1 or 0 and an option its index among the options; the GLSL
@@ -683,6 +679,12 @@ class DocumentError(ValueError):
 @<Show a value in a message@>
 
 
+@<Read a number that single precision holds@>
+
+
+@<Tell whether a text shows something@>
+
+
 @<Read a document from a file@>
 
 
@@ -730,8 +732,41 @@ long: \texttt{expected a number, got 'big'}.
 @d Show a value in a message
 @{def shown(value):
     """A value as an error message shows it: Python's repr, at most 40 characters."""
-    text = repr(value)
+    try:
+        text = repr(value)
+    except ValueError:
+        text = f"an {type(value).__name__} too long to show"
     return text if len(text) <= 40 else text[:37] + "..."@| shown @}
+
+A number of a document is an \texttt{int} or a \texttt{float} of Python,
+but not a \texttt{bool} (which Python counts as a number), not one of the
+non-finite values that Python's JSON reader accepts although JSON has none,
+and not one beyond the largest single-precision float, $3.4 \cdot 10^{38}$:
+every number ends up in the shader, where such a value would be infinite.
+The comparison is made before the conversion, so that an integer of a
+thousand digits is refused rather than overflowing.
+
+@d Read a number that single precision holds
+@{FLOAT32_MAX = 3.4028234663852886e38
+
+
+def finite_number(value):
+    """value as a float, if it is a number that float32 holds; else ValueError."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"expected a number, got {shown(value)}")
+    if not abs(value) <= FLOAT32_MAX:
+        raise ValueError(f"expected a finite number within ±3.4e38, got {shown(value)}")
+    return float(value)@| finite_number FLOAT32_MAX @}
+
+A name must show something: a text that is printable, in Python's sense,
+has no control characters (no NUL, no line break), no lone surrogate, which
+could not be written back as UTF-8, and no invisible formatting character
+such as a zero-width space; it must also hold more than blanks.
+
+@d Tell whether a text shows something
+@{def visible(text):
+    """True for a printable text that is not blank."""
+    return text.isprintable() and bool(text.strip())@| visible @}
 
 A field is required unless the caller gives a default, and an object may be
 restricted to the fields its format knows, so that a misspelt field name
@@ -771,9 +806,9 @@ def items(self):
     return self.value
 
 def text(self):
-    """The value, which must be a non-empty string."""
-    if not isinstance(self.value, str) or not self.value.strip():
-        self.fail(f"expected a text, got {shown(self.value)}")
+    """The value, which must be a printable string that shows something."""
+    if not isinstance(self.value, str) or not visible(self.value):
+        self.fail(f"expected a printable text, got {shown(self.value)}")
     return self.value
 
 def lines(self):
@@ -785,23 +820,22 @@ def lines(self):
     return self.value
 
 def number(self):
-    """The value, which must be a finite number."""
-    if isinstance(self.value, bool) or not isinstance(self.value, (int, float)) \
-            or not math.isfinite(self.value):
-        self.fail(f"expected a number, got {shown(self.value)}")
-    return float(self.value)
+    """The value, which must be a finite number that float32 holds."""
+    return self.check(finite_number)
 
 def choice(self, *options):
-    """The value, which must be one of options (None may be one of them)."""
-    if self.value not in options:
+    """The value, which must be one of options (None may be one of them), of the
+    same type: true is not 1, nor 1.0."""
+    if not any(self.value == o and type(self.value) is type(o) for o in options):
         named = ", ".join("null" if o is None else repr(o) for o in options)
         self.fail(f"expected one of {named}, got {shown(self.value)}")
     return self.value@}
 
 Reading a document file can fail in three ways, and each is reported with
 the file's name: the file does not exist or cannot be read, its text is not
-JSON (then with line and column), or, later, its content does not have the
-expected form.
+JSON (then with line and column, or with the reason where Python's reader
+refuses valid JSON: an integer of more than 4300 digits, a nesting deeper
+than its stack), or, later, its content does not have the expected form.
 
 @d Read a document from a file
 @{def read_document(path, error=DocumentError):
@@ -816,6 +850,10 @@ expected form.
     except json.JSONDecodeError as problem:
         where = f"line {problem.lineno}, column {problem.colno}"
         raise error(f"{path}: {where}: {problem.msg}") from None
+    except ValueError as problem:
+        raise error(f"{path}: {problem}") from None
+    except RecursionError:
+        raise error(f"{path}: the document nests lists and objects too deeply") from None
     return Located(value, "", str(path), error)@| read_document @}
 
 \section{Checking a definition file}
@@ -842,9 +880,6 @@ class DefinitionError(DocumentError):
 
 
 @<The input of a node type@>
-
-
-@<Read a finite number@>
 
 
 @<The node definition@>
@@ -897,7 +932,7 @@ order; the defaults are the values of a new node.
     for candidate in self.inputs:
         if candidate.name == name:
             return candidate
-    raise KeyError(f"node type '{self.id}' has no input '{name}'")
+    raise KeyError(f"node type '{self.id}' has no input {shown(name)}")
 
 @@property
 def parameters(self):

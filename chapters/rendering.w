@@ -1711,8 +1711,8 @@ the default material.
 
 @d Add the materials to the uniforms
 @{if len(compiled.materials) > MAX_MATERIALS:
-    raise ValueError(f"materials: the renderer draws at most {MAX_MATERIALS}, "
-                     f"the scene has {len(compiled.materials)}")
+    raise ValueError(f"materials: the renderer draws at most {MAX_MATERIALS - 1} "
+                     f"material nodes, the scene has {len(compiled.materials) - 1}")
 colours, highlights = material_table(compiled.materials)
 uniforms += [
     ("render_material_count", "int", len(colours)),
@@ -1873,6 +1873,12 @@ if __name__ == "__main__":
     sys.exit(main())
 @}
 
+The command exits with 0 when the picture is written, with 1 after one
+line that names what went wrong (the project, the scene, the shader, the
+driver or the output file), and, as every \texttt{argparse} command does,
+with 2 after a usage message when an argument is malformed.  A switch is
+\texttt{on} or \texttt{off} (or 1/0, true/false, yes/no), nothing else; the
+output must be named \texttt{*.png}, the one format the command writes.
 The size is given as \texttt{WIDTHxHEIGHT} and the time as a finite
 number of seconds, at which the scene's animation is bound
 (chapter~\ref{chap:timeline}) and which the shader sees as
@@ -1900,7 +1906,18 @@ def _seconds(text):
 
 
 def _switch(text):
-    return text.lower() in ("1", "true", "on", "yes")
+    if text.lower() in ("1", "true", "on", "yes"):
+        return True
+    if text.lower() in ("0", "false", "off", "no"):
+        return False
+    raise argparse.ArgumentTypeError(f"expected on or off, got {text!r}")
+
+
+def _png(text):
+    if Path(text).suffix.lower() != ".png":
+        raise argparse.ArgumentTypeError(f"the output is a PNG file: name it *.png, "
+                                         f"not {text!r}")
+    return Path(text)
 
 
 def _parser():
@@ -1919,13 +1936,13 @@ def _parser():
         kind = _switch if isinstance(default, bool) else type(default)
         option = "--" + field.name.replace("_", "-")
         parser.add_argument(option, type=kind, default=default)
-    parser.add_argument("-o", "--output", type=Path, required=True,
+    parser.add_argument("-o", "--output", type=_png, required=True,
                         help="the PNG file to write")
     return parser@}
 
 @d Render the requested scene to the output file
 @{scenes = load_project(arguments.project).scenes
-scene = scenes.find(arguments.scene) if arguments.scene else scenes.root
+scene = scenes.root if arguments.scene is None else scenes.find(arguments.scene)
 compiled = SceneAnimation(scene).at(arguments.time)
 tracing = TracingOptions(**{field.name: getattr(arguments, field.name)
                             for field in dataclasses.fields(TracingOptions)})

@@ -223,12 +223,13 @@ refused.
     return scene@}
 
 Names are stripped of surrounding blanks, so that \texttt{" Intro"} and
-\texttt{"Intro"} cannot be two scenes.
+\texttt{"Intro"} cannot be two scenes, and must be printable
+(section~\ref{sec:documents}).
 
 @d Check the name of a scene
 @{def _scene_name(name):
-    if not isinstance(name, str) or not name.strip():
-        raise SceneError(f"a scene's name is a text that is not blank, "
+    if not isinstance(name, str) or not visible(name):
+        raise SceneError(f"a scene's name is a printable text that is not blank, "
                          f"not {shown(name)}")
     return name.strip()@}
 
@@ -464,3 +465,124 @@ one.
             why = problem.strerror or problem
             raise error(f"{path}: cannot be written: {why}") from None
         raise@| write_document @}
+
+\section{Hostile files}
+\label{sec:hostile-files}
+
+A project file may come from anywhere, and the loader must answer every one
+of them with a project or with one \texttt{ProjectError} that names the
+place, never with another exception.  The checks that make this true sit
+where each value is read: numbers that single precision holds, whole numbers
+that the shader's floats hold exactly, names that print, a version that is
+the number~1 or~2 and not \texttt{true} or \texttt{1.0}, and the two ways in
+which Python's JSON reader refuses valid JSON, very long integers and very
+deep nesting.  The tests below try each of these, and then a fuzzer made
+with Hypothesis \cite{hypothesis} mutates the demo project: it
+replaces a value somewhere in the file by another (of any JSON type,
+including huge numbers, NaN, odd text and deep nesting) or removes a field,
+and the loader must give a project or a \texttt{ProjectError} within a
+second for each.
+
+@o tests/test_hostile_files.py
+@{"""Hostile project files: each gives a project or one ProjectError naming the place."""
+
+import copy
+import json
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import qde
+from qde.model import NodeLibrary, ProjectError, load_project
+
+LIBRARY = NodeLibrary.load()
+DEMO = json.loads((Path(qde.__file__).parent / "projects" / "demo.json").read_text())
+
+
+@<Test the numbers, names and versions that a project file may hold@>
+
+
+@<Mutate the demo project and load it@>@}
+
+@d Test the numbers, names and versions that a project file may hold
+@{def node_input(document, value, name="radius"):
+    document["scenes"][0]["nodes"][2]["inputs"][name] = value
+    return "scenes[0].nodes[2].inputs." + name
+
+
+TEXTS = [
+    (lambda d: node_input(d, 10 ** 401), "expected a finite number within ±3.4e38"),
+    (lambda d: node_input(d, 1e39), "expected a finite number within ±3.4e38, got 1e+39"),
+    (lambda d: d.update(version=True), "version: expected one of 1, 2, got True"),
+    (lambda d: d.update(version=1.0), "version: expected one of 1, 2, got 1.0"),
+    (lambda d: d["scenes"][1].update(name="Intro\nOutro"), "expected a printable text"),
+    (lambda d: d["scenes"][1].update(name="\u200b"), "expected a printable text"),
+    (lambda d: d["scenes"][1].update(name="A\x00"), "expected a printable text"),
+    (lambda d: d["scenes"][1].update(name="\ud800"), "expected a printable text"),
+]
+
+
+@@pytest.mark.parametrize("spoil, message", TEXTS)
+def test_a_bad_value_is_refused_at_its_place(tmp_path, spoil, message):
+    document = copy.deepcopy(DEMO)
+    spoil(document)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(document), encoding="utf-8", errors="surrogatepass")
+    with pytest.raises(ProjectError, match=message.replace("+", r"\+")):
+        load_project(path, LIBRARY)
+
+
+@@pytest.mark.parametrize("text, message", [
+    ('{"version": 1, "scenes": [' + "1" * 5000 + "]}", "limit"),
+    ("[" * 100000 + "]" * 100000, "nests lists and objects too deeply")])
+def test_json_that_python_refuses_is_one_error_naming_the_file(tmp_path, text,
+                                                                 message):
+    path = tmp_path / "deep.json"
+    path.write_text(text)
+    with pytest.raises(ProjectError, match=f"deep.json: .*{message}"):
+        load_project(path, LIBRARY)@}
+
+@d Mutate the demo project and load it
+@{LEAVES = st.one_of(
+    st.none(), st.booleans(), st.integers(), st.integers(-10 ** 500, 10 ** 500),
+    st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=12),
+    st.just("\ud800"), st.just([[[[[[[[[[]]]]]]]]]]))
+VALUES = st.recursive(LEAVES, lambda inner: st.lists(inner, max_size=3)
+                      | st.dictionaries(st.text(max_size=8), inner, max_size=3),
+                      max_leaves=6)
+
+
+def places(value, path=()):
+    """Every place in a JSON value, as a path of keys and indices."""
+    yield path
+    items = value.items() if isinstance(value, dict) else enumerate(value) \
+        if isinstance(value, list) else ()
+    for key, inner in items:
+        yield from places(inner, path + (key,))
+
+
+PLACES = [place for place in places(DEMO) if place]
+
+
+@@settings(max_examples=60, deadline=1000,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@@given(st.sampled_from(PLACES), VALUES, st.booleans())
+def test_a_mutated_project_loads_or_is_refused_with_a_project_error(tmp_path, place,
+                                                                    value, remove):
+    document = copy.deepcopy(DEMO)
+    *above, last = place
+    holder = document
+    for key in above:
+        holder = holder[key]
+    if remove and isinstance(holder, dict):
+        del holder[last]
+    else:
+        holder[last] = value
+    path = tmp_path / "mutated.json"
+    path.write_text(json.dumps(document), encoding="utf-8", errors="surrogatepass")
+    try:
+        load_project(path, LIBRARY)
+    except ProjectError:
+        pass@}

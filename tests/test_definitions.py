@@ -156,7 +156,7 @@ def test_parameters_check_and_normalise_their_values():
     assert mirror.check(True) is True and mirror.encode(True) == (1.0,)
     with pytest.raises(ValueError, match="expected true or false, got 1"):
         mirror.check(1)
-    with pytest.raises(ValueError, match="expected a finite number, got nan"):
+    with pytest.raises(ValueError, match="expected a finite number within ±3.4e38, got nan"):
         library["sphere"].input("radius").check(float("nan"))
 
 
