@@ -1097,7 +1097,7 @@ BAD = [
     (lambda d: _keys(d)[1].update(time=-1.0),
      CURVE + ".keys[1].time: keys out of order (-1.0 after 0.0)"),
     (lambda d: _keys(d)[0].update(time=float("nan")),
-     CURVE + ".keys[0].time: expected a number, got nan"),
+     CURVE + ".keys[0].time: expected a finite number within ±3.4e38, got nan"),
     (lambda d: _keys(d)[0].update(interpolation="cubic"),
      CURVE + ": keys[0].interpolation: unknown interpolation 'cubic'"),
     (lambda d: _keys(d)[0].update(speed=2), CURVE + ".keys[0]: unknown field 'speed'"),
