@@ -719,13 +719,12 @@ for r in reversed(nodes):
     mine = callers.get(r.node_id, [])
     if moves[r.node_id] is not None and len(mine) == 1 and mine[0] in folded:
         folded.add(r.node_id)
-folds = []
+folds, carrying = [], {c for c, _, callee in calls if callee in folded}
 for r in reversed(nodes):
     if r.node_id in folded:
         move = moves[r.node_id] or None
-        carries = any(c == r.node_id and callee in folded for c, _, callee in calls)
         folds.append(Fold(r.node_id, callers[r.node_id][0], move,
-                          r.slots[move][0] if move else None, carries))@}
+                          r.slots[move][0] if move else None, r.node_id in carrying))@}
 
 A call from a folded node that passes its point on unchanged into a node
 that is not folded goes through a function of its own, an

@@ -51,6 +51,7 @@ class NodeGraph:
     def __init__(self):
         self._nodes = {}
         self._connections = []
+        self._into, self._downstream = {}, {}
         self._next_number = 1
         self.changed = Signal()
 
@@ -171,8 +172,9 @@ def node(self, node_id):
 
 def connections_into(self, node_id, input=None):
     """The connections into a node (into its port input, if given), in order."""
-    return tuple(c for c in self._connections
-                 if c.target == node_id and input in (None, c.input))
+    if input is not None:
+        return tuple(self._into.get((node_id, input), ()))
+    return tuple(c for c in self._connections if c.target == node_id)
 
 def sink(self):
     """The output node, where the graph ends; None while the graph has none."""
@@ -205,9 +207,12 @@ gives the very document of before (chapter~\ref{chap:application}).
     position = self._checked_position(node_id, position)
     curves = self._checked_curves(node_id, definition, curves)
     node = Node(node_id, definition, checked, position, curves)
-    order = list(self._nodes.items())
-    order.insert(len(order) if index is None else index, (node_id, node))
-    self._nodes = dict(order)
+    if index is None:
+        self._nodes[node_id] = node
+    else:
+        order = list(self._nodes.items())
+        order.insert(index, (node_id, node))
+        self._nodes = dict(order)
     self.changed.emit(GraphChange("added", node_id))
     return node@| add_node @}
 
@@ -232,7 +237,8 @@ and announces all of it as one change.
     """Remove a node together with every connection into or out of it."""
     self.node(node_id)
     broken = tuple(c for c in self._connections if node_id in (c.source, c.target))
-    self._connections = [c for c in self._connections if c not in broken]
+    for connection in broken:
+        self._forget(connection)
     del self._nodes[node_id]
     self.changed.emit(GraphChange("removed", node_id, broken))@| remove_node @}
 
@@ -286,7 +292,7 @@ if giver.definition.output != port.type:
                      f"but {target}.{input} takes {port.type}")@}
 
 @d Refuse a second connection to a port that takes one
-@{if Connection(source, target, input) in self._connections:
+@{if Connection(source, target, input) in self.connections_into(target, input):
     raise GraphError(f"{source} is already connected to {target}.{input}")
 if not port.many and self.connections_into(target, input):
     raise GraphError(f"{target}.{input} takes one connection and already has one")@}
@@ -303,19 +309,25 @@ node.
 @d Record the connection and tell the observers
 @{connection = Connection(source, target, input)
 self._connections.insert(len(self._connections) if index is None else index, connection)
+into = self._into.setdefault((target, input), [])
+into.append(connection)
+if index is not None:
+    into.sort(key=self._connections.index)
+self._downstream.setdefault(source, []).append(target)
 self.changed.emit(GraphChange("connected", target, (connection,)))
 return connection@}
 
 The search walks downstream from one node, visiting each node once, over a
-table of the graph's edges built for the purpose; it costs time in proportion
-to the size of the graph.
+table of the graph's edges that the graph keeps, with a second table of the
+connections into each port; both change with every connection made or
+broken.  With them, connecting costs time in proportion to the part of the
+graph below the new connection, not to the whole graph, so that a file of
+$10^4$ chained nodes loads in linear time (section~\ref{sec:hostile-files}).
 
 @d Find whether one node feeds another
 @{def _feeds(self, start, goal):
     """True when goal is start or lies downstream of it."""
-    downstream = {}
-    for connection in self._connections:
-        downstream.setdefault(connection.source, []).append(connection.target)
+    downstream = self._downstream
     seen, waiting = set(), [start]
     while waiting:
         node = waiting.pop()
@@ -332,11 +344,16 @@ refusal but one: the connection must be one that the graph holds.
 @d Disconnect two ports
 @{def disconnect(self, connection):
     """Remove a connection that the graph holds."""
-    if connection not in self._connections:
+    if connection not in self.connections_into(connection.target, connection.input):
         raise GraphError(f"{connection.source} is not connected to "
                          f"{connection.target}.{connection.input}")
+    self._forget(connection)
+    self.changed.emit(GraphChange("disconnected", connection.target, (connection,)))
+
+def _forget(self, connection):
     self._connections.remove(connection)
-    self.changed.emit(GraphChange("disconnected", connection.target, (connection,)))@}
+    self._into[connection.target, connection.input].remove(connection)
+    self._downstream[connection.source].remove(connection.target)@}
 
 A value is checked by the parameter's own \texttt{check}; the error names the
 node and the parameter.  Setting a parameter to the value it already has is

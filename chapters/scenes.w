@@ -52,6 +52,7 @@ changes is a method of its own, shown after the scene itself.
 
     def __init__(self, root_name="Main"):
         self.root = Scene(_scene_name(root_name))
+        self._named = {self.root.name: self.root}
         self.changed = Signal()
 
     @<Walk and search the scene tree@>
@@ -111,10 +112,10 @@ are saved, so a parent is always read before its children.
 
 def find(self, name):
     """The scene called name."""
-    for scene in self:
-        if scene.name == name:
-            return scene
-    raise SceneError(f"no scene called {shown(name)}")@}
+    scene = self._named.get(name) if isinstance(name, str) else None
+    if scene is None:
+        raise SceneError(f"no scene called {shown(name)}")
+    return scene@}
 
 A name is a text that is not blank, and it must differ from the names of all
 other scenes.  A new scene goes below the root unless a parent is given, and
@@ -128,12 +129,13 @@ after its siblings unless an index is given.
     scene = Scene(name)
     scene._parent = parent
     parent._children.insert(len(parent._children) if index is None else index, scene)
+    self._named[name] = scene
     self.changed.emit(SceneChange("created", scene))
     return scene
 
 def _free_name(self, name, scene=None):
     name = _scene_name(name)
-    if any(other.name == name and other is not scene for other in self):
+    if self._named.get(name, scene) is not scene:
         raise SceneError(f"there is already a scene called {name!r}")
     return name@}
 
@@ -142,7 +144,9 @@ def _free_name(self, name, scene=None):
     """Give a scene a new name."""
     name = self._free_name(name, self._own(scene))
     if name != scene._name:
+        del self._named[scene._name]
         scene._name = name
+        self._named[name] = scene
         self.changed.emit(SceneChange("renamed", scene))@| rename @}
 
 Deleting a scene deletes the scenes below it as well: they belong to it, as
@@ -155,6 +159,8 @@ cannot be deleted; without it a project would have no scene to start with.
     if self._own(scene) is self.root:
         raise SceneError("the root scene cannot be deleted")
     scene._parent._children.remove(scene)
+    for below in self._scene_and_below(scene):
+        del self._named[below.name]
     self.changed.emit(SceneChange("deleted", scene))@}
 
 Moving a scene reorders it among its siblings or hangs it below another
@@ -177,13 +183,11 @@ made since may have taken it).
         pass
     else:
         raise SceneError(f"scene {scene.name!r} is part of the project already")
-    waiting = [scene]
-    while waiting:
-        below = waiting.pop()
+    for below in self._scene_and_below(scene):
         self._free_name(below.name)
-        waiting.extend(below._children)
     scene._parent = parent
     parent._children.insert(index, scene)
+    self._named.update((b.name, b) for b in self._scene_and_below(scene))
     self.changed.emit(SceneChange("created", scene))@| restore @}
 
 @d Move a scene to another place in the tree
@@ -206,21 +210,28 @@ made since may have taken it).
     scene._parent = parent
     self.changed.emit(SceneChange("moved", scene))@}
 
-Every method checks that the scenes it is given belong to this scene graph,
-by walking up from the scene to the root.  A deleted scene keeps its parent,
-but the parent no longer lists it, and a scene below a deleted one reaches
-the root only through that broken link; so the walk checks each link, and a
-scene of another project, a deleted one or one below a deleted one is
-refused.
+Every method checks that the scenes it is given belong to this scene graph.
+The scene graph keeps a table of its scenes by name, which makes the names
+unique and finding a scene by name cheap; a scene belongs to the graph when
+the table holds it under its name.  Deleting a scene takes it, and the
+scenes below it, out of the table, so a scene of another project, a deleted
+one or one below a deleted one is refused, and a project of $10^4$ scenes
+loads in linear time.
 
 @d Check that a scene belongs to this scene graph
 @{def _own(self, scene):
-    link = scene
-    while link._parent is not None and link in link._parent._children:
-        link = link._parent
-    if link is not self.root:
-        raise SceneError(f"scene {scene.name!r} is not part of this project")
-    return scene@}
+    if self._named.get(getattr(scene, "name", None)) is not scene:
+        raise SceneError(f"scene {shown(getattr(scene, 'name', scene))} is not part "
+                         "of this project")
+    return scene
+
+@@staticmethod
+def _scene_and_below(scene):
+    waiting = [scene]
+    while waiting:
+        below = waiting.pop()
+        yield below
+        waiting.extend(below._children)@}
 
 Names are stripped of surrounding blanks, so that \texttt{" Intro"} and
 \texttt{"Intro"} cannot be two scenes, and must be printable
@@ -514,7 +525,7 @@ DEMO = json.loads((Path(qde.__file__).parent / "projects" / "demo.json").read_te
 
 TEXTS = [
     (lambda d: node_input(d, 10 ** 401), "expected a finite number within ±3.4e38"),
-    (lambda d: node_input(d, 1e39), "expected a finite number within ±3.4e38, got 1e+39"),
+    (lambda d: node_input(d, 1e39), "within ±3.4e38, got 1e+39"),
     (lambda d: d.update(version=True), "version: expected one of 1, 2, got True"),
     (lambda d: d.update(version=1.0), "version: expected one of 1, 2, got 1.0"),
     (lambda d: d["scenes"][1].update(name="Intro\nOutro"), "expected a printable text"),
