@@ -122,7 +122,10 @@ RECORD_TYPES = {"material": Material, "camera": Camera, "light": Light}@| PARAME
 An input of a node type is a small frozen value.  A parameter carries its
 default, the value that a new node starts with, and may carry a range
 (\texttt{min}, \texttt{max}, applied to each component of a vector) or, for an
-enumeration, its options.
+enumeration, its options.  A vector that the node uses as a direction (a
+plane's normal, a rotation's axis, a light's direction, a camera's up) is
+marked \texttt{"direction": true}: it must be longer than $10^{-6}$, since a
+zero direction has no meaning and would make every pixel NaN.
 
 @d The input of a node type
 @{@@dataclass(frozen=True)
@@ -137,6 +140,7 @@ class Input:
     options: tuple = ()
     many: bool = False
     description: str = ""
+    direction: bool = False
 
     @@property
     def is_port(self):
@@ -183,7 +187,10 @@ place and puts it in front, so the same check serves
         return self._within_range(finite_number(value))
     if not isinstance(value, (list, tuple)) or len(value) != self.size:
         raise ValueError(f"expected a list of {self.size} numbers, got {shown(value)}")
-    return tuple(self._within_range(finite_number(component)) for component in value)
+    vector = tuple(self._within_range(finite_number(component)) for component in value)
+    if self.direction and not math.fsum(c * c for c in vector) > 1e-12:
+        raise ValueError(f"expected a direction, longer than 1e-6, got {shown(value)}")
+    return vector
 
 def _within_range(self, number):
     if self.minimum is not None and number < self.minimum:
@@ -1022,7 +1029,7 @@ a shape, because that shape is the scene.
     inputs, names = [], set()
     for item in located.items():
         item.only("name", "type", "default", "min", "max", "options", "many",
-                  "description")
+                  "description", "direction")
         name = item.field("name").check(_input_name)
         if name in names:
             item.field("name").fail(f"a second input called '{name}'")
@@ -1051,7 +1058,7 @@ take \texttt{many} connections, since a shape input joins exactly one shape.
     if entry.type not in allowed:
         item.field("type").fail(f"a node whose output is {output or 'null'} "
                                 f"has no {entry.type} input")
-    for key in ("default", "min", "max", "options"):
+    for key in ("default", "min", "max", "options", "direction"):
         if item.field(key, None).value is not None:
             item.field(key).fail("a port takes connections, not values")
     many = item.field("many", False).check(_boolean)
@@ -1083,7 +1090,10 @@ parameter's own \texttt{check}, once the range and the options are known.
             item.field("options").fail("expected a list of different names")
     elif item.field("options", None).value is not None:
         item.field("options").fail("only an enum has options")
-    entry = dataclasses.replace(entry, options=options, **bounds)
+    direction = item.field("direction", False).check(_boolean)
+    if direction and entry.type not in ("vec2", "vec3", "vec4"):
+        item.field("direction").fail("only a vector can be a direction")
+    entry = dataclasses.replace(entry, options=options, direction=direction, **bounds)
     return dataclasses.replace(entry, default=item.field("default").check(entry.check))
 
 

@@ -298,7 +298,7 @@ vector.
   "category": "primitive",
   "description": "The half-space below a plane with the given normal and offset.",
   "inputs": [
-    {"name": "normal", "type": "vec3", "default": [0.0, 1.0, 0.0]},
+    {"name": "normal", "type": "vec3", "default": [0.0, 1.0, 0.0], "direction": true},
     {"name": "offset", "type": "float", "default": 0.0}
   ],
   "output": "sdf",
@@ -573,7 +573,7 @@ The angle is given in degrees, which is what people type.
   "description": "The shape turned about an axis through the origin, in degrees.",
   "inputs": [
     {"name": "shape", "type": "sdf"},
-    {"name": "axis", "type": "vec3", "default": [0.0, 1.0, 0.0]},
+    {"name": "axis", "type": "vec3", "default": [0.0, 1.0, 0.0], "direction": true},
     {"name": "angle", "type": "float", "default": 0.0}
   ],
   "output": "sdf",
@@ -954,7 +954,7 @@ and their parameters are the fields of their record
   "inputs": [
     {"name": "position", "type": "vec3", "default": [0.0, 1.5, 6.0]},
     {"name": "target", "type": "vec3", "default": [0.0, 0.0, 0.0]},
-    {"name": "up", "type": "vec3", "default": [0.0, 1.0, 0.0]},
+    {"name": "up", "type": "vec3", "default": [0.0, 1.0, 0.0], "direction": true},
     {"name": "fov_degrees", "type": "float", "default": 45.0, "min": 1.0, "max": 179.0}
   ],
   "output": "camera",
@@ -986,7 +986,8 @@ and their parameters are the fields of their record
   "category": "scene",
   "description": "A light infinitely far away, like the sun, shining along direction.",
   "inputs": [
-    {"name": "direction", "type": "vec3", "default": [-0.4, -1.0, -0.3]},
+    {"name": "direction", "type": "vec3", "default": [-0.4, -1.0, -0.3],
+     "direction": true},
     {"name": "colour", "type": "colour", "default": [1.0, 1.0, 1.0],
      "min": 0.0, "max": 1.0},
     {"name": "intensity", "type": "float", "default": 1.0, "min": 0.0}

@@ -545,6 +545,19 @@ def test_a_bad_value_is_refused_at_its_place(tmp_path, spoil, message):
         load_project(path, LIBRARY)
 
 
+DIRECTIONS = [(definition.id, entry) for definition in LIBRARY
+              for entry in definition.parameters if entry.direction]
+
+
+@@pytest.mark.parametrize("kind, entry", DIRECTIONS, ids=[k for k, _ in DIRECTIONS])
+def test_a_zero_direction_is_refused(kind, entry):
+    assert {k for k, _ in DIRECTIONS} >= {"plane", "rotate", "camera",
+                                          "directional_light"}
+    for tiny in (0.0, 1e-30):
+        with pytest.raises(ValueError, match="expected a direction, longer than 1e-6"):
+            entry.check([tiny] * entry.size)
+
+
 @@pytest.mark.parametrize("text, message", [
     ('{"version": 1, "scenes": [' + "1" * 5000 + "]}", "limit"),
     ("[" * 100000 + "]" * 100000, "nests lists and objects too deeply")])

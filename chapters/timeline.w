@@ -300,7 +300,9 @@ A node keeps its curves beside its values: for each animated input a tuple
 with one curve, or \texttt{None}, per component.  Its value at a scene time
 takes each animated component from its curve and the others from the
 stored value, and then keeps it in the parameter's range, since a B\'ezier
-curve may leave the range its keys lie in.  The stored value stays what it
+curve may leave the range its keys lie in.  A direction whose curves pass
+through zero length, where it has no meaning, takes the stored value for
+that instant.  The stored value stays what it
 was; it is what the input shows where it is not animated, and what it goes
 back to when its curves are removed.
 
@@ -321,6 +323,8 @@ def value_at(self, name, time):
              for curve, part in zip(curves, parts)]
     if entry.type == "int":
         return int(round(parts[0]))
+    if entry.direction and not math.fsum(part * part for part in parts) > 1e-12:
+        return value
     return tuple(parts) if isinstance(value, tuple) else parts[0]
 
 def values_at(self, time):
