@@ -292,7 +292,7 @@ if giver.definition.output != port.type:
                      f"but {target}.{input} takes {port.type}")@}
 
 @d Refuse a second connection to a port that takes one
-@{if Connection(source, target, input) in self.connections_into(target, input):
+@{if Connection(source, target, input) in self._into.get((target, input), ()):
     raise GraphError(f"{source} is already connected to {target}.{input}")
 if not port.many and self.connections_into(target, input):
     raise GraphError(f"{target}.{input} takes one connection and already has one")@}
@@ -309,18 +309,19 @@ node.
 @d Record the connection and tell the observers
 @{connection = Connection(source, target, input)
 self._connections.insert(len(self._connections) if index is None else index, connection)
-into = self._into.setdefault((target, input), [])
-into.append(connection)
+into = self._into.setdefault((target, input), {})
+into[connection] = None
 if index is not None:
-    into.sort(key=self._connections.index)
+    ordered = sorted(into, key=self._connections.index)
+    self._into[target, input] = dict.fromkeys(ordered)
 self._downstream.setdefault(source, []).append(target)
 self.changed.emit(GraphChange("connected", target, (connection,)))
 return connection@}
 
 The search walks downstream from one node, visiting each node once, over a
 table of the graph's edges that the graph keeps, with a second table of the
-connections into each port; both change with every connection made or
-broken.  With them, connecting costs time in proportion to the part of the
+connections into each port (an ordered set, a dictionary without values);
+both change with every connection made or broken.  With them, connecting costs time in proportion to the part of the
 graph below the new connection, not to the whole graph, so that a file of
 $10^4$ chained nodes loads in linear time (section~\ref{sec:hostile-files}).
 
@@ -344,7 +345,7 @@ refusal but one: the connection must be one that the graph holds.
 @d Disconnect two ports
 @{def disconnect(self, connection):
     """Remove a connection that the graph holds."""
-    if connection not in self.connections_into(connection.target, connection.input):
+    if connection not in self._into.get((connection.target, connection.input), ()):
         raise GraphError(f"{connection.source} is not connected to "
                          f"{connection.target}.{connection.input}")
     self._forget(connection)
@@ -352,7 +353,7 @@ refusal but one: the connection must be one that the graph holds.
 
 def _forget(self, connection):
     self._connections.remove(connection)
-    self._into[connection.target, connection.input].remove(connection)
+    del self._into[connection.target, connection.input][connection]
     self._downstream[connection.source].remove(connection.target)@}
 
 A value is checked by the parameter's own \texttt{check}; the error names the
