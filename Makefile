@@ -97,7 +97,7 @@ $(BUILD)/editor.png: $(PACKAGE_FILES)
 	$(EDITOR) --screenshot $@
 
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
-BENCHMARKS := qde.bench.compile qde.bench.render qde.bench.speed_error qde.bench.hard_cases \
+BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.speed_error qde.bench.hard_cases \
 	qde.editor.benchmark
 
 bench: setup tangle

@@ -610,3 +610,81 @@ def test_a_mutated_project_loads_or_is_refused_with_a_project_error(tmp_path, pl
         load_project(path, LIBRARY)
     except ProjectError:
         pass@}
+
+Size is a hostile input too.  The benchmark \texttt{python -m
+qde.bench.loading} (run by \texttt{make bench}) writes three projects of
+$10^4$ elements each, a chain of translations, a flat tree of scenes and a
+scene with that many lights, and measures the median time of three loads of
+each, and of compiling the chain, into \texttt{build/bench/loading.csv}
+with the columns \texttt{case,elements,load\_s,compile\_s,machine}.  With
+the tables that the graph (chapter~\ref{chap:node-graph}) and the scene
+graph keep, loading grows in proportion to the size of the file, where
+before it grew with its square; the CSV file has the times.
+
+@o qde/bench/loading.py
+@{"""python -m qde.bench.loading: load and compile times of projects of 10^4 elements."""
+
+import csv
+import json
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+from qde.bench.machine import processor
+from qde.compiler import compile_scene
+from qde.model import load_project
+
+SIZE = 10_000
+
+
+@<Make the large projects of the loading benchmark@>
+
+
+def main():
+    """Time loading (and compiling) each large project; write loading.csv."""
+    rows = []
+    with tempfile.TemporaryDirectory() as folder:
+        for case, document in large_projects().items():
+            path = Path(folder) / f"{case}.json"
+            path.write_text(json.dumps(document))
+            loads, compiles = [], []
+            for _ in range(3):
+                start = time.perf_counter()
+                project = load_project(path)
+                loads.append(time.perf_counter() - start)
+                start = time.perf_counter()
+                compile_scene(project.scenes.root)
+                compiles.append(time.perf_counter() - start)
+            rows.append([case, SIZE, f"{statistics.median(loads):.3f}",
+                         f"{statistics.median(compiles):.3f}", processor()])
+            print(f"{case}: load {rows[-1][2]} s, compile {rows[-1][3]} s")
+    out = Path("build/bench/loading.csv")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with out.open("w", newline="") as file:
+        csv.writer(file).writerows([["case", "elements", "load_s", "compile_s",
+                                     "machine"], *rows])
+
+
+if __name__ == "__main__":
+    main()@}
+
+@d Make the large projects of the loading benchmark
+@{def large_projects():
+    """Three project documents: a chain of translations, many scenes, many lights."""
+    chain = [{"id": "out", "type": "output"}, {"id": "t0", "type": "sphere"}]
+    chain += [{"id": f"t{i}", "type": "translate",
+               "inputs": {"offset": [0.0, 0.001, 0.0]}} for i in range(1, SIZE)]
+    links = [{"from": f"t{i - 1}", "to": f"t{i}", "input": "shape"}
+             for i in range(1, SIZE)]
+    links.append({"from": f"t{SIZE - 1}", "to": "out", "input": "shape"})
+    lights = [{"id": "out", "type": "output"}]
+    lights += [{"id": f"l{i}", "type": "point_light"} for i in range(SIZE)]
+    lit = [{"from": f"l{i}", "to": "out", "input": "lights"} for i in range(SIZE)]
+    scenes = [{"name": f"S{i}", "parent": "Main"} for i in range(SIZE)]
+
+    def project(root, more=()):
+        return {"version": 2, "scenes": [{"name": "Main", **root}, *more]}
+    return {"chain": project({"nodes": chain, "connections": links}),
+            "scenes": project({}, scenes),
+            "lights": project({"nodes": lights, "connections": lit})}@}
