@@ -97,10 +97,9 @@ __all__ = ["DocumentError", "Located", "read_document", "shown", "write_document
 
 @d Imports of the documents module
 @{import json
-import math
-import os
-import tempfile
-from pathlib import Path@}
+from pathlib import Path
+
+from qde.storage.files import FileWriteError, write_file@}
 
 \section{The compiler package}
 

@@ -85,11 +85,12 @@ from qde.foundation import Material@}
 @{"""Rendered frames: colour and raw per-pixel data, and PNG output."""
 
 import dataclasses
-import os
-from pathlib import Path
+import io
 
 import numpy as np
-from PIL import Image@}
+from PIL import Image
+
+from qde.storage.files import write_file@}
 
 @d Imports of the renderer module
 @{"""The sphere-tracing renderer: one full-screen pass around a compiled map."""
@@ -143,6 +144,7 @@ Writes build/bench/render.csv and the numbers of the thesis, render_numbers.tex.
 
 import collections
 import csv
+import io
 import os
 import time
 from pathlib import Path
@@ -155,5 +157,6 @@ from OpenGL import GL
 
 import qde
 from qde.bench.machine import processor
+from qde.storage.files import write_file
 from qde.compiler import compile_scene
 from qde.model import load_project@}

@@ -1436,20 +1436,17 @@ place, so that an interrupted run leaves no half-written file behind.
     """The LaTeX commands \\hard<Name> of the numbers (name, value, text), written
     atomically."""
     lines = [f"\\newcommand{{\\hard{name}}}{{{text}}}" for name, _, text in numbers]
-    partial = path.with_name(path.name + ".partial")
-    partial.write_text("\n".join(lines) + "\n")
-    os.replace(partial, path)
+    write_file(path, "\n".join(lines) + "\n")
 
 
 def write_rows(numbers, path):
     """One row name,value per number, written atomically."""
-    partial = path.with_name(path.name + ".partial")
-    with open(partial, "w", newline="") as file:
-        writer = csv.writer(file)
-        writer.writerow(("name", "value"))
-        for name, value, _ in numbers:
-            writer.writerow((name, value))
-    os.replace(partial, path)@| write_numbers write_rows @}
+    table = io.StringIO(newline="")
+    writer = csv.writer(table)
+    writer.writerow(("name", "value"))
+    for name, value, _ in numbers:
+        writer.writerow((name, value))
+    write_file(path, table.getvalue())@| write_numbers write_rows @}
 
 The benchmark runs the cases one after another, printing the time so far
 after each, names the machine, and writes the commands and then the CSV
@@ -1641,6 +1638,7 @@ The imports put \texttt{qde.render} first, for the reason given above.
 @d Imports of the hard-case measurements
 @{import csv
 import dataclasses
+import io
 import json
 import os
 import tempfile
@@ -1657,7 +1655,8 @@ from OpenGL import GL
 import qde
 from qde.compiler import compile_scene
 from qde.model import NodeLibrary, SceneGraph
-from qde.model.definitions import BUILTIN_FOLDER@}
+from qde.model.definitions import BUILTIN_FOLDER
+from qde.storage.files import write_file@}
 
 @o qde/bench/hard_cases.py
 @{"""The measurements of the chapter "Hard cases": scenes, references, the numbers."""

@@ -1813,11 +1813,10 @@ class Frame:
 @d Save the frame as a PNG file
 @{def save_png(self, path):
     """Write the colour as an 8-bit RGB PNG at `path`, atomically."""
-    path = Path(path)
     pixels = np.clip(np.rint(self.colour[..., :3] * 255.0), 0, 255).astype(np.uint8)
-    partial = path.with_name(path.name + ".partial")
-    Image.fromarray(pixels, "RGB").save(partial, format="PNG")
-    os.replace(partial, path)@}
+    png = io.BytesIO()
+    Image.fromarray(pixels, "RGB").save(png, format="PNG")
+    write_file(path, png.getvalue())@}
 
 @o qde/render/frame.py
 @{@<Imports of the frame module@>
@@ -2133,14 +2132,13 @@ on its first line of output, and prints each row once all are measured.
 
 @d Write the rows of the render benchmark
 @{OUTPUT.parent.mkdir(parents=True, exist_ok=True)
-partial = OUTPUT.with_name(OUTPUT.name + ".partial")
-with open(partial, "w", newline="") as file:
-    writer = csv.writer(file)
-    writer.writerow(("scene", "width", "height", "fps_median", "fps_min",
-                     "mean_steps", "p99_steps"))
-    writer.writerows((name, width, height, *(f"{value:.2f}" for value in result[:4]))
-                     for name, width, height, _, result in rows)
-os.replace(partial, OUTPUT)
+table = io.StringIO(newline="")
+writer = csv.writer(table)
+writer.writerow(("scene", "width", "height", "fps_median", "fps_min",
+                 "mean_steps", "p99_steps"))
+writer.writerows((name, width, height, *(f"{value:.2f}" for value in result[:4]))
+                 for name, width, height, _, result in rows)
+write_file(OUTPUT, table.getvalue())
 print(f"wrote {OUTPUT}")@}
 
 The text reads the measurements from
@@ -2188,9 +2186,7 @@ def write_numbers(rows, machine, path):
             digits = 2 if field == "ratio" else 0 if field == "p99" else 1
             lines.append(f"\\expandafter\\def\\csname render:{name}:{width}:{field}"
                          f"\\endcsname{{{value:.{digits}f}}}")
-    partial = path.with_name(path.name + ".partial")
-    partial.write_text("\n".join(lines) + "\n")
-    os.replace(partial, path)
+    write_file(path, "\n".join(lines) + "\n")
 
 
 @<Say whether the demo reaches the target frame rate@>@|

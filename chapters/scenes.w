@@ -438,44 +438,194 @@ place, so the message reads
             located.fail(str(error))@}
 
 \section{Writing files atomically}
+\label{sec:atomic-writes}
 
 A project file is the user's work.  If QDE stopped in the middle of saving,
 because the disk was full or the power failed, a file written in place would
-be half old and half new, and both versions would be lost.  A document is
-therefore written to a temporary file in the same folder, flushed to the disk,
-and only then moved over the old file with \texttt{os.replace}, which POSIX
-and Windows both perform as one step.  Until that step the old file is
-intact; after it the new one is complete.  If anything fails on the way, the
-temporary file is removed and the old file is untouched.  The text is made
-before the temporary file is opened, so a value that cannot be written as
-JSON leaves no trace at all.  The new file keeps the permissions of the old
-one.
+be half old and half new, and both versions would be lost.  Every file that
+QDE writes, a project, a picture, a frame of a film or a table of
+measurements, is therefore written by one function, \texttt{write\_file}.
+It writes the new content to a temporary file in the same folder, flushes it
+to the disk, moves it over the old file with \texttt{os.replace}, which POSIX
+performs as one step, and flushes the folder, so that the rename itself
+survives a power failure.  Until the rename the old file is intact; after it
+the new one is complete.  If anything fails on the way, the temporary file
+is removed, the old file is untouched, and the error names the user's path,
+not the temporary one.  The new file keeps the permissions of the old one.
+
+Some targets are not files to replace.  A symbolic link is followed, so
+that the file it points to gets the new content and the link stays a link.
+A folder, a FIFO or a device is refused: replacing \texttt{/dev/null} by a
+regular file, as root may, would break the machine.  A temporary file holds
+the number of the process that writes it; one left behind by a process that
+was killed is removed by the next write beside it.
+
+@o qde/storage/files.py
+@{"""Writing files atomically: the one way in which QDE writes a file."""
+
+import errno
+import glob
+import os
+import stat
+import tempfile
+from pathlib import Path
+
+
+class FileWriteError(OSError):
+    """A file that could not be written; the message names the user's path."""
+
+
+@<Write a file atomically@>
+
+
+@<Remove the temporary files of killed writers@>@| FileWriteError @}
+
+@d Write a file atomically
+@{def write_file(path, data):
+    """Write data (bytes, or text as UTF-8) to path; the old file stays until the new
+    one is complete. FileWriteError names path."""
+    path = Path(path)
+    data = data.encode("utf-8") if isinstance(data, str) else bytes(data)
+    target = path.resolve() if path.is_symlink() else path
+    try:
+        mode = _mode_of(target)
+        _remove_stale(target)
+        handle, temporary = tempfile.mkstemp(prefix=f".{target.name}.{os.getpid()}.",
+                                             suffix=".tmp", dir=target.parent)
+    except OSError as problem:
+        raise FileWriteError(f"{path}: cannot be written: {_why(problem)}") from None
+    try:
+        with os.fdopen(handle, "wb") as file:
+            file.write(data)
+            file.flush()
+            os.fsync(file.fileno())
+        os.chmod(temporary, mode)
+        os.replace(temporary, target)
+        _sync_folder(target.parent)
+    except BaseException as problem:
+        Path(temporary).unlink(missing_ok=True)
+        if isinstance(problem, OSError):
+            raise FileWriteError(f"{path}: cannot be written: {_why(problem)}") from None
+        raise
+
+
+def _mode_of(target):
+    try:
+        status = target.stat()
+    except FileNotFoundError:
+        umask = os.umask(0)
+        os.umask(umask)
+        return 0o666 & ~umask
+    if not stat.S_ISREG(status.st_mode):
+        raise OSError(errno.EINVAL, "it is not a regular file")
+    return stat.S_IMODE(status.st_mode)
+
+
+def _sync_folder(folder):
+    descriptor = os.open(folder, os.O_RDONLY)
+    try:
+        os.fsync(descriptor)
+    finally:
+        os.close(descriptor)
+
+
+def _why(problem):
+    return problem.strerror or str(problem)@| write_file @}
+
+@d Remove the temporary files of killed writers
+@{def _remove_stale(target):
+    """Remove the temporary files beside target of processes that no longer run."""
+    for stale in target.parent.glob(f".{glob.escape(target.name)}.*.tmp"):
+        owner = stale.name[len(target.name) + 2:].split(".")[0]
+        if owner.isdigit() and not _running(int(owner)):
+            stale.unlink(missing_ok=True)
+
+
+def _running(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        pass
+    return True@}
+
+The tests try each kind of target and each way of failing: a link, a
+folder, a FIFO, a device, a file-size limit that stops the write half way
+(which is what a full disk does), and a temporary file left by a killed
+process.
+
+@o tests/test_writing_files.py
+@{"""write_file: links followed, odd targets refused, failures leave the old file."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from qde.storage.files import FileWriteError, write_file
+
+
+def test_a_link_is_followed_and_stays_a_link(tmp_path):
+    (tmp_path / "real.txt").write_text("old")
+    os.symlink("real.txt", tmp_path / "link.txt")
+    write_file(tmp_path / "link.txt", "new")
+    assert os.path.islink(tmp_path / "link.txt")
+    assert (tmp_path / "real.txt").read_text() == "new"
+
+
+@@pytest.mark.parametrize("make", [os.mkdir, os.mkfifo])
+def test_a_folder_or_a_fifo_is_refused_and_kept(tmp_path, make):
+    target = tmp_path / "odd"
+    make(target)
+    with pytest.raises(FileWriteError, match=f"{target}: cannot be written: "
+                       "it is not a regular file"):
+        write_file(target, b"data")
+    assert os.listdir(tmp_path) == ["odd"]
+
+
+def test_a_device_is_refused():
+    with pytest.raises(FileWriteError, match="/dev/full: .*not a regular file"):
+        write_file("/dev/full", b"data")
+
+
+def test_a_write_stopped_half_way_names_the_path_and_keeps_the_old_file(tmp_path):
+    target = tmp_path / "big.bin"
+    target.write_bytes(b"old")
+    script = ("import resource, sys\n"
+              "resource.setrlimit(resource.RLIMIT_FSIZE, (1000, 1000))\n"
+              "from qde.storage.files import write_file, FileWriteError\n"
+              "try:\n    write_file(sys.argv[1], bytes(5000))\n"
+              "except FileWriteError as e:\n    print(e)\n")
+    done = subprocess.run([sys.executable, "-c", script, str(target)],
+                          capture_output=True, text=True, env=os.environ)
+    assert done.stdout.startswith(f"{target}: cannot be written: File too large")
+    assert target.read_bytes() == b"old" and os.listdir(tmp_path) == ["big.bin"]
+
+
+def test_the_temporary_file_of_a_killed_writer_is_removed_by_the_next(tmp_path):
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True).stdout.strip()
+    stale = tmp_path / f".film.json.{dead}.abc.tmp"
+    mine = tmp_path / f".film.json.{os.getpid()}.xyz.tmp"
+    stale.write_text("half")
+    mine.write_text("in progress")
+    write_file(tmp_path / "film.json", "{}")
+    assert sorted(os.listdir(tmp_path)) == sorted(["film.json", mine.name])@}
+
+A document is JSON text written with \texttt{write\_file}.  The text is
+made before anything is opened, so a value that cannot be written as JSON
+leaves no trace at all.
 
 @d Write a document to a file atomically
 @{def write_document(path, value, error=DocumentError):
     """Write value as JSON to path; the old file stays until the new one is whole."""
-    path = Path(path)
     text = json.dumps(value, indent=2, ensure_ascii=False) + "\n"
     try:
-        mode = path.stat().st_mode & 0o777 if path.exists() else 0o644
-        handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp",
-                                             dir=path.parent)
-    except OSError as problem:
-        why = problem.strerror or problem
-        raise error(f"{path}: cannot be written: {why}") from None
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as file:
-            file.write(text)
-            file.flush()
-            os.fsync(file.fileno())
-        os.chmod(temporary, mode)
-        os.replace(temporary, path)
-    except BaseException as problem:
-        os.unlink(temporary)
-        if isinstance(problem, OSError):
-            why = problem.strerror or problem
-            raise error(f"{path}: cannot be written: {why}") from None
-        raise@| write_document @}
+        write_file(path, text)
+    except FileWriteError as problem:
+        raise error(str(problem)) from None@| write_document @}
 
 \section{Hostile files}
 \label{sec:hostile-files}
