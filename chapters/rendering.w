@@ -214,11 +214,19 @@ class FloatTarget:
 
 Binding allocates texture storage only when the size changes, attaches
 every texture, and routes fragment output $i$ to attachment $i$ with
-\texttt{glDrawBuffers}. The viewport follows the target's size.
+\texttt{glDrawBuffers}. The viewport follows the target's size.  A size
+beyond what the driver allows, the largest texture and the largest
+viewport, is refused with both numbers before anything is allocated
+(llvmpipe allows $16384 \times 16384$).
 
 @d Bind the target at a given size
 @{def bind(self, width, height):
     """Make this the draw framebuffer, (re)allocating its textures for width x height."""
+    largest = min(GL.glGetIntegerv(GL.GL_MAX_TEXTURE_SIZE),
+                  *GL.glGetIntegerv(GL.GL_MAX_VIEWPORT_DIMS))
+    if not (0 < width <= largest and 0 < height <= largest):
+        raise ValueError(f"size {width}x{height}: the driver draws at most "
+                         f"{largest}x{largest} pixels")
     GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._framebuffer)
     if (width, height) != (self.width, self.height):
         for index, texture in enumerate(self._textures):

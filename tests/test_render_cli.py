@@ -50,3 +50,22 @@ def test_a_bad_size_or_option_is_refused(tmp_path):
     done = run_render(DEMO, "--omega", "2.5", "-o", tmp_path / "x.png")
     assert done.returncode == 1 and "TracingOptions.omega" in done.stderr
     assert not (tmp_path / "x.png").exists()
+
+
+def test_abused_arguments_get_one_line_each_and_write_nothing(tmp_path):
+    output = tmp_path / "x.png"
+    for arguments, status, message in [
+            (("--time", "nan"), 2, "expected a time in seconds, got 'nan'"),
+            (("--time", "inf"), 2, "expected a time in seconds, got 'inf'"),
+            (("--best-candidate", "maybe"), 2, "expected on or off, got 'maybe'"),
+            (("--scene", ""), 1, "qde.render: no scene called ''"),
+            (("--size", "16385x1"), 1, "the driver draws at most 16384x16384 pixels")]:
+        done = run_render(DEMO, *arguments, "-o", output)
+        assert done.returncode == status and message in done.stderr, done.stderr
+        assert "Traceback" not in done.stderr and not output.exists()
+    done = run_render(DEMO, "-o", tmp_path / "x.jpg")
+    assert done.returncode == 2 and "name it *.png" in done.stderr
+    (tmp_path / "folder.png").mkdir()
+    done = run_render(DEMO, "--size", "8x8", "-o", tmp_path / "folder.png")
+    assert done.returncode == 1 and "folder.png: cannot be written: it is not a regular file" in done.stderr
+    assert sorted(os.listdir(tmp_path)) == ["folder.png"]
