@@ -41,7 +41,12 @@ debian-packages:
 	$(PYTHON) -m pip install -q --disable-pip-version-check -r requirements.txt
 	touch $@
 
+# Stock nuweb writes an @o file only into a folder that exists: the folders are made first, so
+# that make NUWEB=nuweb tangle (or pdf) works for a reader who has nuweb 1.60 installed.
+OUTPUT_FOLDERS = $(sort $(dir $(addprefix $(BUILD)/,$(shell sed -n 's/^@o \([^ ]*\).*/\1/p' src.w chapters/*.w))))
+
 tangle:
+	@mkdir -p $(OUTPUT_FOLDERS)
 	@$(NUWEB) -t -p $(BUILD) src.w
 
 # Tangled Python must compile and must hold no indentation-only lines.
@@ -70,7 +75,8 @@ pdf: setup tangle $(THESIS_INPUTS)
 # nuweb tool's tests. The harness starts an X server for the window tests where there is none.
 test: setup check-tangle
 	PYTHONPATH=$(BUILD):tests $(PYTHON) -m pytest -q -p harness tests $(BUILD)/tests
-	NUWEB='$(NUWEB)' sh $(SHARED)/nuweb-conformance/run.sh
+	@if [ -f $(SHARED)/nuweb-conformance/run.sh ]; then NUWEB='$(NUWEB)' sh $(SHARED)/nuweb-conformance/run.sh; \
+	else echo "test: no nuweb conformance corpus at $(SHARED)/nuweb-conformance (a checkout on its own): skipped"; fi
 
 RENDER_DEMO := PYTHONPATH=$(BUILD) $(PYTHON) -m qde.render $(BUILD)/qde/projects/demo.json --size 640x360 \
 	-o $(BUILD)/demo.png

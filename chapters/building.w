@@ -117,11 +117,13 @@ Target & What it does \\
   with EGL, Xvfb) when run as root, or prints the exact \texttt{apt-get}
   command otherwise; creates \texttt{.venv} with the pinned Python packages of
   \texttt{requirements.txt}.  A second run does nothing. \\
-\texttt{make tangle} & Writes the code into \texttt{build/}: the package
-  \texttt{build/qde}, importable with \texttt{PYTHONPATH=build}. \\
+\texttt{make tangle} & Makes the folders of the web's output files, then
+  writes the code into \texttt{build/}: the package \texttt{build/qde},
+  importable with \texttt{PYTHONPATH=build}. \\
 \texttt{make test} & Setup and tangle, then checks the tangled code
   (\texttt{compileall}, no indentation-only lines), runs the tests with pytest
-  and the nuweb conformance corpus. \\
+  and the nuweb conformance corpus of \texttt{../shared}; a checkout without
+  it says so in one line and skips the corpus. \\
 \texttt{make pdf} & Weaves \texttt{build/src.tex} and runs \texttt{pdflatex}
   on \texttt{thesis.tex} until the cross-references settle:
   \texttt{build/thesis.pdf}. \\
@@ -132,6 +134,12 @@ Target & What it does \\
 \bottomrule
 \end{tabular}
 \end{center}
+
+Every target runs the project's own tool, \texttt{tools/nuweb.py}, but any
+nuweb~1.60 will do: \texttt{make NUWEB=nuweb tangle} and \texttt{make
+NUWEB=nuweb pdf} use the stock program.  Stock nuweb writes an output file
+only into a folder that exists, so \texttt{make tangle} first makes the
+folders that the \texttt{@@o} lines of the web name.
 
 Weaving needs more than one pass.  nuweb writes page numbers into its
 cross-references (``fragment defined on page 12''), and it learns them from
