@@ -561,10 +561,29 @@ process.
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 from qde.storage.files import FileWriteError, write_file
+
+
+def test_the_content_is_on_the_disk_before_the_rename_and_the_rename_after(
+        tmp_path, monkeypatch):
+    calls, target = [], tmp_path / "work.json"
+    real_fsync, real_replace = os.fsync, os.replace
+
+    def fsync(descriptor):
+        calls.append(("fsync", os.path.isdir(f"/proc/self/fd/{descriptor}")))
+        real_fsync(descriptor)
+
+    def replace(source, destination):
+        calls.append(("replace", Path(destination).name))
+        real_replace(source, destination)
+    monkeypatch.setattr(os, "fsync", fsync)
+    monkeypatch.setattr(os, "replace", replace)
+    write_file(target, "{}")
+    assert calls == [("fsync", False), ("replace", "work.json"), ("fsync", True)]
 
 
 def test_a_link_is_followed_and_stays_a_link(tmp_path):
