@@ -86,7 +86,7 @@ class CompiledScene:
 
     def evaluate(self, points):
         """The map at points (N, 3): (N, 2) float64 distances and material indices."""
-        points = numpy.asarray(points, dtype=numpy.float64)
+        points = numpy.array(points, dtype=numpy.float64)
         if points.ndim != 2 or points.shape[1] != 3:
             raise ValueError(f"expected points of shape (N, 3), got {points.shape}")
         values = numpy.broadcast_to(self._evaluator(points), (len(points), 2))
@@ -368,6 +368,12 @@ EMPTY = "qde_empty"
 @<Read how a form hands its point to its shape inputs@>
 
 
+@<Turn the calls of a form at its point into values@>
+
+
+@<Plan which combinators are evaluated together@>
+
+
 @<Assemble the GLSL of a topology@>@| EMPTY @}
 
 @d Split GLSL text into tokens
@@ -451,18 +457,157 @@ it belongs to; a helper's lines belong to the first node that uses it.
     if topology.root == EMPTY or any(EMPTY in r.calls.values() for r in topology.nodes):
         emit(f"vec2 {EMPTY}(vec3 p) {{\n    return vec2(1e20, 0.0);\n}}", None)
     leaving = {(u.caller, u.port): u.function for u in topology.unfoldings}
+    plan = SharingPlan(topology, leaving)
     for reached in topology.nodes:
         names = _replacements(reached, helpers[reached.definition])
-        names.update({port: function for (caller, port), function in leaving.items()
-                      if caller == reached.node_id})
-        body = substitute(reached.definition.glsl, names)
-        emit(f"// {reached.definition.id}\nvec2 {reached.function}(vec3 p) {{\n"
-             + textwrap.indent(body, "    ") + "\n}", reached.node_id)
+        names.update(plan.called[reached.node_id])
+        @<Emit the functions of a reached node@>
         @<Emit the unfoldings that call the node@>
     root = next((function for (caller, _), function in leaving.items()
                  if caller == topology.sink), topology.root)
     emit(f"vec2 qde_map(vec3 p) {{\n    return {root}(p);\n}}", topology.sink)
     return "\n".join(lines) + "\n", tuple(source_map)@| generate_glsl @}
+
+\subsection{Shared nodes are evaluated once}
+\label{sec:sharing}
+
+A node may feed several others, and if each of them called the node's
+function, a union that takes one node into both of its inputs would call
+it twice, and twenty such unions stacked on each other would call the
+first node $2^{20}$ times per evaluation of the map.  The GLSL compiler
+inlines every call, so the program would also be $2^{20}$ times as long: a
+twenty-level ``diamond'' took over a minute to compile.  Within one map
+evaluation, though, most nodes are asked for their distance at one point
+only.  A node that calls each of its shape inputs at its own point $p$ and
+uses $p$ for nothing else (section~\ref{sec:origin} calls it a node that
+passes its point on unchanged: the unions, intersections, smooth blends
+and materials) needs only the values of its inputs, not their functions.
+Such a node is a \emph{combinator}, and it is emitted as a function of
+values, \texttt{qde\_v$k$}, with each call \texttt{a(p)} of its form
+replaced by a parameter.
+
+A group of combinators that call one another at the same point is then
+evaluated in straight-line code, each once, in the function of the
+combinator where the group is entered: its \emph{entry}, a combinator that
+something other than a combinator calls (the map, an unfolding, or a node
+that moves the point).  The entry's function \texttt{qde\_n$k$} calls every
+node below the group once, in the order of the walk, keeps the results in
+variables, and passes them to the value functions in the same order.  A
+combinator that is only ever reached from other combinators at their point
+needs no function of a point at all.  Nodes that move the point keep their
+functions, since their inputs are asked at another point.  So every node is
+evaluated once per evaluation of the map at each point at which the map
+asks for it, whatever the shape of the graph, and the program grows with
+the number of nodes (section~\ref{sec:hostile-files} tests a twenty-level
+diamond and a braid).  One case costs a factor of two: a folded combinator
+(section~\ref{sec:origin}) reaches each input that is not folded through an
+unfolding of its own, so two such inputs that share the nodes below them
+are two groups, and the shared part is evaluated once in each.
+
+@d Plan which combinators are evaluated together
+@{class SharingPlan:
+    """Which reached nodes are combinators, which of them are entries, and the
+    function that each shape input of each node calls."""
+
+    def __init__(self, topology, leaving):
+        self.nodes = {r.function: r for r in topology.nodes}
+        self.combinators = {r.node_id for r in topology.nodes
+                            if r.definition.ports and moved_point(r.definition) == ""}
+        self.called = {r.node_id: {port: leaving.get((r.node_id, port), function)
+                                   for port, function in r.calls.items()}
+                       for r in topology.nodes}
+        root = next((function for (caller, _), function in leaving.items()
+                     if caller == topology.sink), topology.root)
+        entered = {root} | {u.callee for u in topology.unfoldings}
+        entered |= {function for r in topology.nodes if r.node_id not in self.combinators
+                    for function in self.called[r.node_id].values()}
+        self.entries = {self.nodes[f].node_id for f in entered if f in self.nodes}
+        self.by_id = {r.node_id: r for r in topology.nodes}
+        self.order = {r.node_id: index for index, r in enumerate(topology.nodes)}
+
+    @<Find the combinators and inputs of a group@>
+
+    @<Write the straight-line evaluation of a group@>@| SharingPlan @}
+
+@d Find the combinators and inputs of a group
+@{def group(self, entry):
+    """The combinators evaluated in entry's function, inputs first, and the
+    functions (of a point) that they call."""
+    members, outside, waiting = {entry}, [], [entry]
+    while waiting:
+        for function in self.called[waiting.pop()].values():
+            callee = self.nodes.get(function)
+            if callee is not None and callee.node_id in self.combinators:
+                if callee.node_id not in members:
+                    members.add(callee.node_id)
+                    waiting.append(callee.node_id)
+            elif function not in outside:
+                outside.append(function)
+    return sorted(members, key=self.order.get), outside@}
+
+@d Write the straight-line evaluation of a group
+@{def straight_line(self, entry):
+    """The body of an entry's function: every input of its group once, then every
+    combinator of the group once, then the entry's value."""
+    members, outside = self.group(entry)
+    lines = [f"vec2 qde_i{index + 1} = {function}(p);"
+             for index, function in enumerate(outside)]
+    value = {function: f"qde_i{index + 1}" for index, function in enumerate(outside)}
+    for node_id in members:
+        reached = self.by_id[node_id]
+        value[reached.function] = "qde_c" + reached.function[len("qde_n"):]
+        inputs = ", ".join(value[self.called[node_id][port.name]]
+                           for port in reached.definition.ports)
+        lines.append(f"vec2 {value[reached.function]} = "
+                     f"{_value_function(reached)}({inputs});")
+    return "\n".join(lines) + f"\nreturn {value[self.by_id[entry].function]};"@}
+
+A combinator's value function takes one parameter per shape input,
+\texttt{qde\_in1}, \texttt{qde\_in2} and so on in the order of the inputs;
+the calls of its form become reads of the parameters.  A
+node that is not a combinator, or a combinator that is an entry, also gets
+its function of a point, the first with its own body, the second with the
+straight-line evaluation of its group.
+
+@d Emit the functions of a reached node
+@{title = f"// {reached.definition.id}\n"
+if reached.node_id in plan.combinators:
+    ports = [port.name for port in reached.definition.ports]
+    names.update({port: f"qde_in{index + 1}" for index, port in enumerate(ports)})
+    body = substitute(as_values(reached.definition.glsl, ports), names)
+    parameters = ", ".join(f"vec2 qde_in{index + 1}" for index in range(len(ports)))
+    emit(f"{title}vec2 {_value_function(reached)}({parameters}) {{\n"
+         + textwrap.indent(body, "    ") + "\n}", reached.node_id)
+if reached.node_id not in plan.combinators:
+    body = substitute(reached.definition.glsl, names)
+elif reached.node_id in plan.entries:
+    body = plan.straight_line(reached.node_id)
+else:
+    body = None
+if body is not None:
+    emit(f"{title}vec2 {reached.function}(vec3 p) {{\n"
+         + textwrap.indent(body, "    ") + "\n}", reached.node_id)@}
+
+@d Turn the calls of a form at its point into values
+@{def as_values(text, ports):
+    """text with each call port(p) of a shape input replaced by the name port."""
+    out, tokens, index = [], _tokens(text), 0
+    while index < len(tokens):
+        token, name = tokens[index]
+        call = [t for t, _ in tokens[index + 1:index + 8] if not t.isspace()][:3]
+        if name and token in ports and call == ["(", "p", ")"]:
+            out.append(token)
+            index += 1
+            while tokens[index][0] != ")":
+                index += 1
+        else:
+            out.append(token)
+        index += 1
+    return "".join(out)
+
+
+def _value_function(reached):
+    return "qde_v" + reached.function[len("qde_n"):]@| as_values @}
 
 \section{Binding the values}
 \label{sec:binding}
@@ -782,7 +927,12 @@ of an array of points, which evaluates the node's numpy form with the node's
 values, the point, and, for each shape input, the function of the node
 connected to it; the functions are made in the walk's order, so each one's
 inputs already exist.  A shared node is one function called from several
-places, as in the shader.  The empty shape is a function returning the same
+places.  Like the shader (section~\ref{sec:sharing}), it evaluates a node
+once for the points at which its callers ask it: each function remembers
+the array of points of its last call and its result, and a caller that
+passes the same array on, as a combinator does, gets the result again.
+The evaluator is given a fresh array for every evaluation of the map, so a
+remembered result never outlives the evaluation that made it.  The empty shape is a function returning the same
 $10^{20}$ as its GLSL twin.
 
 A form may compute a distance that does not depend on the point, such as
@@ -812,15 +962,20 @@ def _empty(points):
 
 def _node_function(reached, environment):
     formula = reached.definition.numpy
+    last = [None, None]
 
     def evaluate(points):
+        if last[0] is points:
+            return last[1]
         result = formula.evaluate({**environment, "p": points})
         try:
-            return numpy.broadcast_to(result, (len(points), 2))
+            result = numpy.broadcast_to(result, (len(points), 2))
         except ValueError:
             where = f"{reached.node_id} ({reached.definition.source})"
             raise ValueError(f"{where}: the numpy form gave shape "
                              f"{numpy.shape(result)}, not (N, 2)") from None
+        last[:] = points, result
+        return result
     return evaluate@| build_evaluator @}
 
 \section{Value changes and topology changes}

@@ -668,14 +668,18 @@ second for each.
 
 import copy
 import json
+import re
 from pathlib import Path
 
+import numpy
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from qde.render import sample_map  # first: EGL
 import qde
-from qde.model import NodeLibrary, ProjectError, load_project
+from qde.compiler import compile_scene
+from qde.model import NodeLibrary, Project, ProjectError, load_project
 
 LIBRARY = NodeLibrary.load()
 DEMO = json.loads((Path(qde.__file__).parent / "projects" / "demo.json").read_text())
@@ -684,7 +688,10 @@ DEMO = json.loads((Path(qde.__file__).parent / "projects" / "demo.json").read_te
 @<Test the numbers, names and versions that a project file may hold@>
 
 
-@<Mutate the demo project and load it@>@}
+@<Mutate the demo project and load it@>
+
+
+@<Test that a shared node is evaluated once@>@}
 
 @d Test the numbers, names and versions that a project file may hold
 @{def node_input(document, value, name="radius"):
@@ -779,6 +786,44 @@ def test_a_mutated_project_loads_or_is_refused_with_a_project_error(tmp_path, pl
         load_project(path, LIBRARY)
     except ProjectError:
         pass@}
+
+A graph may also be hostile by its shape alone.  Twenty unions stacked so
+that each takes the one below it into both inputs, a \emph{diamond}, and a
+\emph{braid} of twenty levels of two unions that each take both unions of
+the level below, ask for the node at the bottom $2^{20}$ times if every
+call is made.  The test compiles both and checks that the program calls
+each value function at most twice (section~\ref{sec:sharing} says why
+twice) and grows linearly with the levels, and that the GL map still equals
+the numpy map, which evaluates shared nodes once too.
+
+@d Test that a shared node is evaluated once
+@{def stacked(levels, braid):
+    """A sphere under levels of unions: one per level (diamond) or two (braid)."""
+    project = Project(LIBRARY)
+    graph = project.scenes.root.graph
+    graph.add_node(LIBRARY["output"], node_id="out")
+    below = [graph.add_node(LIBRARY["sphere"], node_id="ball").id] * 2
+    for level in range(levels):
+        made = [graph.add_node(LIBRARY["union"], node_id=f"u{level}_{side}").id
+                for side in range(2 if braid else 1)]
+        for union in made:
+            graph.connect(below[0], union, "a")
+            graph.connect(below[-1], union, "b")
+        below = made * (1 if braid else 2)
+    graph.connect(below[0], "out", "shape")
+    return compile_scene(project.scenes.root)
+
+
+@@pytest.mark.parametrize("braid", [False, True], ids=["diamond", "braid"])
+def test_a_shared_node_is_evaluated_once_per_point(braid):
+    small, large = stacked(10, braid), stacked(20, braid)
+    for function in set(re.findall(r"vec2 (qde_v\d+)\(", large.glsl)):
+        assert large.glsl.count(function + "(") <= 3
+    assert len(large.glsl) < 2.2 * len(small.glsl)
+    points = numpy.random.default_rng(7).uniform(-2.0, 2.0, (64, 3))
+    expected = numpy.linalg.norm(points, axis=1) - 1.0
+    assert numpy.allclose(large.evaluate(points)[:, 0], expected)
+    assert numpy.allclose(sample_map(large, points)[:, 0], expected, atol=1e-5)@}
 
 Size is a hostile input too.  The benchmark \texttt{python -m
 qde.bench.loading} (run by \texttt{make bench}) writes three projects of
