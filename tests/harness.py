@@ -99,3 +99,9 @@ def free_the_thread_for_qt(request):
     if "qtbot" in request.fixturenames:
         release_headless_context()
     yield
+
+
+def pytest_sessionfinish(session):
+    """Qt's windows of earlier tests free their GL objects at exit, in their own contexts,
+    which they cannot make current while a later test's headless EGL context is current."""
+    release_headless_context()
