@@ -158,8 +158,7 @@ The benchmark of section~\ref{sec:compile-benchmark} uses the compiler,
 the model and, to time the driver, the renderer.
 
 @d Imports of the compile benchmark
-@{import csv
-import os
+@{import os
 import statistics
 import time
 from pathlib import Path
@@ -167,4 +166,5 @@ from pathlib import Path
 from qde.bench.machine import processor
 from qde.compiler import compile_scene
 from qde.model import NodeLibrary, SceneGraph
-from qde.render import Renderer, headless_context@}
+from qde.render import Renderer, headless_context
+from qde.storage.files import write_csv@}

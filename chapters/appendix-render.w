@@ -143,8 +143,6 @@ from qde.model import ProjectError, load_project@}
 Writes build/bench/render.csv and the numbers of the thesis, render_numbers.tex."""
 
 import collections
-import csv
-import io
 import os
 import time
 from pathlib import Path
@@ -157,6 +155,6 @@ from OpenGL import GL
 
 import qde
 from qde.bench.machine import processor
-from qde.storage.files import write_file
+from qde.storage.files import write_csv, write_file
 from qde.compiler import compile_scene
 from qde.model import load_project@}

@@ -20,7 +20,6 @@ system, before it imports \texttt{pyplot}.
 Writes build/bench/speed_error.csv, plots, pictures and the numbers of the thesis."""
 
 import collections
-import csv
 import dataclasses
 import itertools
 import math
@@ -38,6 +37,7 @@ from PIL import Image
 
 import qde
 from qde.bench.machine import processor
+from qde.storage.files import write_csv
 from qde.bench.render import measure
 from qde.compiler import compile_scene
 from qde.model import load_project

@@ -1173,11 +1173,8 @@ def gl_compile_milliseconds(compiled, runs=3):
         rows.append((size, size // 2, python_ms, len(compiled.glsl),
                      gl_compile_milliseconds(compiled)))
     OUTPUT.parent.mkdir(parents=True, exist_ok=True)
-    with OUTPUT.open("w", newline="") as file:
-        writer = csv.writer(file)
-        writer.writerow(["nodes", "reachable", "python_ms", "glsl_chars",
-                         "gl_compile_ms"])
-        writer.writerows([(n, r, f"{p:.3f}", c, f"{g:.1f}") for n, r, p, c, g in rows])
+    write_csv(OUTPUT, [["nodes", "reachable", "python_ms", "glsl_chars", "gl_compile_ms"],
+                       *[(n, r, f"{p:.3f}", c, f"{g:.1f}") for n, r, p, c, g in rows]])
     print(f"compile benchmark on {processor()} ({os.cpu_count()} cores), medians; "
           f"written to {OUTPUT}")
     print("nodes reachable python_ms glsl_chars gl_compile_ms chars/reached us/node")

@@ -1441,12 +1441,7 @@ place, so that an interrupted run leaves no half-written file behind.
 
 def write_rows(numbers, path):
     """One row name,value per number, written atomically."""
-    table = io.StringIO(newline="")
-    writer = csv.writer(table)
-    writer.writerow(("name", "value"))
-    for name, value, _ in numbers:
-        writer.writerow((name, value))
-    write_file(path, table.getvalue())@| write_numbers write_rows @}
+    write_csv(path, [("name", "value"), *((name, value) for name, value, _ in numbers)])@| write_numbers write_rows @}
 
 The benchmark runs the cases one after another, printing the time so far
 after each, names the machine, and writes the commands and then the CSV
@@ -1636,9 +1631,7 @@ its section.
 The imports put \texttt{qde.render} first, for the reason given above.
 
 @d Imports of the hard-case measurements
-@{import csv
-import dataclasses
-import io
+@{import dataclasses
 import json
 import os
 import tempfile
@@ -1656,7 +1649,7 @@ import qde
 from qde.compiler import compile_scene
 from qde.model import NodeLibrary, SceneGraph
 from qde.model.definitions import BUILTIN_FOLDER
-from qde.storage.files import write_file@}
+from qde.storage.files import write_csv, write_file@}
 
 @o qde/bench/hard_cases.py
 @{"""The measurements of the chapter "Hard cases": scenes, references, the numbers."""

@@ -2140,13 +2140,10 @@ on its first line of output, and prints each row once all are measured.
 
 @d Write the rows of the render benchmark
 @{OUTPUT.parent.mkdir(parents=True, exist_ok=True)
-table = io.StringIO(newline="")
-writer = csv.writer(table)
-writer.writerow(("scene", "width", "height", "fps_median", "fps_min",
-                 "mean_steps", "p99_steps"))
-writer.writerows((name, width, height, *(f"{value:.2f}" for value in result[:4]))
-                 for name, width, height, _, result in rows)
-write_file(OUTPUT, table.getvalue())
+write_csv(OUTPUT, [("scene", "width", "height", "fps_median", "fps_min",
+                   "mean_steps", "p99_steps"),
+                  *((name, width, height, *(f"{value:.2f}" for value in result[:4]))
+                    for name, width, height, _, result in rows)])
 print(f"wrote {OUTPUT}")@}
 
 The text reads the measurements from

@@ -463,8 +463,10 @@ was killed is removed by the next write beside it.
 @o qde/storage/files.py
 @{"""Writing files atomically: the one way in which QDE writes a file."""
 
+import csv
 import errno
 import glob
+import io
 import os
 import stat
 import tempfile
@@ -478,7 +480,14 @@ class FileWriteError(OSError):
 @<Write a file atomically@>
 
 
-@<Remove the temporary files of killed writers@>@| FileWriteError @}
+@<Remove the temporary files of killed writers@>
+
+
+def write_csv(path, rows):
+    """Write rows (the first one the header) as a CSV file, atomically."""
+    table = io.StringIO(newline="")
+    csv.writer(table).writerows(rows)
+    write_file(path, table.getvalue())@| FileWriteError write_csv @}
 
 @d Write a file atomically
 @{def write_file(path, data):
@@ -838,7 +847,6 @@ before it grew with its square; the CSV file has the times.
 @o qde/bench/loading.py
 @{"""python -m qde.bench.loading: load and compile times of projects of 10^4 elements."""
 
-import csv
 import json
 import statistics
 import tempfile
@@ -848,6 +856,7 @@ from pathlib import Path
 from qde.bench.machine import processor
 from qde.compiler import compile_scene
 from qde.model import load_project
+from qde.storage.files import write_csv
 
 SIZE = 10_000
 
@@ -875,9 +884,7 @@ def main():
             print(f"{case}: load {rows[-1][2]} s, compile {rows[-1][3]} s")
     out = Path("build/bench/loading.csv")
     out.parent.mkdir(parents=True, exist_ok=True)
-    with out.open("w", newline="") as file:
-        csv.writer(file).writerows([["case", "elements", "load_s", "compile_s",
-                                     "machine"], *rows])
+    write_csv(out, [["case", "elements", "load_s", "compile_s", "machine"], *rows])
 
 
 if __name__ == "__main__":

@@ -676,21 +676,18 @@ the switch as 0 or 1.
 @{def write_rows(rows, path):
     """Write `rows` to the CSV file `path` (atomically), with the header COLUMNS."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    partial = path.with_name(path.name + ".partial")
-    with open(partial, "w", newline="") as file:
-        writer = csv.writer(file)
-        writer.writerow(COLUMNS)
-        for row in rows:
-            tracing = row.tracing
-            writer.writerow((row.scene, tracing.max_steps, repr(tracing.epsilon),
-                             repr(tracing.omega), int(tracing.best_candidate),
-                             tracing.shadow_steps, f"{row.mean_steps:.3f}",
-                             f"{row.p99_steps:.1f}", f"{row.mean_shadow_steps:.3f}",
-                             f"{row.rmse:.6f}", f"{row.psnr:.3f}",
-                             f"{row.pct_off_2:.4f}", f"{row.pct_off_16:.4f}",
-                             f"{row.pct_mask:.4f}",
-                             f"{row.fps_median:.2f}", int(row.is_default)))
-    os.replace(partial, path)@| write_rows @}
+    table = [COLUMNS]
+    for row in rows:
+        tracing = row.tracing
+        table.append((row.scene, tracing.max_steps, repr(tracing.epsilon),
+                      repr(tracing.omega), int(tracing.best_candidate),
+                      tracing.shadow_steps, f"{row.mean_steps:.3f}",
+                      f"{row.p99_steps:.1f}", f"{row.mean_shadow_steps:.3f}",
+                      f"{row.rmse:.6f}", f"{row.psnr:.3f}",
+                      f"{row.pct_off_2:.4f}", f"{row.pct_off_16:.4f}",
+                      f"{row.pct_mask:.4f}",
+                      f"{row.fps_median:.2f}", int(row.is_default)))
+    write_csv(path, table)@| write_rows @}
 
 \section{The Pareto front}
 \label{sec:speed-front}
