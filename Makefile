@@ -52,7 +52,8 @@ check-tangle: tangle
 
 # What the thesis shows: the demo picture and the measurements of the benchmarks it quotes.
 THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/bench/render.csv \
-	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv
+	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
+	$(BUILD)/bench/player.csv $(BUILD)/figures/contact.png
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle $(THESIS_INPUTS)
@@ -97,7 +98,7 @@ $(BUILD)/editor.png: $(PACKAGE_FILES)
 
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
 BENCHMARKS := qde.bench.compile qde.bench.render qde.bench.speed_error qde.bench.hard_cases \
-	qde.editor.benchmark
+	qde.editor.benchmark qde.player.benchmark
 
 bench: setup tangle
 	@mkdir -p $(BUILD)/bench
@@ -108,6 +109,14 @@ bench: setup tangle
 $(BUILD)/bench/editor.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.editor.benchmark
+
+$(BUILD)/bench/player.csv: $(PACKAGE_FILES)
+	@mkdir -p $(BUILD)/bench
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.benchmark
+
+# Twelve frames of the demo film, exported by the player and tiled.
+$(BUILD)/figures/contact.png: $(PACKAGE_FILES)
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.contact $@
 
 $(BUILD)/bench/%.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench

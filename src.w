@@ -22,6 +22,7 @@
 @i chapters/panels.w
 @i chapters/graph-view.w
 @i chapters/render-view.w
+@i chapters/player.w
 
 % One bibliography for the whole thesis; each part of the story brings its own entries.
 \begin{thebibliography}{99}
@@ -31,6 +32,7 @@
 \InputIfFileExists{chapters/bib-speed.tex}{}{}
 \InputIfFileExists{chapters/bib-hard.tex}{}{}
 \InputIfFileExists{chapters/bib-editor.tex}{}{}
+\InputIfFileExists{chapters/bib-player.tex}{}{}
 \end{thebibliography}
 
 \appendix
@@ -48,6 +50,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-panels.w
 @i chapters/appendix-graph-view.w
 @i chapters/appendix-render-view.w
+@i chapters/appendix-player.w
 
 \chapter{Indices}
 \label{chap:indices}

@@ -1,0 +1,114 @@
+\section{The player package}
+\label{sec:player-boilerplate}
+
+The package \texttt{qde.player} is the player of Chapter~\ref{chap:player}.
+Its export modules import no Qt; only the window does, through
+\texttt{qde.editor.qt}. Modules that draw import \texttt{qde.render} before
+OpenGL, so that PyOpenGL is set up for EGL.
+
+@o qde/player/__init__.py
+@{"""QDE's player: a film in a window, or exported headless as frames or video."""@}
+
+@d Imports of the timing module
+@{import math
+import re
+from fractions import Fraction@}
+
+@d Imports of the film renderer
+@{import numpy as np
+
+from qde.render import Renderer  # first: it sets PyOpenGL up for EGL
+
+from OpenGL import GL
+
+from qde.compiler import Film@}
+
+@d Imports of the video module
+@{import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from qde.player.timing import PlayerError@}
+
+@d Imports of the export module
+@{import dataclasses
+import multiprocessing
+import os
+import signal
+import struct
+import sys
+import tempfile
+import time
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+from qde.render import headless_context  # first: it sets PyOpenGL up for EGL
+from qde.model import load_project
+from qde.player.film import FilmRenderer
+from qde.player.timing import (Interrupted, PlayerError, frame_count, frame_span,
+                               frame_time, parse_fps)
+from qde.player.video import VideoWriter, find_ffmpeg@}
+
+@d Imports of the player window
+@{import math
+import sys
+import time
+from fractions import Fraction
+
+import qde.render  # noqa: F401  (first: it sets PyOpenGL up for EGL)
+from qde.editor.qt import QOpenGLWidget, Qt, QtCore, QtWidgets, Signal, use_gl33_core
+from qde.player.film import FilmRenderer
+from qde.player.timing import PlayerError, frame_count, frame_time@}
+
+@d Imports of the player command
+@{import argparse
+import os
+import sys
+from pathlib import Path
+
+from qde.model import load_project
+from qde.player.timing import (Interrupted, PlayerError, frame_count, parse_fps,
+                               parse_range, parse_size)@}
+
+@d Imports of the contact sheet
+@{import os
+import sys
+import tempfile
+from fractions import Fraction
+from pathlib import Path
+
+from PIL import Image, ImageDraw, ImageFont
+
+import qde
+from qde.player.export import ExportJob, export, frame_path
+from qde.model import load_project
+from qde.player.timing import frame_time@}
+
+@d Imports of the player benchmark
+@{import csv
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy
+
+import qde
+import qde.render  # noqa: F401  (first: it sets PyOpenGL up for EGL)
+from OpenGL import GL
+from qde.bench.machine import processor
+from qde.editor.display import VirtualDisplay
+from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
+from qde.model import load_project
+from qde.player.timing import parse_fps
+from qde.player.window import PlayerWindow@}
