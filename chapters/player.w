@@ -219,7 +219,10 @@ one program, and a dictionary of renderers keyed by scene needs no new code
 in the renderer. The \texttt{FilmRenderer} builds one for every scene that
 has a clip on the time line, sets it to the scene at the clip's start
 (which builds its program), and can then draw any frame by choosing the
-renderer of the clip at $t$. Its \texttt{compile\_count} is the sum of its
+renderer of the clip at $t$. (It asks the film for the scene in the middle
+of each clip, not at its start: a clip's end is a sum of floats, and at a
+start that equals the end of the clip before, rounded, the film may still
+show the earlier clip.) Its \texttt{compile\_count} is the sum of its
 renderers' counts; the tests check that it does not grow during playback.
 
 @o qde/player/film.py
@@ -236,10 +239,10 @@ class FilmRenderer:
     def __init__(self, project):
         self.film = Film(project)
         self.duration = self.film.duration
-        self._starts = [clip.start for clip in project.timeline.clips]
+        self._middles = [clip.start + clip.duration / 2 for clip in project.timeline.clips]
         self._renderers = {}
-        for start in self._starts:
-            clip, compiled = self.film.at(start)
+        for middle in self._middles:
+            clip, compiled = self.film.at(middle)
             if clip.scene not in self._renderers:
                 self._renderers[clip.scene] = Renderer(constant_parameters=True)
             self._renderers[clip.scene].set_scene(compiled)
@@ -299,16 +302,16 @@ the player and a picture of \texttt{qde.render} agree to the bit.
 
 Building a program is not all of its cost: llvmpipe generates the machine
 code of a shader at its first draw (Section~\ref{sec:programs}). The window
-therefore draws the first frame of every clip once, into its own
+therefore draws a frame of every clip once, into its own
 framebuffer, before its clock starts; \texttt{glFinish} makes sure the
 driver really ran them.
 
 @d Run every scene's program once
 @{def warm_up(self, width, height):
-    """Draw the first frame of every clip once, so that no shader is compiled
-    by the driver during playback."""
-    for start in self._starts:
-        self.draw(start, width, height)
+    """Draw a frame of every clip once, so that no shader is compiled by the
+    driver during playback."""
+    for middle in self._middles:
+        self.draw(middle, width, height)
     GL.glFinish()@}
 
 \section{Files that are complete or absent}
@@ -497,7 +500,9 @@ ignore SIGINT, so that Ctrl+C, which the terminal sends to every process of
 the group, is handled once, by the parent. A worker that cannot open its
 context or read the project keeps the error and raises it with its first
 frame; raising it while the pool starts the worker would make the pool start
-it again, forever.
+it again, forever. Errors go back to the parent as \texttt{PlayerError}s
+carrying their message, because the pool must pickle them and not every
+exception can be pickled.
 
 @d Render frames in a worker of its own
 @{_maker = None
@@ -515,7 +520,10 @@ def _start_worker(job):
 def _make_in_worker(index):
     if isinstance(_maker, Exception):
         raise PlayerError(str(_maker))
-    return _maker.make(index)@}
+    try:
+        return _maker.make(index)
+    except Exception as error:  # as one line: not every exception can be pickled
+        raise PlayerError(f"frame {index}: {error}") from None@}
 
 A \texttt{FrameMaker} is what each process holds: the context, the film
 renderer and the settings. It renders one frame, writes its PNG when the
@@ -803,7 +811,7 @@ class PlayerWindow(QOpenGLWidget):
         self.shown = []        # (clock time, frame number) of every frame drawn
         self.dropped = 0
         self.compiles_before_playing = None
-        self.paused, self._counting = False, False
+        self.paused, self._counting, self._clock_started = False, False, False
         self.index = min(max(math.floor(Fraction(start) * fps), 0), self.count - 1)
         self._base = (self.index, None)   # (frame i0, clock time c0)
         @<Make the timer and the overlay of the player window@>
@@ -862,9 +870,14 @@ def closeEvent(self, event):
     super().closeEvent(event)
     self.closed.emit()@}
 
-The first paint warms the programs up and starts the clock. Every paint
-then draws the frame that is due, counts the ones skipped since the last
-one, and sets the timer for the next.
+The first paint warms the programs up and draws the first frame, but does
+not start the clock: the first frame that Qt puts on the screen costs more
+than the others (Qt builds the program that copies the widget's picture
+into the window, and llvmpipe translates it), and that cost belongs to the
+start, not to the film. The clock starts when that first frame has been
+swapped to the screen. Every paint after it draws the frame that is due,
+counts the ones skipped since the last one, and sets the timer for the
+next.
 
 @d Paint the frame that is due
 @{def paintGL(self):
@@ -872,9 +885,9 @@ one, and sets the timer for the next.
         return
     ratio = self.devicePixelRatioF()
     width, height = max(1, round(self.width() * ratio)), max(1, round(self.height() * ratio))
-    if self.compiles_before_playing is None:
-        self.films.warm_up(width, height)
-        self.compiles_before_playing = self.films.compile_count
+    if not self._clock_started:
+        self._show_first_picture(width, height)
+        return
     index = self.due_frame()
     if self._counting and index > self.index + 1:
         self.dropped += index - self.index - 1
@@ -888,6 +901,18 @@ one, and sets the timer for the next.
         first, started = self._base
         due = started + (index + 1 - first) / self.fps
         self._next.start(max(0, math.ceil((due - now) * 1000)))
+
+def _show_first_picture(self, width, height):
+    if self.compiles_before_playing is None:
+        self.films.warm_up(width, height)
+        self.compiles_before_playing = self.films.compile_count
+        self.frameSwapped.connect(self._start_clock)
+    self.films.draw(frame_time(self.index, self.fps), width, height)
+
+def _start_clock(self):
+    self.frameSwapped.disconnect(self._start_clock)
+    self._clock_started = True
+    self.update()
 
 def _show_stats(self, now, index):
     recent = [when for when, _ in self.shown if now - when <= 1.0]
@@ -925,12 +950,18 @@ def time(self):
 
 def seek(self, seconds):
     """Show the frame at `seconds` (within the film) and go on from there."""
-    index = min(max(math.floor(Fraction(seconds) * self.fps), 0), self.count - 1)
+    self.seek_frame(math.floor(Fraction(seconds) * self.fps))
+
+def seek_frame(self, index):
+    """Show frame `index` (kept within the film) and go on from there."""
+    index = min(max(index, 0), self.count - 1)
     self._base, self.index, self._counting = (index, time.monotonic()), index, False
     self.update()@}
 
 Space pauses and plays on (at the end of the film it plays again from the
-start), the arrow keys seek one second back and forth, Home goes to the
+start), the arrow keys seek one second back and forth (in frames, so that
+a seek from frame $i$ lands on $i \pm f$, whatever the rounding of the
+times), Home goes to the
 start, and Esc closes the window, which ends the player with exit status 0.
 
 @d Answer the player's keys
@@ -949,9 +980,9 @@ def keyPressEvent(self, event):
         self.toggle_pause()
     elif key in (Qt.Key.Key_Left, Qt.Key.Key_Right):
         sign = -1 if key == Qt.Key.Key_Left else 1
-        self.seek(self.time + sign * SEEK_SECONDS)
+        self.seek_frame(self.index + sign * round(SEEK_SECONDS * self.fps))
     elif key == Qt.Key.Key_Home:
-        self.seek(0.0)
+        self.seek_frame(0)
     elif key == Qt.Key.Key_Escape:
         self.close()
     else:
@@ -1374,8 +1405,10 @@ def _film_fps():
 
 The tests run the command as a user runs it, in a process of its own with no
 display, on a small film made for them: the scenes of the demo project as
-three clips with a gap of 0.2\,s between the first two, 1.8\,s in all, at
-10 frames per second and $64\times36$ pixels. The frame arithmetic and the
+three clips with a gap of 0.25\,s between the first two, 2.25\,s in all,
+at 8 frames per second and $64\times36$ pixels. Its times are multiples of
+$1/8$, which binary floats hold exactly, so that no clip boundary of the
+test depends on rounding. The frame arithmetic and the
 parsing of the settings are tested as the plain functions they are.
 
 @o tests/test_player_timing.py
@@ -1480,12 +1513,13 @@ BUILD = Path(__file__).resolve().parent.parent / "build"
 if not (BUILD / "qde").is_dir():
     BUILD = Path(__file__).resolve().parent.parent
 DEMO = BUILD / "qde" / "projects" / "demo.json"
-CLIPS = ((0.0, 0.6), (0.8, 0.4), (1.2, 0.6))   # (start, duration): 18 frames at 10 fps
+CLIPS = ((0.0, 0.75), (1.0, 0.5), (1.5, 0.75))   # (start, duration): 18 frames at 8 fps
 
 
 def environment():
     plain = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    return dict(plain, PYTHONPATH=str(BUILD))
+    path = os.pathsep.join(filter(None, (str(BUILD), os.environ.get("PYTHONPATH"))))
+    return dict(plain, PYTHONPATH=path)
 
 
 def player(*arguments, **options):
@@ -1510,7 +1544,7 @@ def film(tmp_path_factory):
     document = json.loads(DEMO.read_text())
     names = [scene["name"] for scene in document["scenes"]]
     document["version"] = 2
-    document["timeline"] = {"fps": 10, "tempo": None, "loop": None, "clips": [
+    document["timeline"] = {"fps": 8, "tempo": None, "loop": None, "clips": [
         {"scene": name, "start": start, "duration": duration, "offset": 0.0}
         for name, (start, duration) in zip(names, CLIPS)]}
     path = tmp_path_factory.mktemp("film") / "film.json"
@@ -1536,7 +1570,7 @@ def whole(film, tmp_path_factory):
     assert "fps" in errors and "left" in errors
     assert not frames["frame_000006.png"].any() and frames["frame_000008.png"].any()@}
 
-Frame $i$ shows, at $t_i = i/10$, the clip at $t_i$ at its local time; so
+Frame $i$ shows, at $t_i = i/8$, the clip at $t_i$ at its local time; so
 \texttt{qde.render} of that clip's scene at that local time must give the
 same picture to the bit. The frames checked are the first of every clip and
 the last of the first.
@@ -1545,7 +1579,7 @@ the last of the first.
 @{def test_a_frame_is_the_picture_qde_render_makes_of_its_scene(film, whole, tmp_path):
     names = [scene["name"] for scene in json.loads(film.read_text())["scenes"]]
     for index in (0, 5, 8, 12, 17):
-        t = index / 10
+        t = index / 8
         (start, _), name = next(((s, d), n) for (s, d), n in zip(CLIPS, names)
                                 if s <= t < s + d)
         picture = tmp_path / f"{index}.png"
@@ -1562,7 +1596,7 @@ must end up holding the whole film's frames, and only those.
 
 @d Test that parts rendered apart join into the whole
 @{def test_parts_rendered_apart_join_into_the_whole(film, whole, tmp_path):
-    for part in (":0.55", "6f:1.2", "1.2:"):
+    for part in (":0.7", "6f:1.5", "1.5:"):
         status, errors = run_player(film, "--frames", tmp_path, "--size", "64x36",
                                     "--range", part)
         assert status == 0, errors
@@ -1570,8 +1604,8 @@ must end up holding the whole film's frames, and only those.
     assert list(joined) == list(expected)
     assert all(np.array_equal(joined[name], expected[name]) for name in expected)@}
 
-The video is made at the NTSC rate, $\operatorname{round}(1.8 \cdot
-30000/1001) = 54$ frames, and decoded back with the same ffmpeg; H.264 is
+The video is made at the NTSC rate, $\operatorname{round}(2.25 \cdot
+30000/1001) = 67$ frames, and decoded back with the same ffmpeg; H.264 is
 lossy, so its first frame is compared with the PNG of the same time only
 roughly.
 
@@ -1586,16 +1620,16 @@ roughly.
         [imageio_ffmpeg.get_ffmpeg_exe(), "-v", "error", "-i", str(video), "-f",
          "rawvideo", "-pix_fmt", "rgb24", "pipe:1"], capture_output=True, timeout=120)
     assert decoded.returncode == 0, decoded.stderr
-    assert len(decoded.stdout) == 54 * 64 * 36 * 3
+    assert len(decoded.stdout) == 67 * 64 * 36 * 3
     first = np.frombuffer(decoded.stdout[:64 * 36 * 3], np.uint8).reshape(36, 64, 3)
     png = np.asarray(Image.open(whole[0] / "frame_000000.png"))
     assert np.abs(first.astype(int) - png).mean() < 6@}
 
-An export at 120 frames per second (216 frames) is stopped by SIGINT while
+An export at 120 frames per second (270 frames) is stopped by SIGINT while
 it runs with two processes, and another by SIGKILL with one; both are run
 again to the end. The frames that were there must not be rendered again
 (their files keep their modification times), and the finished folder must
-hold the film: frame $12j$ at 120 frames per second is at $t = j/10$, the
+hold the film: frame $15j$ at 120 frames per second is at $t = j/8$, the
 time of the whole export's frame $j$, and the two must be the same picture,
 which checks the frame arithmetic of two rates on the way.
 
@@ -1616,7 +1650,7 @@ def test_an_interrupted_export_keeps_its_frames_and_a_rerun_finishes_it(
         film, whole, tmp_path, stop, jobs):
     status, errors = interrupted(film, tmp_path, stop, jobs)
     kept = {path.name: path.stat().st_mtime_ns for path in tmp_path.glob("*.png")}
-    assert 3 <= len(kept) < 216
+    assert 3 <= len(kept) < 270
     if stop == signal.SIGINT:
         assert status == 130
         assert errors.splitlines()[-1].startswith("qde.player: interrupted; ")
@@ -1625,10 +1659,10 @@ def test_an_interrupted_export_keeps_its_frames_and_a_rerun_finishes_it(
                                 "--fps", 120)
     assert status == 0, errors
     frames, expected = frames_of(tmp_path), frames_of(whole[0])
-    assert len(frames) == 216
+    assert len(frames) == 270
     assert all(kept[name] == (tmp_path / name).stat().st_mtime_ns for name in kept)
     for index in range(18):
-        assert np.array_equal(frames[f"frame_{12 * index:06d}.png"],
+        assert np.array_equal(frames[f"frame_{15 * index:06d}.png"],
                               expected[f"frame_{index:06d}.png"]), index@}
 
 Errors are checked in this process, through \texttt{main}, which is what
@@ -1712,12 +1746,12 @@ DEMO = BUILD / "qde" / "projects" / "demo.json"
 
 @@pytest.fixture
 def film(tmp_path):
-    """The demo's scenes as three clips of 0.6 s each, 1.8 s in all."""
+    """The demo's scenes as three clips of 0.5 s each, 1.5 s in all."""
     document = json.loads(DEMO.read_text())
     names = [scene["name"] for scene in document["scenes"]]
     document["version"] = 2
     document["timeline"] = {"fps": 10, "tempo": None, "loop": None, "clips": [
-        {"scene": name, "start": 0.6 * i, "duration": 0.6, "offset": 0.0}
+        {"scene": name, "start": 0.5 * i, "duration": 0.5, "offset": 0.0}
         for i, name in enumerate(names[:3])]}
     path = tmp_path / "film.json"
     path.write_text(json.dumps(document))
@@ -1736,14 +1770,14 @@ def press(window, key):
         window = next(widget for widget in QtWidgets.QApplication.topLevelWidgets()
                       if isinstance(widget, PlayerWindow) and widget.isVisible())
         try:
-            qtbot.waitUntil(lambda: len(window.shown) >= 3, timeout=30000)
-            assert window.shown[-1][1] > window.shown[0][1] or window.paused
+            qtbot.waitUntil(lambda: bool(window.shown) and window.shown[-1][1] >= 2,
+                            timeout=30000)
             press(window, Qt.Key.Key_Space)
             paused_at = window.index
             qtbot.wait(300)
             assert window.paused and window.index == paused_at
             for key, frame in ((Qt.Key.Key_Home, 0), (Qt.Key.Key_Right, 10),
-                               (Qt.Key.Key_Right, 17), (Qt.Key.Key_Left, 7)):
+                               (Qt.Key.Key_Right, 14), (Qt.Key.Key_Left, 4)):
                 press(window, key)
                 qtbot.waitUntil(lambda: window.shown[-1][1] == frame, timeout=10000)
         except BaseException as error:
@@ -1761,9 +1795,13 @@ second, small enough that even a loaded machine with two cores draws every
 frame in time, so that the intervals between frames are the frame period
 but for a stall. Two scene changes happen while it plays; no interval may be
 longer than twice the median, and no program may have been built after the
-clock started. (With the warm-up of Section~\ref{sec:film-renderer} taken
-out, the first frame of each new scene takes several periods on llvmpipe,
-and this test fails.)
+clock started. With the warm-up of Section~\ref{sec:film-renderer} taken
+out and Mesa's disk cache of shaders switched off
+(\texttt{MESA\_SHADER\_CACHE\_DISABLE=true}), llvmpipe translates each
+new scene's shader at its first frame, the window drops more than half of
+the film's frames, and this test fails; with the cache on, a shader that an
+earlier run translated comes from the disk, and a broken warm-up may go
+unnoticed on a machine that has run the tests before.
 
 @d Test that a scene change stalls no frame
 @{def test_a_scene_change_during_playback_stalls_no_frame(qtbot, film):
@@ -1775,7 +1813,7 @@ and this test fails.)
     qtbot.waitUntil(lambda: window.paused, timeout=60000)
     times = [when for when, _ in window.shown]
     intervals = [b - a for a, b in zip(times, times[1:])]
-    assert len(window.shown) >= 40
+    assert len(window.shown) >= 35
     assert max(intervals) <= 2 * statistics.median(intervals), intervals
     assert window.films.compile_count == window.compiles_before_playing
     window.close()@}
