@@ -129,7 +129,7 @@ and only the final rounding happens.
 
 @d Count the frames of a film and time each one
 @{def frame_count(duration, fps):
-    """round(duration x fps): the number of frames of a film `duration` seconds long."""
+    """round(duration x fps): the number of frames of `duration` seconds."""
     return round(Fraction(duration) * fps)
 
 
@@ -239,7 +239,8 @@ class FilmRenderer:
     def __init__(self, project):
         self.film = Film(project)
         self.duration = self.film.duration
-        self._middles = [clip.start + clip.duration / 2 for clip in project.timeline.clips]
+        clips = project.timeline.clips
+        self._middles = [clip.start + clip.duration / 2 for clip in clips]
         self._renderers = {}
         for middle in self._middles:
             clip, compiled = self.film.at(middle)
@@ -253,16 +254,7 @@ class FilmRenderer:
 
     @<Run every scene's program once@>
 
-    @@property
-    def compile_count(self):
-        """How many programs the renderers have built, together."""
-        return sum(renderer.compile_count for renderer in self._renderers.values())
-
-    def delete(self):
-        """Free the renderers' GL objects (in the context they were made in)."""
-        for renderer in self._renderers.values():
-            renderer.delete()
-        self._renderers = {}@| FilmRenderer @}
+    @<Count and free the renderers of the film@>@| FilmRenderer @}
 
 Both ways of drawing look up the clip, hand the renderer the compiled scene
 of the moment (which, for the same scene, is a change of uniforms only), and
@@ -306,6 +298,18 @@ therefore draws a frame of every clip once, into its own
 framebuffer, before its clock starts; \texttt{glFinish} makes sure the
 driver really ran them.
 
+@d Count and free the renderers of the film
+@{@@property
+def compile_count(self):
+    """How many programs the renderers have built, together."""
+    return sum(renderer.compile_count for renderer in self._renderers.values())
+
+def delete(self):
+    """Free the renderers' GL objects (in the context they were made in)."""
+    for renderer in self._renderers.values():
+        renderer.delete()
+    self._renderers = {}@}
+
 @d Run every scene's program once
 @{def warm_up(self, width, height):
     """Draw a frame of every clip once, so that no shader is compiled by the
@@ -345,7 +349,7 @@ def frame_path(folder, index):
 
 
 def write_png(pixels, path):
-    """Write 8-bit RGB pixels to `path` as a PNG, under a temporary name until done."""
+    """Write 8-bit RGB pixels to `path` as a PNG, under a temporary name till done."""
     partial = path.with_name(path.name + ".partial")
     Image.fromarray(pixels, "RGB").save(partial, format="PNG")
     os.replace(partial, path)
@@ -359,8 +363,8 @@ def has_frame(path, size):
     except OSError:
         return False
     return (len(head) == 24 and head[:8] == PNG_SIGNATURE and head[12:16] == b"IHDR"
-            and struct.unpack(">II", head[16:24]) == tuple(size))@| frame_path write_png
-has_frame PNG_SIGNATURE @}
+            and struct.unpack(">II", head[16:24]) == tuple(size))@| frame_path
+write_png has_frame PNG_SIGNATURE @}
 
 \subsection{The video through ffmpeg}
 
@@ -391,16 +395,17 @@ with \texttt{--ffmpeg PATH} or the environment variable
 
 @d Find the ffmpeg to encode with
 @{def find_ffmpeg(explicit=None):
-    """The ffmpeg to run: `explicit` (--ffmpeg), else $QDE_FFMPEG, else imageio-ffmpeg's
-    choice ($IMAGEIO_FFMPEG_EXE, or the binary bundled with the wheel)."""
+    """The ffmpeg to run: `explicit` (--ffmpeg), else $QDE_FFMPEG, else the choice
+    of imageio-ffmpeg ($IMAGEIO_FFMPEG_EXE, or the binary bundled with the wheel)."""
     chosen = explicit or os.environ.get("QDE_FFMPEG")
     if not chosen:
         try:
             import imageio_ffmpeg
             chosen = imageio_ffmpeg.get_ffmpeg_exe()
         except (ImportError, RuntimeError):
-            raise PlayerError("no ffmpeg: install imageio-ffmpeg (requirements.txt), or "
-                              "name one with --ffmpeg PATH or QDE_FFMPEG") from None
+            raise PlayerError("no ffmpeg: install imageio-ffmpeg (requirements.txt), "
+                              "or name one with --ffmpeg PATH or QDE_FFMPEG"
+                              ) from None
     found = shutil.which(chosen)
     if found is None:
         raise PlayerError(f"ffmpeg {chosen!r}: no such program")
@@ -563,18 +568,7 @@ video's folder writable, and ffmpeg found.
 @<Imports of the export module@>
 
 
-@@dataclasses.dataclass(frozen=True)
-class ExportJob:
-    """The settings of one export. `bounds` is a parsed --range."""
-
-    project: Path
-    size: tuple = (640, 360)
-    fps: Fraction = None
-    frames: Path = None
-    video: Path = None
-    bounds: tuple = (None, None)
-    jobs: int = 1
-    ffmpeg: str = None
+@<Hold the settings of an export@>
 
 
 @<Write and recognise finished frames@>
@@ -598,7 +592,24 @@ class ExportJob:
 @<Hand out the missing frames to this process or a pool@>
 
 
-@<Show the progress of an export@>@| ExportJob @}
+@<Show the progress of an export@>@}
+
+The settings are those of the command line, parsed; a rate of
+\texttt{None} is the time line's own.
+
+@d Hold the settings of an export
+@{@@dataclasses.dataclass(frozen=True)
+class ExportJob:
+    """The settings of one export. `bounds` is a parsed --range."""
+
+    project: Path
+    size: tuple = (640, 360)
+    fps: Fraction = None
+    frames: Path = None
+    video: Path = None
+    bounds: tuple = (None, None)
+    jobs: int = 1
+    ffmpeg: str = None@| ExportJob @}
 
 With the checks done, the frames are visited in order. A frame that is
 there already is skipped (and read back only when a video needs its
@@ -617,7 +628,8 @@ order and named at the end.
     try:
         pool, rendered = _renderings(job, missing)
         if job.video is not None:
-            writer = VideoWriter(job.video, job.size, job.fps, find_ffmpeg(job.ffmpeg))
+            ffmpeg = find_ffmpeg(job.ffmpeg)
+            writer = VideoWriter(job.video, job.size, job.fps, ffmpeg)
         for index in span:
             pixels = next(rendered) if index in wanted else None
             if writer is not None:
@@ -805,20 +817,16 @@ class PlayerWindow(QOpenGLWidget):
 
     def __init__(self, project, fps, start=0.0, loop=False, stats=False):
         super().__init__()
-        self.project, self.fps, self.loop = project, fps, loop
-        self.count = frame_count(project.timeline.length, fps)
-        self.films, self.error = None, None
-        self.shown = []        # (clock time, frame number) of every frame drawn
-        self.dropped = 0
-        self.compiles_before_playing = None
-        self.paused, self._counting, self._clock_started = False, False, False
-        self.index = min(max(math.floor(Fraction(start) * fps), 0), self.count - 1)
-        self._base = (self.index, None)   # (frame i0, clock time c0)
+        @<Set the player window at the start of the film@>
         @<Make the timer and the overlay of the player window@>
 
     @<Build the film renderer when the window's context exists@>
 
     @<Paint the frame that is due@>
+
+    @<Show the first picture before the clock starts@>
+
+    @<Show the frame rate over the picture@>
 
     @<Find the frame that is due by the clock@>
 
@@ -827,6 +835,21 @@ class PlayerWindow(QOpenGLWidget):
 
 @<Play a film in a window until it is closed@>
 @| PlayerWindow SEEK_SECONDS @}
+
+The window starts at frame $\lfloor T f \rfloor$ of \texttt{--start T}, and
+keeps, besides its clock's base, what the tests and the benchmark read: the
+frames it showed, with their clock times, and the frames it dropped.
+
+@d Set the player window at the start of the film
+@{self.project, self.fps, self.loop = project, fps, loop
+self.count = frame_count(project.timeline.length, fps)
+self.films, self.error = None, None
+self.shown = []        # (clock time, frame number) of every frame drawn
+self.dropped = 0
+self.compiles_before_playing = None
+self.paused, self._counting, self._clock_started = False, False, False
+self.index = min(max(math.floor(Fraction(start) * fps), 0), self.count - 1)
+self._base = (self.index, None)   # (frame i0, clock time c0)@}
 
 The timer that wakes the window for the next frame is Qt's precise kind,
 which keeps to the millisecond; the coarse default may be 5\,\% late. The
@@ -884,7 +907,8 @@ next.
     if self.films is None:
         return
     ratio = self.devicePixelRatioF()
-    width, height = max(1, round(self.width() * ratio)), max(1, round(self.height() * ratio))
+    width = max(1, round(self.width() * ratio))
+    height = max(1, round(self.height() * ratio))
     if not self._clock_started:
         self._show_first_picture(width, height)
         return
@@ -900,9 +924,13 @@ next.
     if not self.paused:
         first, started = self._base
         due = started + (index + 1 - first) / self.fps
-        self._next.start(max(0, math.ceil((due - now) * 1000)))
+        self._next.start(max(0, math.ceil((due - now) * 1000)))@}
 
-def _show_first_picture(self, width, height):
+Until the clock starts, a paint shows the first frame; the first paint of
+all also runs every program once.
+
+@d Show the first picture before the clock starts
+@{def _show_first_picture(self, width, height):
     if self.compiles_before_playing is None:
         self.films.warm_up(width, height)
         self.compiles_before_playing = self.films.compile_count
@@ -912,12 +940,16 @@ def _show_first_picture(self, width, height):
 def _start_clock(self):
     self.frameSwapped.disconnect(self._start_clock)
     self._clock_started = True
-    self.update()
+    self.update()@}
 
-def _show_stats(self, now, index):
-    recent = [when for when, _ in self.shown if now - when <= 1.0]
-    rate = (len(recent) - 1) / max(recent[-1] - recent[0], 1e-9) if len(recent) > 1 \
-        else 0.0
+The overlay shows the rate of the last second of frames, the frames dropped
+so far and the film time.
+
+@d Show the frame rate over the picture
+@{def _show_stats(self, now, index):
+    recent = [when for when, _ in self.shown[-240:] if now - when <= 1.0]
+    span = recent[-1] - recent[0]
+    rate = (len(recent) - 1) / span if span > 0 else 0.0
     self._stats.setText(f"{rate:5.1f} fps  {self.dropped} dropped  "
                         f"{frame_time(index, self.fps):6.2f} s")
     self._stats.adjustSize()@}
@@ -1089,8 +1121,10 @@ def _parser():
 @d Add the window's options
 @{parser.add_argument("--start", type=float, default=0.0, metavar="T",
                     help="window: start at T seconds")
-parser.add_argument("--loop", action="store_true", help="window: play again at the end")
-parser.add_argument("--fullscreen", action="store_true", help="window: fill the screen")
+parser.add_argument("--loop", action="store_true",
+                    help="window: play again at the end")
+parser.add_argument("--fullscreen", action="store_true",
+                    help="window: fill the screen")
 parser.add_argument("--stats", action="store_true", help="window: show fps and drops")@}
 
 @d Add the options of an export
@@ -1118,8 +1152,9 @@ without one the command says so and points to the export.
     if arguments.jobs < 1:
         raise ArgumentError(f"--jobs: expected at least 1, got {arguments.jobs}")
     from qde.player.export import ExportJob, export
-    export(ExportJob(arguments.project, arguments.size, arguments.fps, arguments.frames,
-                     arguments.video, arguments.range, arguments.jobs, arguments.ffmpeg))
+    export(ExportJob(arguments.project, arguments.size, arguments.fps,
+                     arguments.frames, arguments.video, arguments.range,
+                     arguments.jobs, arguments.ffmpeg))
     return 0
 
 
@@ -1137,7 +1172,8 @@ def _play(arguments):
         raise PlayerError(str(error)) from None
     fps = arguments.fps or parse_fps(repr(project.timeline.fps))
     if frame_count(project.timeline.length, fps) == 0:
-        raise PlayerError(f"{arguments.project}: the time line is empty; nothing to play")
+        raise PlayerError(f"{arguments.project}: the time line is empty; "
+                          "nothing to play")
     return play(project, fps, arguments.size, arguments.start, arguments.loop,
                 arguments.fullscreen, arguments.stats)@}
 
@@ -1189,7 +1225,7 @@ include = ["qde", "qde.*"]
 
 Figure~\ref{fig:contact} shows what the export makes of the demo film:
 twelve frames at $320\times180$, equally spaced in time, tiled by Pillow
-with the time of each frame below it. \texttt{make pdf} makes the figure
+with the time of each frame and the scene it shows below it. \texttt{make pdf} makes the figure
 with the export itself: at the rate $f = 12/d$ for a film of $d$ seconds the
 film has exactly $\operatorname{round}(d \cdot 12/d) = 12$ frames, at
 $t_i = i\,d/12$.
@@ -1212,24 +1248,17 @@ tiled four by three with their times."""
 @<Imports of the contact sheet@>
 
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
-COLUMNS, ROWS, SIZE, LABEL = 4, 3, (320, 180), 22
+COLUMNS, ROWS, SIZE, LABEL, GAP = 4, 3, (320, 180), 22, 6
 
 
 def main(argv=None):
     """Export twelve frames of the demo film and tile them into OUTPUT.png."""
     output = Path((argv if argv is not None else sys.argv[1:])[0])
-    duration = Fraction(load_project(DEMO).timeline.length)
-    fps = COLUMNS * ROWS / duration
+    timeline = load_project(DEMO).timeline
+    fps = COLUMNS * ROWS / Fraction(timeline.length)
     with tempfile.TemporaryDirectory() as folder:
         export(ExportJob(DEMO, SIZE, fps, frames=Path(folder)))
-        sheet = Image.new("RGB", (COLUMNS * SIZE[0], ROWS * (SIZE[1] + LABEL)), "white")
-        writing, font = ImageDraw.Draw(sheet), ImageFont.load_default(size=15)
-        for index in range(COLUMNS * ROWS):
-            x = index % COLUMNS * SIZE[0]
-            y = index // COLUMNS * (SIZE[1] + LABEL)
-            sheet.paste(Image.open(frame_path(folder, index)), (x, y))
-            writing.text((x + 6, y + SIZE[1] + 3),
-                         f"t = {frame_time(index, fps):.2f} s", fill="black", font=font)
+        sheet = _tiled(Path(folder), timeline, fps)
     output.parent.mkdir(parents=True, exist_ok=True)
     partial = output.with_name(output.name + ".partial")
     sheet.save(partial, format="PNG")
@@ -1237,8 +1266,29 @@ def main(argv=None):
     return 0
 
 
+@<Tile the frames with their times and scenes@>
+
+
 if __name__ == "__main__":
     sys.exit(main())@}
+
+Each tile is labelled with the time of its frame and the scene the time line
+shows then.
+
+@d Tile the frames with their times and scenes
+@{def _tiled(folder, timeline, fps):
+    width, height = SIZE[0] + GAP, SIZE[1] + LABEL
+    sheet = Image.new("RGB", (COLUMNS * width - GAP, ROWS * height), "white")
+    writing, font = ImageDraw.Draw(sheet), ImageFont.load_default(size=15)
+    for index in range(COLUMNS * ROWS):
+        x, y = index % COLUMNS * width, index // COLUMNS * height
+        sheet.paste(Image.open(frame_path(folder, index)), (x, y))
+        t = frame_time(index, fps)
+        clip = timeline.clip_at(t)
+        scene = clip.scene.name if clip is not None else "(gap)"
+        writing.text((x + 4, y + SIZE[1] + 3), f"{t:.2f} s   {scene}",
+                     fill="black", font=font)
+    return sheet@}
 
 \section{Measured}
 \label{sec:player-speed}
@@ -1292,9 +1342,28 @@ OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "player.csv"
 PLAY_SIZE, PLAY_SECONDS, EXPORT_SIZE, EXPORT_FRAMES = (640, 360), 10.0, (640, 360), 36
 
 
-def main():
-    """Measure playback and export of the demo film; write the table and the numbers
-    for the text."""
+@<Measure the player and write what was measured@>
+
+
+@<Time an export of the demo film@>
+
+
+@<Time the window playing the demo film@>
+
+
+@<Write the player's table and numbers@>
+
+
+if __name__ == "__main__":
+    main()@}
+
+The exports run first, each in a process of its own, and the window last,
+under a virtual X server when there is no display.
+
+@d Measure the player and write what was measured
+@{def main():
+    """Measure playback and export of the demo film; write the table and the
+    numbers for the text."""
     numbers = {f"export_fps_{jobs}": _export(jobs)[0] for jobs in (1, 2)}
     numbers["export_first_frame_s"] = _export(1, frames=1)[1]
     server = None
@@ -1310,20 +1379,7 @@ def main():
     _write(numbers, machine)
     print(f"machine: {machine}")
     for name, value in numbers.items():
-        print(f"{name:>24}: {value}")
-
-
-@<Time an export of the demo film@>
-
-
-@<Time the window playing the demo film@>
-
-
-@<Write the player's table and numbers@>
-
-
-if __name__ == "__main__":
-    main()@}
+        print(f"{name:>24}: {value}")@}
 
 An export is timed as a user would run it, as a command in a process of its
 own; the finished frames' modification times say when each was done.
@@ -1333,11 +1389,15 @@ own; the finished frames' modification times say when each was done.
     """(frames per second from first to last frame, seconds to the first frame)."""
     with tempfile.TemporaryDirectory() as folder:
         size = f"{EXPORT_SIZE[0]}x{EXPORT_SIZE[1]}"
-        environment = dict(os.environ, PYTHONPATH=str(Path(qde.__file__).parent.parent))
+        package = str(Path(qde.__file__).parent.parent)
+        path = os.pathsep.join(filter(None, (package, os.environ.get("PYTHONPATH"))))
         started = time.time()
-        subprocess.run([sys.executable, "-m", "qde.player", str(DEMO), "--frames", folder,
-                        "--size", size, "--range", f"0f:{frames}f", "--jobs", str(jobs)],
-                       env=environment, check=True, stderr=subprocess.DEVNULL)
+        command = [sys.executable, "-m", "qde.player", str(DEMO), "--frames", folder,
+                   "--size", size, "--range", f"0f:{frames}f", "--jobs", str(jobs)]
+        run = subprocess.run(command, env=dict(os.environ, PYTHONPATH=path),
+                             stderr=subprocess.PIPE, text=True)
+        if run.returncode != 0:
+            raise SystemExit(f"qde.player.benchmark: {run.stderr.strip()}")
         done = sorted(path.stat().st_mtime for path in Path(folder).glob("*.png"))
     rate = (len(done) - 1) / (done[-1] - done[0]) if len(done) > 1 else 0.0
     return round(rate, 2), round(done[0] - started, 2)@}
@@ -1378,7 +1438,8 @@ the frames it showed and dropped gives the numbers.
     special = {c: "\\" + c for c in "&%$#_{}"}
     lines = [f"\\newcommand{{\\playerMachine}}"
              f"{{{''.join(special.get(c, c) for c in machine)}}}",
-             f"\\newcommand{{\\playerPlaySize}}{{{PLAY_SIZE[0]}$\\times${PLAY_SIZE[1]}}}",
+             f"\\newcommand{{\\playerPlaySize}}"
+             f"{{{PLAY_SIZE[0]}$\\times${PLAY_SIZE[1]}}}",
              f"\\newcommand{{\\playerPlaySeconds}}{{{PLAY_SECONDS:g}}}",
              f"\\newcommand{{\\playerFilmFps}}{{{_film_fps():g}}}",
              f"\\newcommand{{\\playerExportFrames}}{{{EXPORT_FRAMES}}}",
@@ -1424,7 +1485,13 @@ from qde.player.timing import (PlayerError, frame_count, frame_span, frame_time,
 NTSC = Fraction(30000, 1001)
 
 
-def test_a_rate_is_read_exactly():
+@<Test reading rates and timing frames@>
+
+
+@<Test counting frames and joining ranges@>@}
+
+@d Test reading rates and timing frames
+@{def test_a_rate_is_read_exactly():
     assert parse_fps("30000/1001") == NTSC
     assert parse_fps("29.97") == Fraction(2997, 100)
     assert parse_fps(" 24 ") == 24
@@ -1439,10 +1506,10 @@ def test_frame_times_come_from_the_frame_number_and_are_not_added_up():
     for _ in range(100_000):
         added += float(1 / NTSC)
     assert added != frame_time(100_000, NTSC)
-    assert frame_time(3, Fraction(10), start=2) == 2.3
+    assert frame_time(3, Fraction(10), start=2) == 2.3@}
 
-
-def test_the_frame_count_is_the_rounded_product_of_duration_and_rate():
+@d Test counting frames and joining ranges
+@{def test_the_frame_count_is_the_rounded_product_of_duration_and_rate():
     assert frame_count(20.0, NTSC) == 599
     assert frame_count(1.8, Fraction(10)) == 18
     assert frame_count(0.0, NTSC) == 0
@@ -1493,7 +1560,10 @@ that join, interruptions that lose nothing, and one line for every error."""
 @<Test that an interrupted export loses nothing@>
 
 
-@<Test that every error is one line and leaves no file@>@}
+@<Test that every error is one line and leaves no file@>
+
+
+@<Test that a bad project is named and that the export needs no Qt@>@}
 
 @d Imports and helpers of the export tests
 @{import json
@@ -1513,19 +1583,29 @@ BUILD = Path(__file__).resolve().parent.parent / "build"
 if not (BUILD / "qde").is_dir():
     BUILD = Path(__file__).resolve().parent.parent
 DEMO = BUILD / "qde" / "projects" / "demo.json"
-CLIPS = ((0.0, 0.75), (1.0, 0.5), (1.5, 0.75))   # (start, duration): 18 frames at 8 fps
+CLIPS = ((0.0, 0.75), (1.0, 0.5), (1.5, 0.75))   # (start, duration); 8 fps
 
 
-def environment():
-    plain = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+@<Run the player as a command for the export tests@>
+
+
+@<Make the export tests' film and export it whole@>@}
+
+The command runs with no display, and with the tangled package first on
+Python's path.
+
+@d Run the player as a command for the export tests
+@{def environment():
+    plain = {key: value for key, value in os.environ.items()
+             if key not in ("DISPLAY", "WAYLAND_DISPLAY")}
     path = os.pathsep.join(filter(None, (str(BUILD), os.environ.get("PYTHONPATH"))))
     return dict(plain, PYTHONPATH=path)
 
 
 def player(*arguments, **options):
-    return subprocess.Popen([sys.executable, "-m", "qde.player", *map(str, arguments)],
-                            env=environment(), stderr=subprocess.PIPE, text=True,
-                            **options)
+    command = [sys.executable, "-m", "qde.player", *map(str, arguments)]
+    return subprocess.Popen(command, env=environment(), stderr=subprocess.PIPE,
+                            text=True, **options)
 
 
 def run_player(*arguments):
@@ -1535,10 +1615,11 @@ def run_player(*arguments):
 
 
 def frames_of(folder):
-    return {path.name: np.asarray(Image.open(path)) for path in sorted(folder.iterdir())}
+    return {path.name: np.asarray(Image.open(path))
+            for path in sorted(folder.iterdir())}@}
 
-
-@@pytest.fixture(scope="module")
+@d Make the export tests' film and export it whole
+@{@@pytest.fixture(scope="module")
 def film(tmp_path_factory):
     """The demo's scenes as three clips, a gap after the first; its file's path."""
     document = json.loads(DEMO.read_text())
@@ -1556,7 +1637,8 @@ def film(tmp_path_factory):
 def whole(film, tmp_path_factory):
     """Every frame of the film at 64x36, exported with two jobs."""
     folder = tmp_path_factory.mktemp("whole")
-    status, errors = run_player(film, "--frames", folder, "--size", "64x36", "--jobs", 2)
+    status, errors = run_player(film, "--frames", folder, "--size", "64x36",
+                                "--jobs", 2)
     assert status == 0, errors
     return folder, errors@}
 
@@ -1566,7 +1648,8 @@ def whole(film, tmp_path_factory):
     frames = frames_of(folder)
     assert list(frames) == [f"frame_{i:06d}.png" for i in range(18)]
     assert all(pixels.shape == (36, 64, 3) for pixels in frames.values())
-    assert errors.splitlines()[-1].startswith("qde.player: [####################] 18/18")
+    last = errors.splitlines()[-1]
+    assert last.startswith("qde.player: [####################] 18/18 frames")
     assert "fps" in errors and "left" in errors
     assert not frames["frame_000006.png"].any() and frames["frame_000008.png"].any()@}
 
@@ -1689,11 +1772,15 @@ def test_every_error_is_one_line_and_leaves_no_file(film, tmp_path, capsys,
     status = main([str(film), "--size", "16x8", *arguments])
     errors = capsys.readouterr().err.splitlines()
     assert status != 0
-    assert len(errors) == 1 and errors[0].startswith("qde.player: ") and says in errors[0]
-    assert sorted(path.name for path in tmp_path.rglob("*")) == ["file"]
+    assert len(errors) == 1 and errors[0].startswith("qde.player: ")
+    assert says in errors[0]
+    assert sorted(path.name for path in tmp_path.rglob("*")) == ["file"]@}
 
+A project that cannot be read is named in the line; and the export, run as
+the command runs it, never loads Qt.
 
-def test_a_project_that_cannot_be_read_is_named(tmp_path, capsys):
+@d Test that a bad project is named and that the export needs no Qt
+@{def test_a_project_that_cannot_be_read_is_named(tmp_path, capsys):
     from qde.player.__main__ import main
     assert main([str(tmp_path / "none.json"), "--frames", str(tmp_path / "f")]) == 1
     assert "none.json" in capsys.readouterr().err
