@@ -1181,8 +1181,8 @@ def _play(arguments):
 \label{sec:packaging}
 
 A user who is given QDE as a package wants commands, not
-\texttt{python -m}. Tangling writes a \texttt{pyproject.toml} into
-\texttt{build/}, next to the package, so that
+\texttt{python -m}. Tangling therefore writes a file
+\texttt{pyproject.toml} into \texttt{build/}, next to the package, so that
 
 \begin{verbatim}
 pip install build/
