@@ -22,17 +22,21 @@ node definitions, node graphs, scenes and the project that holds them.
 @o qde/model/__init__.py
 @{"""The domain model: node definitions, graphs, scenes and projects; no Qt, no OpenGL."""
 
+from qde.model.curves import EXTRAPOLATIONS, INTERPOLATIONS, Curve, CurveError, Key
 from qde.model.definitions import (DefinitionError, Input, NodeDefinition, NodeLibrary,
                                    load_definition)
 from qde.model.formulas import Formula, FormulaError
 from qde.model.graph import Connection, GraphChange, GraphError, Node, NodeGraph
 from qde.model.project import Project, ProjectError, load_project, save_project
 from qde.model.scenes import Scene, SceneChange, SceneError, SceneGraph
+from qde.model.timeline import Clip, Tempo, Timeline, TimelineError
 
-__all__ = ["Connection", "DefinitionError", "Formula", "FormulaError", "GraphChange",
-           "GraphError", "Input", "Node", "NodeDefinition", "NodeGraph", "NodeLibrary",
-           "Project", "ProjectError", "Scene", "SceneChange", "SceneError",
-           "SceneGraph", "load_definition", "load_project", "save_project"]@}
+__all__ = ["Clip", "Connection", "Curve", "CurveError", "DefinitionError",
+           "EXTRAPOLATIONS", "Formula", "FormulaError", "GraphChange", "GraphError",
+           "INTERPOLATIONS", "Input", "Key", "Node", "NodeDefinition", "NodeGraph",
+           "NodeLibrary", "Project", "ProjectError", "Scene", "SceneChange", "SceneError",
+           "SceneGraph", "Tempo", "Timeline", "TimelineError", "load_definition",
+           "load_project", "save_project"]@}
 
 @d Imports of the formula language
 @{import ast
@@ -60,6 +64,7 @@ import re
 from dataclasses import dataclass
 
 from qde.foundation import Signal
+from qde.model.curves import Curve
 from qde.storage.documents import shown@}
 
 @d Imports of the scenes module
@@ -70,9 +75,11 @@ from qde.model.graph import NodeGraph
 from qde.storage.documents import shown@}
 
 @d Imports of the project module
-@{from qde.model.definitions import NodeLibrary
+@{from qde.model.curves import Curve, CurveError, Key
+from qde.model.definitions import NodeLibrary
 from qde.model.graph import GraphError
 from qde.model.scenes import SceneError, SceneGraph
+from qde.model.timeline import Clip, Tempo, Timeline, TimelineError
 from qde.storage.documents import DocumentError, read_document, shown, write_document@}
 
 \section{The storage package}
@@ -104,10 +111,11 @@ compiled scene and the scene compiler; the rest is its own business.
 @{"""The compiler: a scene's node graph becomes a GLSL map, uniform values, records
 and a numpy evaluator."""
 
+from qde.compiler.animation import Film, SceneAnimation
 from qde.compiler.compilation import SceneCompiler, compile_scene
 from qde.compiler.compiled import CompiledScene
 
-__all__ = ["CompiledScene", "SceneCompiler", "compile_scene"]@}
+__all__ = ["CompiledScene", "Film", "SceneAnimation", "SceneCompiler", "compile_scene"]@}
 
 @d Imports of the compiled scene
 @{from dataclasses import dataclass, field
