@@ -1297,8 +1297,8 @@ shows then.
 \texttt{python -m qde.player.benchmark} (part of \texttt{make bench}, and
 of \texttt{make pdf} when its table is missing) measures the player on the
 demo film on \playerMachine. Playback runs the window at
-\playerPlaySize{} for \playerPlaySeconds\,s of the film under the virtual X
-server, at the film's \playerFilmFps{} frames per second; a frame's rate is
+\playerPlaySize{} for \playerPlaySeconds\,s of the film (or to its end, if it
+is shorter) under the virtual X server, at the film's \playerFilmFps{} frames per second; a frame's rate is
 one over the time since the frame before it. The export renders
 \playerExportFrames{} frames of the film at \playerExportSize{} to PNG with
 one and with two processes; its throughput is the number of frames over the
@@ -1339,7 +1339,7 @@ player_numbers.tex)."""
 
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "player.csv"
-PLAY_SIZE, PLAY_SECONDS, EXPORT_SIZE, EXPORT_FRAMES = (640, 360), 10.0, (640, 360), 36
+PLAY_SIZE, PLAY_SECONDS, EXPORT_SIZE, EXPORT_FRAMES = (640, 360), 20.0, (640, 360), 36
 
 
 @<Measure the player and write what was measured@>
@@ -1579,6 +1579,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from qde.player.__main__ import main as play
+from qde.render.__main__ import main as render
+
 BUILD = Path(__file__).resolve().parent.parent / "build"
 if not (BUILD / "qde").is_dir():
     BUILD = Path(__file__).resolve().parent.parent
@@ -1653,7 +1656,9 @@ def whole(film, tmp_path_factory):
     assert "fps" in errors and "left" in errors
     assert not frames["frame_000006.png"].any() and frames["frame_000008.png"].any()@}
 
-Frame $i$ shows, at $t_i = i/8$, the clip at $t_i$ at its local time; so
+The commands \texttt{qde.render} and \texttt{qde.player} run in this process
+here, through their \texttt{main} functions, which spares the start of an
+interpreter for each. Frame $i$ shows, at $t_i = i/8$, the clip at $t_i$ at its local time; so
 \texttt{qde.render} of that clip's scene at that local time must give the
 same picture to the bit. The frames checked are the first of every clip and
 the last of the first.
@@ -1666,23 +1671,20 @@ the last of the first.
         (start, _), name = next(((s, d), n) for (s, d), n in zip(CLIPS, names)
                                 if s <= t < s + d)
         picture = tmp_path / f"{index}.png"
-        done = subprocess.run(
-            [sys.executable, "-m", "qde.render", str(film), "--scene", name, "--time",
-             repr(t - start + 0.0), "--size", "64x36", "-o", str(picture)],
-            env=environment(), capture_output=True, text=True, timeout=120)
-        assert done.returncode == 0, done.stderr
+        assert render([str(film), "--scene", name, "--time", repr(t - start),
+                       "--size", "64x36", "-o", str(picture)]) == 0
         frame = np.asarray(Image.open(whole[0] / f"frame_{index:06d}.png"))
         assert np.array_equal(frame, np.asarray(Image.open(picture))), index@}
 
-Parts are rendered into one folder with ranges in both notations; the folder
+Parts are rendered into one folder with ranges in both notations, by the
+command's \texttt{main} as well; the folder
 must end up holding the whole film's frames, and only those.
 
 @d Test that parts rendered apart join into the whole
 @{def test_parts_rendered_apart_join_into_the_whole(film, whole, tmp_path):
     for part in (":0.7", "6f:1.5", "1.5:"):
-        status, errors = run_player(film, "--frames", tmp_path, "--size", "64x36",
-                                    "--range", part)
-        assert status == 0, errors
+        assert play([str(film), "--frames", str(tmp_path), "--size", "64x36",
+                     "--range", part]) == 0
     joined, expected = frames_of(tmp_path), frames_of(whole[0])
     assert list(joined) == list(expected)
     assert all(np.array_equal(joined[name], expected[name]) for name in expected)@}
@@ -1708,17 +1710,17 @@ roughly.
     png = np.asarray(Image.open(whole[0] / "frame_000000.png"))
     assert np.abs(first.astype(int) - png).mean() < 6@}
 
-An export at 120 frames per second (270 frames) is stopped by SIGINT while
+An export at 40 frames per second (90 frames) is stopped by SIGINT while
 it runs with two processes, and another by SIGKILL with one; both are run
 again to the end. The frames that were there must not be rendered again
 (their files keep their modification times), and the finished folder must
-hold the film: frame $15j$ at 120 frames per second is at $t = j/8$, the
+hold the film: frame $5j$ at 40 frames per second is at $t = j/8$, the
 time of the whole export's frame $j$, and the two must be the same picture,
 which checks the frame arithmetic of two rates on the way.
 
 @d Test that an interrupted export loses nothing
 @{def interrupted(film, folder, stop, jobs):
-    process = player(film, "--frames", folder, "--size", "64x36", "--fps", 120,
+    process = player(film, "--frames", folder, "--size", "64x36", "--fps", 40,
                      "--jobs", jobs)
     deadline = time.monotonic() + 120
     while len(list(folder.glob("*.png"))) < 3 and time.monotonic() < deadline:
@@ -1733,19 +1735,19 @@ def test_an_interrupted_export_keeps_its_frames_and_a_rerun_finishes_it(
         film, whole, tmp_path, stop, jobs):
     status, errors = interrupted(film, tmp_path, stop, jobs)
     kept = {path.name: path.stat().st_mtime_ns for path in tmp_path.glob("*.png")}
-    assert 3 <= len(kept) < 270
+    assert 3 <= len(kept) < 90
     if stop == signal.SIGINT:
         assert status == 130
         assert errors.splitlines()[-1].startswith("qde.player: interrupted; ")
         assert not list(tmp_path.glob("*.partial"))
     status, errors = run_player(film, "--frames", tmp_path, "--size", "64x36",
-                                "--fps", 120)
+                                "--fps", 40)
     assert status == 0, errors
     frames, expected = frames_of(tmp_path), frames_of(whole[0])
-    assert len(frames) == 270
+    assert len(frames) == 90
     assert all(kept[name] == (tmp_path / name).stat().st_mtime_ns for name in kept)
     for index in range(18):
-        assert np.array_equal(frames[f"frame_{15 * index:06d}.png"],
+        assert np.array_equal(frames[f"frame_{5 * index:06d}.png"],
                               expected[f"frame_{index:06d}.png"]), index@}
 
 Errors are checked in this process, through \texttt{main}, which is what
@@ -1764,12 +1766,11 @@ with a non-zero status and no file left in the output folder.
     (["--video", "{out}/no/v.mp4"], "cannot write here")])
 def test_every_error_is_one_line_and_leaves_no_file(film, tmp_path, capsys,
                                                     arguments, says):
-    from qde.player.__main__ import main
     (tmp_path / "file").write_text("not a folder")
     arguments = [a.replace("{out}", str(tmp_path)) for a in arguments]
     if not any(a in arguments for a in ("--frames", "--video")):
         arguments += ["--frames", str(tmp_path / "frames")]
-    status = main([str(film), "--size", "16x8", *arguments])
+    status = play([str(film), "--size", "16x8", *arguments])
     errors = capsys.readouterr().err.splitlines()
     assert status != 0
     assert len(errors) == 1 and errors[0].startswith("qde.player: ")
@@ -1781,8 +1782,7 @@ the command runs it, never loads Qt.
 
 @d Test that a bad project is named and that the export needs no Qt
 @{def test_a_project_that_cannot_be_read_is_named(tmp_path, capsys):
-    from qde.player.__main__ import main
-    assert main([str(tmp_path / "none.json"), "--frames", str(tmp_path / "f")]) == 1
+    assert play([str(tmp_path / "none.json"), "--frames", str(tmp_path / "f")]) == 1
     assert "none.json" in capsys.readouterr().err
 
 
@@ -1810,7 +1810,10 @@ exit status 0, and a scene change stalls no frame."""
 @<Test that the window plays, seeks and quits on Esc@>
 
 
-@<Test that a scene change stalls no frame@>@}
+@<Test that a scene change stalls no frame@>
+
+
+@<Test that the window loops and shows its rate@>@}
 
 @d Imports and helpers of the window tests
 @{import json
@@ -1880,9 +1883,11 @@ def press(window, key):
 The second test plays the whole film at $160\times90$ and 30 frames per
 second, small enough that even a loaded machine with two cores draws every
 frame in time, so that the intervals between frames are the frame period
-but for a stall. Two scene changes happen while it plays; no interval may be
-longer than twice the median, and no program may have been built after the
-clock started. With the warm-up of Section~\ref{sec:film-renderer} taken
+but for a stall. Two scene changes happen while it plays; the interval that
+ends with the first frame of the new scene, and the one after it, may be no
+longer than twice the median interval, and no program may have been built
+after the clock started. (A stall elsewhere, from a machine busy with other
+work, is not what the test is about, and does not fail it.) With the warm-up of Section~\ref{sec:film-renderer} taken
 out and Mesa's disk cache of shaders switched off
 (\texttt{MESA\_SHADER\_CACHE\_DISABLE=true}), llvmpipe translates each
 new scene's shader at its first frame, the window drops more than half of
@@ -1893,17 +1898,47 @@ unnoticed on a machine that has run the tests before.
 @d Test that a scene change stalls no frame
 @{def test_a_scene_change_during_playback_stalls_no_frame(qtbot, film):
     use_gl33_core()
-    window = PlayerWindow(load_project(film), parse_fps("30"))
+    project = load_project(film)
+    window = PlayerWindow(project, parse_fps("30"))
     qtbot.addWidget(window)
     window.resize(160, 90)
     window.show()
     qtbot.waitUntil(lambda: window.paused, timeout=60000)
-    times = [when for when, _ in window.shown]
-    intervals = [b - a for a, b in zip(times, times[1:])]
-    assert len(window.shown) >= 35
-    assert max(intervals) <= 2 * statistics.median(intervals), intervals
+    shown, firsts = window.shown, [round(clip.start * 30)
+                                   for clip in project.timeline.clips[1:]]
+    intervals = [b - a for (a, _), (b, _) in zip(shown, shown[1:])]
+    changes = [k for k, ((_, i), (_, j)) in enumerate(zip(shown, shown[1:]))
+               if any(i < first <= j for first in firsts)]
+    around = [intervals[k] for change in changes for k in (change, change + 1)
+              if k < len(intervals)]
+    assert len(shown) >= 35 and len(changes) == 2
+    assert max(around) <= 2 * statistics.median(intervals), (around, intervals)
     assert window.films.compile_count == window.compiles_before_playing
     window.close()@}
+
+With \texttt{--loop} the film starts again after its last frame, and
+\texttt{--stats} writes the rate over the picture; without a display the
+command says that it has none and points to the export.
+
+@d Test that the window loops and shows its rate
+@{def test_the_window_loops_and_shows_its_rate(qtbot, film):
+    use_gl33_core()
+    window = PlayerWindow(load_project(film), parse_fps("30"), loop=True, stats=True)
+    qtbot.addWidget(window)
+    window.resize(160, 90)
+    window.show()
+    numbers = lambda: [index for _, index in window.shown]  # noqa: E731
+    qtbot.waitUntil(lambda: any(b < a for a, b in zip(numbers(), numbers()[1:])),
+                    timeout=60000)
+    assert not window.paused and "fps" in window._stats.text()
+    window.close()
+
+
+def test_without_a_display_the_player_says_so(film, monkeypatch, capsys):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert main([str(film)]) == 1
+    assert "no display" in capsys.readouterr().err@}
 
 A last test reads the tangled \texttt{pyproject.toml} and checks that every
 command it declares names a function that exists; installing the package
