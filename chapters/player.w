@@ -1580,13 +1580,14 @@ import pytest
 from PIL import Image
 
 from qde.player.__main__ import main as play
-from qde.render.__main__ import main as render
 
 BUILD = Path(__file__).resolve().parent.parent / "build"
 if not (BUILD / "qde").is_dir():
     BUILD = Path(__file__).resolve().parent.parent
 DEMO = BUILD / "qde" / "projects" / "demo.json"
 CLIPS = ((0.0, 0.75), (1.0, 0.5), (1.5, 0.75))   # (start, duration); 8 fps
+RENDER_ALL = ("import json, sys; from qde.render.__main__ import main; "
+              "sys.exit(max(main(command) for command in json.loads(sys.argv[1])))")
 
 
 @<Run the player as a command for the export tests@>
@@ -1656,9 +1657,12 @@ def whole(film, tmp_path_factory):
     assert "fps" in errors and "left" in errors
     assert not frames["frame_000006.png"].any() and frames["frame_000008.png"].any()@}
 
-The commands \texttt{qde.render} and \texttt{qde.player} run in this process
-here, through their \texttt{main} functions, which spares the start of an
-interpreter for each. Frame $i$ shows, at $t_i = i/8$, the clip at $t_i$ at its local time; so
+The pictures of \texttt{qde.render} are made by its \texttt{main}, the
+function the command runs, called in one process for all of them, which
+spares the start of an interpreter for each. (No test here draws with GL in
+the process of the tests: Qt windows of earlier tests may still answer
+their timers there, and would find the headless context current.) Frame
+$i$ shows, at $t_i = i/8$, the clip at $t_i$ at its local time; so
 \texttt{qde.render} of that clip's scene at that local time must give the
 same picture to the bit. The frames checked are the first of every clip and
 the last of the first.
@@ -1666,25 +1670,32 @@ the last of the first.
 @d Test that a frame is the picture qde.render makes of its scene
 @{def test_a_frame_is_the_picture_qde_render_makes_of_its_scene(film, whole, tmp_path):
     names = [scene["name"] for scene in json.loads(film.read_text())["scenes"]]
+    commands = []
     for index in (0, 5, 8, 12, 17):
         t = index / 8
         (start, _), name = next(((s, d), n) for (s, d), n in zip(CLIPS, names)
                                 if s <= t < s + d)
-        picture = tmp_path / f"{index}.png"
-        assert render([str(film), "--scene", name, "--time", repr(t - start),
-                       "--size", "64x36", "-o", str(picture)]) == 0
+        commands.append([str(film), "--scene", name, "--time", repr(t - start),
+                         "--size", "64x36", "-o", str(tmp_path / f"{index}.png")])
+    done = subprocess.run([sys.executable, "-c", RENDER_ALL, json.dumps(commands)],
+                          env=environment(), capture_output=True, text=True,
+                          timeout=120)
+    assert done.returncode == 0, done.stderr
+    for index in (0, 5, 8, 12, 17):
         frame = np.asarray(Image.open(whole[0] / f"frame_{index:06d}.png"))
-        assert np.array_equal(frame, np.asarray(Image.open(picture))), index@}
+        picture = np.asarray(Image.open(tmp_path / f"{index}.png"))
+        assert np.array_equal(frame, picture), index@}
 
-Parts are rendered into one folder with ranges in both notations, by the
-command's \texttt{main} as well; the folder
+Two parts, \texttt{:0.7} (frames 0 to 5) and \texttt{6f:} (frames 6 to
+17), are rendered into one folder; the folder
 must end up holding the whole film's frames, and only those.
 
 @d Test that parts rendered apart join into the whole
 @{def test_parts_rendered_apart_join_into_the_whole(film, whole, tmp_path):
-    for part in (":0.7", "6f:1.5", "1.5:"):
-        assert play([str(film), "--frames", str(tmp_path), "--size", "64x36",
-                     "--range", part]) == 0
+    for part in (":0.7", "6f:"):
+        status, errors = run_player(film, "--frames", tmp_path, "--size", "64x36",
+                                    "--range", part)
+        assert status == 0, errors
     joined, expected = frames_of(tmp_path), frames_of(whole[0])
     assert list(joined) == list(expected)
     assert all(np.array_equal(joined[name], expected[name]) for name in expected)@}
@@ -1750,8 +1761,8 @@ def test_an_interrupted_export_keeps_its_frames_and_a_rerun_finishes_it(
         assert np.array_equal(frames[f"frame_{5 * index:06d}.png"],
                               expected[f"frame_{index:06d}.png"]), index@}
 
-Errors are checked in this process, through \texttt{main}, which is what
-the command runs; every one must be a single line that names the problem,
+Errors of the settings are checked in this process, through \texttt{main},
+which is what the command runs (none of them gets as far as drawing); every one must be a single line that names the problem,
 with a non-zero status and no file left in the output folder.
 
 @d Test that every error is one line and leaves no file
@@ -1761,7 +1772,6 @@ with a non-zero status and no file left in the output folder.
     (["--jobs", "0"], "--jobs"), (["--loop"], "--loop is for the window"),
     (["--video", "{out}/v.mp4", "--size", "63x36"], "even width"),
     (["--video", "{out}/v.mp4", "--ffmpeg", "/no/ffmpeg"], "no such program"),
-    (["--video", "{out}/v.mp4", "--ffmpeg", "false"], "ffmpeg failed"),
     (["--frames", "{out}/file/frames"], "cannot write here"),
     (["--video", "{out}/no/v.mp4"], "cannot write here")])
 def test_every_error_is_one_line_and_leaves_no_file(film, tmp_path, capsys,
@@ -1777,11 +1787,19 @@ def test_every_error_is_one_line_and_leaves_no_file(film, tmp_path, capsys,
     assert says in errors[0]
     assert sorted(path.name for path in tmp_path.rglob("*")) == ["file"]@}
 
-A project that cannot be read is named in the line; and the export, run as
-the command runs it, never loads Qt.
+An ffmpeg that fails (here \texttt{false}, which fails at once) is one line
+too, and leaves no video. A project that cannot be read is named in the
+line; and the export, run as the command runs it, never loads Qt.
 
 @d Test that a bad project is named and that the export needs no Qt
-@{def test_a_project_that_cannot_be_read_is_named(tmp_path, capsys):
+@{def test_an_ffmpeg_that_fails_is_one_line_and_leaves_no_video(film, tmp_path):
+    status, errors = run_player(film, "--video", tmp_path / "v.mp4", "--size",
+                                "16x8", "--ffmpeg", "false")
+    assert status == 1 and errors.splitlines()[-1].startswith("qde.player: ffmpeg ")
+    assert not list(tmp_path.iterdir())
+
+
+def test_a_project_that_cannot_be_read_is_named(tmp_path, capsys):
     assert play([str(tmp_path / "none.json"), "--frames", str(tmp_path / "f")]) == 1
     assert "none.json" in capsys.readouterr().err
 
