@@ -53,7 +53,7 @@ check-tangle: tangle
 # What the thesis shows: the demo picture and the measurements of the benchmarks it quotes.
 THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/bench/render.csv \
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
-	$(BUILD)/bench/player.csv $(BUILD)/figures/contact.png
+	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle $(THESIS_INPUTS)
@@ -114,7 +114,11 @@ $(BUILD)/bench/player.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.benchmark
 
-# Twelve frames of the demo film, exported by the player and tiled.
+# The figures of the chapters are drawn from the code they show; the contact sheet is
+# twelve frames of the demo film, exported by the player and tiled.
+$(BUILD)/figures/curves.pdf: $(PACKAGE_FILES)
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.curve_plots $@
+
 $(BUILD)/figures/contact.png: $(PACKAGE_FILES)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.contact $@
 

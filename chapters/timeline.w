@@ -300,7 +300,9 @@ A node keeps its curves beside its values: for each animated input a tuple
 with one curve, or \texttt{None}, per component.  Its value at a scene time
 takes each animated component from its curve and the others from the
 stored value, and then keeps it in the parameter's range, since a B\'ezier
-curve may leave the range its keys lie in.  The stored value stays what it
+curve may leave the range its keys lie in.  A direction whose curves pass
+through zero length, where it has no meaning, takes the stored value for
+that instant.  The stored value stays what it
 was; it is what the input shows where it is not animated, and what it goes
 back to when its curves are removed.
 
@@ -321,6 +323,8 @@ def value_at(self, name, time):
              for curve, part in zip(curves, parts)]
     if entry.type == "int":
         return int(round(parts[0]))
+    if entry.direction and not math.fsum(part * part for part in parts) > 1e-12:
+        return value
     return tuple(parts) if isinstance(value, tuple) else parts[0]
 
 def values_at(self, time):
@@ -512,7 +516,8 @@ def read_curve(located):
             item.field("time").fail(f"keys out of order ({time} after {previous})")
         previous = time
         handles = {side: tuple(x.number() for x in item.field(side).items())
-                   for side in ("left", "right") if item.field(side, None).value is not None}
+                   for side in ("left", "right")
+                   if item.field(side, None).value is not None}
         try:
             keys.append(Key(time, item.field("value").number(),
                             item.field("interpolation", "smooth").value, **handles))
@@ -909,7 +914,13 @@ def film():
     return Timeline([Clip(B, 5.0, 3.0), Clip(A, 0.0, 4.0, offset=1.0)])
 
 
-@@pytest.mark.parametrize("time, scene, local", [
+@<Test which clip shows a time@>
+
+
+@<Test the refusals of the time line and the tempo@>@}
+
+@d Test which clip shows a time
+@{@@pytest.mark.parametrize("time, scene, local", [
     (0.0, A, 1.0), (3.999, A, 4.999), (4.0, None, None), (4.5, None, None),
     (5.0, B, 0.0), (7.5, B, 2.5), (8.0, None, None), (-0.1, None, None)])
 def test_the_clip_at_a_time_and_its_local_time(time, scene, local):
@@ -923,10 +934,10 @@ def test_clips_that_meet_share_no_time():
     timeline = Timeline([Clip(A, 0.0, 2.0), Clip(B, 2.0, 2.0)])
     assert timeline.clip_at(2.0).scene is B
     assert timeline.clip_at(math.nextafter(2.0, 0.0)).scene is A
-    assert [c.scene for c in timeline.clips] == [A, B] and timeline.length == 4.0
+    assert [c.scene for c in timeline.clips] == [A, B] and timeline.length == 4.0@}
 
-
-def test_an_overlap_is_refused_with_both_clips_named_and_nothing_changes():
+@d Test the refusals of the time line and the tempo
+@{def test_an_overlap_is_refused_with_both_clips_named_and_nothing_changes():
     timeline, changes = film(), []
     timeline.changed.connect(lambda: changes.append(1))
     with pytest.raises(TimelineError, match=r"the clip of 'A' at 3\.\.6 s would "
@@ -975,10 +986,12 @@ version~2 and its errors, the upgrade of version~1, and the live slots.
 import dataclasses
 import json
 import re
+from pathlib import Path
 
 import numpy
 import pytest
 
+import qde
 from qde.compiler import Film, SceneAnimation, compile_scene
 from qde.model import (Clip, GraphError, NodeLibrary, Project, ProjectError, Timeline,
                        load_project, save_project)
@@ -986,6 +999,7 @@ from qde.model.curves import Curve, Key
 from qde.model.project import project_document
 
 LIBRARY = NodeLibrary.load()
+DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
 
 
 def ramp(*points, kind="linear"):
@@ -1087,7 +1101,7 @@ BAD = [
     (lambda d: _keys(d)[1].update(time=-1.0),
      CURVE + ".keys[1].time: keys out of order (-1.0 after 0.0)"),
     (lambda d: _keys(d)[0].update(time=float("nan")),
-     CURVE + ".keys[0].time: expected a number, got nan"),
+     CURVE + ".keys[0].time: expected a finite number within ±3.4e38, got nan"),
     (lambda d: _keys(d)[0].update(interpolation="cubic"),
      CURVE + ": keys[0].interpolation: unknown interpolation 'cubic'"),
     (lambda d: _keys(d)[0].update(speed=2), CURVE + ".keys[0]: unknown field 'speed'"),
@@ -1125,6 +1139,18 @@ as uniforms equals the frame of a program with every value constant.
     assert early.live == late.live and early.origin == late.origin
     still = compile_scene(project.scenes.find("Still"))
     assert still.live == ()
+
+
+def test_the_demo_film_starts_each_scene_at_the_values_of_its_still_picture():
+    project = load_project(DEMO, LIBRARY)
+    kinds = set()
+    for clip in project.timeline.clips:
+        for node in clip.scene.graph.nodes:
+            assert node.values_at(clip.local_time(clip.start)) == node.values
+            kinds.update(key.interpolation for parts in node.curves.values()
+                         for curve in parts if curve for key in curve.keys)
+    assert kinds == {"constant", "linear", "smooth", "bezier"}
+    assert Film(project).duration == 20.0 and len(project.timeline.clips) == 3
 
 
 def test_a_film_shows_each_clip_at_its_local_time():
@@ -1175,7 +1201,13 @@ def text(document):
     return json.dumps(project_document(document.project))
 
 
-def test_keys_set_and_removed_through_commands_undo_to_the_file_of_before():
+@<Test the commands that key inputs@>
+
+
+@<Test the commands of the time line@>@}
+
+@d Test the commands that key inputs
+@{def test_keys_set_and_removed_through_commands_undo_to_the_file_of_before():
     document = Document.new()
     scene, before = document.scene, text(document)
     document.do(key_input(scene, "sphere", "radius", 0.0))
@@ -1207,10 +1239,10 @@ def test_a_drag_of_a_key_is_one_step_and_a_refusal_changes_nothing():
     with pytest.raises(GraphError):
         document.do(SetCurves(scene, {("sphere", "radius", 0): None,
                                       ("sphere", "radius", 5): curve}, "Bad"))
-    assert text(document) == keyed
+    assert text(document) == keyed@}
 
-
-def test_clips_are_added_moved_removed_and_put_back():
+@d Test the commands of the time line
+@{def test_clips_are_added_moved_removed_and_put_back():
     document = Document.new()
     timeline, root = document.project.timeline, document.project.scenes.root
     before = text(document)
