@@ -1023,7 +1023,9 @@ def keyPressEvent(self, event):
 \texttt{play} opens the window on a project and returns when it is
 closed. It runs a local event loop that ends with the window, rather than
 the application's loop, so that it can run inside a program (or a test)
-that has other windows.
+that has other windows. A full-screen window is also given the screen's
+size: without a window manager (on a bare X server) asking for full screen
+alone leaves the window as small as it was.
 
 @d Play a film in a window until it is closed
 @{def play(project, fps, size=(640, 360), start=0.0, loop=False, fullscreen=False,
@@ -1036,6 +1038,7 @@ that has other windows.
     ending = QtCore.QEventLoop()
     window.closed.connect(ending.quit)
     if fullscreen:
+        window.setGeometry(application.primaryScreen().geometry())
         window.showFullScreen()
     else:
         window.resize(*size)
@@ -1248,7 +1251,7 @@ tiled four by three with their times."""
 @<Imports of the contact sheet@>
 
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
-COLUMNS, ROWS, SIZE, LABEL, GAP = 4, 3, (320, 180), 22, 6
+COLUMNS, ROWS, SIZE, LABEL, GAP = 4, 3, (320, 180), 30, 6
 
 
 def main(argv=None):
@@ -1279,7 +1282,7 @@ shows then.
 @{def _tiled(folder, timeline, fps):
     width, height = SIZE[0] + GAP, SIZE[1] + LABEL
     sheet = Image.new("RGB", (COLUMNS * width - GAP, ROWS * height), "white")
-    writing, font = ImageDraw.Draw(sheet), ImageFont.load_default(size=15)
+    writing, font = ImageDraw.Draw(sheet), ImageFont.load_default(size=21)
     for index in range(COLUMNS * ROWS):
         x, y = index % COLUMNS * width, index // COLUMNS * height
         sheet.paste(Image.open(frame_path(folder, index)), (x, y))
