@@ -58,7 +58,7 @@ check-tangle: tangle
 # What the thesis shows: the demo picture and the measurements of the benchmarks it quotes.
 THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/bench/render.csv \
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
-	$(BUILD)/figures/curves.pdf
+	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle $(THESIS_INPUTS)
@@ -103,8 +103,8 @@ $(BUILD)/editor.png: $(PACKAGE_FILES)
 	$(EDITOR) --screenshot $@
 
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
-BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.speed_error qde.bench.hard_cases \
-	qde.editor.benchmark
+BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.speed_error \
+	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark
 
 bench: setup tangle
 	@mkdir -p $(BUILD)/bench
@@ -116,9 +116,17 @@ $(BUILD)/bench/editor.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.editor.benchmark
 
-# The figures of the chapters are drawn from the code they show.
+$(BUILD)/bench/player.csv: $(PACKAGE_FILES)
+	@mkdir -p $(BUILD)/bench
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.benchmark
+
+# The figures of the chapters are drawn from the code they show; the contact sheet is
+# twelve frames of the demo film, exported by the player and tiled.
 $(BUILD)/figures/curves.pdf: $(PACKAGE_FILES)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.curve_plots $@
+
+$(BUILD)/figures/contact.png: $(PACKAGE_FILES)
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.contact $@
 
 $(BUILD)/bench/%.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench

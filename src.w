@@ -24,6 +24,7 @@
 @i chapters/render-view.w
 @i chapters/curves.w
 @i chapters/timeline.w
+@i chapters/player.w
 
 % One bibliography for the whole thesis; each part of the story brings its own entries.
 \begin{thebibliography}{99}
@@ -34,6 +35,7 @@
 \InputIfFileExists{chapters/bib-hard.tex}{}{}
 \InputIfFileExists{chapters/bib-editor.tex}{}{}
 \InputIfFileExists{chapters/bib-curves.tex}{}{}
+\InputIfFileExists{chapters/bib-player.tex}{}{}
 \end{thebibliography}
 
 \appendix
@@ -53,6 +55,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-render-view.w
 @i chapters/appendix-curves.w
 @i chapters/appendix-timeline.w
+@i chapters/appendix-player.w
 
 \chapter{Indices}
 \label{chap:indices}
