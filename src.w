@@ -22,6 +22,7 @@
 @i chapters/panels.w
 @i chapters/graph-view.w
 @i chapters/render-view.w
+@i chapters/animation-editor.w
 
 % One bibliography for the whole thesis; each part of the story brings its own entries.
 \begin{thebibliography}{99}
@@ -48,6 +49,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-panels.w
 @i chapters/appendix-graph-view.w
 @i chapters/appendix-render-view.w
+@i chapters/appendix-animation-editor.w
 
 \chapter{Indices}
 \label{chap:indices}

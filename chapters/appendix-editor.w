@@ -17,16 +17,15 @@ import qde
 from qde.app import Document, Recovery, commands
 from qde.compiler import compile_scene
 from qde.editor.graph_view import GraphView
-from qde.editor.parameters import ParameterView
+from qde.editor.key_buttons import KeyedParameterView
+from qde.editor.key_views import CurveView, DopeSheet
 from qde.editor.qt import QT_BINDING, QActionGroup, Qt, QtCore, QtGui, QtWidgets
 from qde.editor.render_view import RenderView
 from qde.editor.scene_tree import SceneTree
-from qde.editor.timeline import Timeline
+from qde.editor.timeline import TimelinePanel
+from qde.editor.timing import scene_time
 from qde.model import GraphError, ProjectError
 from qde.render import VIEW_KINDS, Renderer, ShaderError@}
-
-@d Imports of the time line module
-@{from qde.editor.qt import QShortcut, Qt, QtCore, QtGui, QtWidgets, Signal@}
 
 @d Imports of the editor command
 @{import argparse

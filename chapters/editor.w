@@ -13,7 +13,8 @@ open.
 \begin{center}
 \includegraphics[width=\textwidth]{editor.png}\\
 \small The editor with the demo project: scene graph (left), node graph
-(centre), render view and parameters (right), time line (bottom).
+(centre), render view and parameters (right), time line, dope sheet and
+curves (bottom).
 \end{center}
 
 The window itself holds little: it puts the panels in their places, gives
@@ -23,8 +24,10 @@ offers: menus with the usual shortcuts, files opened and saved safely, a
 title that says whether there is unsaved work, and an autosave that brings
 the work back after a crash.  Each panel is a chapter of its own: the scene
 tree and the parameter view (chapter~\ref{chap:panels}), the node graph
-(chapter~\ref{chap:graph-view}) and the render view
-(chapter~\ref{chap:render-view}).
+(chapter~\ref{chap:graph-view}), the render view
+(chapter~\ref{chap:render-view}), and the time line, which the animation
+editor (chapter~\ref{chap:animation-editor}) accompanies with two more
+docks, the dope sheet and the curve view.
 
 \section{Qt behind one door}
 \label{sec:qt-door}
@@ -93,14 +96,15 @@ RECENT_FILES = 8
 
 
 class MainWindow(QtWidgets.QMainWindow):
-    """The editor: scene tree, node graph, parameters, render view and time line."""
+    """The editor: scene tree, node graph, parameters, render view, time line,
+    dope sheet and curves."""
 
     def __init__(self, settings, recovery, document=None):
         super().__init__()
         self.settings, self.recovery = settings, recovery
         self.document = None
         self.setDockNestingEnabled(True)
-        @<Make the render view and the time line, which outlive documents@>
+        @<Make the render view, which outlives documents, and the docks@>
         @<Make the menus and their actions@>
         @<Make the status bar@>
         @<Save a recovery file every thirty seconds of changes@>
@@ -109,6 +113,8 @@ class MainWindow(QtWidgets.QMainWindow):
         @<Restore the layout of the last session@>
 
     @<Show a document in the panels@>
+
+    @<Join the panels of the animation editor in the window@>
 
     @<Make an action of a menu@>
 
@@ -131,45 +137,52 @@ Each panel lives in a \texttt{QDockWidget} with an object name, by which
 \texttt{saveState} remembers its place.  The default layout puts the scene
 tree on the left, the node graph in the middle, the render view and the
 parameters on the right, one above the other, and the time line along the
-bottom.  The window has no central widget: every panel is a dock, so
+bottom, above the dope sheet and the curves, side by side.  The window has no central widget: every panel is a dock, so
 every panel can move.
 
-@d Make the render view and the time line, which outlive documents
+@d Make the render view, which outlives documents, and the docks
 @{self.setCentralWidget(None)
 self.docks = {}
 self.render_view = RenderView()
-self.timeline = Timeline()
 self.scene_tree = self.graph_view = self.parameters = None
+self.timeline = self.dope_sheet = self.curve_view = None
 side = Qt.DockWidgetArea
 for key, title, area in (("scenes", "Scene Graph", side.LeftDockWidgetArea),
                          ("graph", "Node Graph", side.LeftDockWidgetArea),
                          ("render", "Render View", side.RightDockWidgetArea),
                          ("parameters", "Parameters", side.RightDockWidgetArea),
-                         ("timeline", "Time Line", side.BottomDockWidgetArea)):
+                         ("timeline", "Time Line", side.BottomDockWidgetArea),
+                         ("dope", "Dope Sheet", side.BottomDockWidgetArea),
+                         ("curves", "Curves", side.BottomDockWidgetArea)):
     dock = self.docks[key] = QtWidgets.QDockWidget(title, self)
     dock.setObjectName(f"{key}-dock")
     self.addDockWidget(area, dock)
-self.splitDockWidget(self.docks["scenes"], self.docks["graph"],
-                     Qt.Orientation.Horizontal)
-self.splitDockWidget(self.docks["render"], self.docks["parameters"],
-                     Qt.Orientation.Vertical)
-self.docks["render"].setWidget(self.render_view)
-self.docks["timeline"].setWidget(self.timeline)
-self.render_view.setMinimumSize(320, 180)
-self.resize(1500, 900)
-self.resizeDocks([self.docks["scenes"], self.docks["graph"], self.docks["render"]],
-                 [220, 700, 580], Qt.Orientation.Horizontal)
-self.resizeDocks([self.docks["render"], self.docks["parameters"]], [440, 360],
-                 Qt.Orientation.Vertical)
+@<Place the docks of the default layout@>
 self.render_view.frame_drawn.connect(self._show_frame_rate)
 self.render_view.compile_failed.connect(self._show_compile_error)
-self.render_view.compile_succeeded.connect(self._clear_compile_errors)
-self.timeline.time_changed.connect(self.render_view.set_time)@}
+self.render_view.compile_succeeded.connect(self._clear_compile_errors)@}
+
+@d Place the docks of the default layout
+@{docks, across, down = self.docks, Qt.Orientation.Horizontal, Qt.Orientation.Vertical
+self.splitDockWidget(docks["scenes"], docks["graph"], across)
+self.splitDockWidget(docks["render"], docks["parameters"], down)
+self.splitDockWidget(docks["timeline"], docks["dope"], down)
+self.splitDockWidget(docks["dope"], docks["curves"], across)
+docks["render"].setWidget(self.render_view)
+self.render_view.setMinimumSize(320, 180)
+self.resize(1500, 980)
+self.resizeDocks([docks["scenes"], docks["graph"], docks["render"]],
+                 [220, 700, 580], across)
+self.resizeDocks([docks["render"], docks["parameters"]], [380, 300], down)
+self.resizeDocks([docks["dope"], docks["curves"]], [750, 750], across)
+self.resizeDocks([docks["timeline"], docks["dope"]], [110, 200], down)@}
 
 A new document gets new panels.  The window connects what the panels say
 to the status bar, the render view's compile errors to the node graph, and
 the document's changes to the title, the Edit menu and the render view.
-The render view follows the scene being edited.
+The render view follows the scene being edited, at the scene time of the
+playhead (section~\ref{sec:scene-time}), and the panels of the animation
+editor are joined as section~\ref{sec:animation-window} says.
 
 @d Show a document in the panels
 @{def set_document(self, document):
@@ -177,17 +190,25 @@ The render view follows the scene being edited.
     self.document = document
     self.scene_tree = SceneTree(document)
     self.graph_view = GraphView(document)
-    self.parameters = ParameterView(document)
+    self.parameters = KeyedParameterView(document)
+    self.timeline = TimelinePanel(document)
+    self.dope_sheet, self.curve_view = DopeSheet(document), CurveView(document)
     for key, panel in (("scenes", self.scene_tree), ("graph", self.graph_view),
-                       ("parameters", self.parameters)):
+                       ("parameters", self.parameters), ("timeline", self.timeline),
+                       ("dope", self.dope_sheet), ("curves", self.curve_view)):
         old = self.docks[key].widget()
         self.docks[key].setWidget(panel)
         if old is not None:
             old.deleteLater()
         panel.status_message.connect(self.say)
+    self._join_animation_panels()
     document.state_changed.connect(self._show_state)
     document.scene_changed.connect(self.render_view.show_scene)
+    for changed in (document.scene_changed, document.time_changed,
+                    document.project.timeline.changed):
+        changed.connect(self._show_time)
     self.render_view.show_scene(document.scene)
+    self._show_time()
     self._show_state()
 
 def say(self, message, seconds=8):
@@ -273,6 +294,7 @@ for kind in VIEW_KINDS:
     group.addAction(action)
 self._action(menu, "Set Scene &Camera from View", self.set_camera_from_view)
 self._action(menu, "Reset View Camera", self.render_view.reset_camera)
+self.playback_menu = self.menuBar().addMenu("&Playback")
 self._action(self.menuBar().addMenu("&Help"), "&About QDE", self.about)@}
 
 @d Make an action of a menu
@@ -590,90 +612,6 @@ def _gl_string(self, name):
         return (GL.glGetString(name) or b"(no GL context yet)").decode()
     finally:
         self.render_view.doneCurrent()@| versions gl_renderer @}
-
-\section{The time line}
-\label{sec:timeline}
-
-The time line is where the scenes of a project will follow one another and
-where parameters will get their keys; that is the subject of the next
-step of QDE.  For now its dock holds what every later version will keep:
-the current time, a play and pause button (Space), a way back to the
-start (Home), and a scrubber.  While it plays, the time advances with the
-wall clock, not by a fixed step per frame, so that a slow frame does not
-slow the animation down; each new time goes to the render view, which
-passes it to the shader as \texttt{render\_time}.
-
-@o qde/editor/timeline.py
-@{"""The time line dock: the current time, play and pause (grows with animation)."""
-
-@<Imports of the time line module@>
-
-SCRUB_SECONDS = 10.0
-
-
-class Timeline(QtWidgets.QWidget):
-    """The current time with a play/pause button and a scrubber; emits
-    time_changed."""
-
-    time_changed = Signal(float)
-
-    def __init__(self, parent=None):
-        super().__init__(parent)
-        self.time = 0.0
-        @<Lay out the controls of the time line@>
-        self._clock = QtCore.QElapsedTimer()
-        self._ticker = QtCore.QTimer(self)
-        self._ticker.setInterval(16)
-        self._ticker.timeout.connect(self._advance)
-
-    @<Play, pause and set the time@>@| Timeline SCRUB_SECONDS @}
-
-@d Lay out the controls of the time line
-@{self.play_button = QtWidgets.QPushButton("Play")
-self.play_button.setCheckable(True)
-self.play_button.toggled.connect(self.set_playing)
-self.scrubber = QtWidgets.QSlider(Qt.Orientation.Horizontal)
-self.scrubber.setRange(0, int(SCRUB_SECONDS * 100))
-self.scrubber.valueChanged.connect(lambda value: self.set_time(value / 100.0))
-self.label = QtWidgets.QLabel()
-layout = QtWidgets.QHBoxLayout(self)
-for widget in (self.play_button, self.scrubber, self.label):
-    layout.addWidget(widget)
-self.setSizePolicy(QtWidgets.QSizePolicy.Policy.Preferred,
-                   QtWidgets.QSizePolicy.Policy.Fixed)
-for key, slot in (("Space", self.play_button.toggle),
-                  ("Home", lambda: self.set_time(0.0))):
-    QShortcut(QtGui.QKeySequence(key), self).activated.connect(slot)
-self._show_time()@}
-
-@d Play, pause and set the time
-@{def set_playing(self, playing):
-    """Start or stop playing from the current time."""
-    self.play_button.setChecked(playing)
-    self.play_button.setText("Pause" if playing else "Play")
-    if playing:
-        self._clock.start()
-        self._ticker.start()
-    else:
-        self._ticker.stop()
-
-def set_time(self, seconds):
-    """Go to the time seconds and tell the render view."""
-    if seconds != self.time:
-        self.time = seconds
-        self._show_time()
-        self.time_changed.emit(seconds)
-
-def _advance(self):
-    elapsed = self._clock.restart() / 1000.0
-    self.set_time(self.time + elapsed)
-
-def _show_time(self):
-    self.label.setText(f"{self.time:7.2f} s")
-    self.scrubber.blockSignals(True)
-    self.scrubber.setValue(int(round(self.time * 100))
-                           % (self.scrubber.maximum() + 1))
-    self.scrubber.blockSignals(False)@| set_playing set_time @}
 
 \section{Starting the editor}
 \label{sec:editor-start}

@@ -126,8 +126,10 @@ self.destroyed.connect(lambda *_: [signal.disconnect(observer)
 
 The tree is built once, from the root down.  A new item holds its scene and
 is made together with the items of the scenes below it, which matters when
-an undo brings back a deleted scene with its children.  Every scene but the
-root can be dragged.
+an undo brings back a deleted scene with its children.  Every scene can be
+dragged; the root only out of the tree, onto the time line
+(chapter~\ref{chap:animation-editor}), since a drop within the tree would
+put it below itself, which the tree refuses.
 
 @d Build the items of the scene tree
 @{def _rebuild(self):
@@ -144,11 +146,9 @@ def _new_item(self, scene):
     item = QtWidgets.QTreeWidgetItem([scene.name, ""])
     item.setData(0, Qt.ItemDataRole.UserRole, scene)
     item.setTextAlignment(1, Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-    flags = (Qt.ItemFlag.ItemIsSelectable | Qt.ItemFlag.ItemIsEnabled
-             | Qt.ItemFlag.ItemIsEditable | Qt.ItemFlag.ItemIsDropEnabled)
-    if scene.parent is not None:
-        flags |= Qt.ItemFlag.ItemIsDragEnabled
-    item.setFlags(flags)
+    item.setFlags(Qt.ItemFlag.ItemIsSelectable | Qt.ItemFlag.ItemIsEnabled
+                  | Qt.ItemFlag.ItemIsEditable | Qt.ItemFlag.ItemIsDropEnabled
+                  | Qt.ItemFlag.ItemIsDragEnabled)
     self._items[scene] = item
     for child in scene.children:
         item.addChild(self._new_item(child))
@@ -370,7 +370,9 @@ the model into a line for the status bar.
 Qt's own internal move would move the items itself, behind the model's back.
 The tree therefore starts its drags itself, with a small payload of its own
 type that names the dragged scene, and on the drop it runs a
-\texttt{MoveScene}; the items move when the model announces the move.
+\texttt{MoveScene}; the items move when the model announces the move.  The
+same payload, dropped on the time line as a copy, adds a clip of the
+scene there.
 
 @d Move a scene by drag and drop
 @{def mimeTypes(self):
@@ -383,10 +385,11 @@ def mimeData(self, items):
 
 def startDrag(self, actions):
     item = self.currentItem()
-    if item is not None and item.parent() is not None:
+    if item is not None:
         drag = QtGui.QDrag(self)
         drag.setMimeData(self.mimeData([item]))
-        drag.exec(Qt.DropAction.MoveAction)
+        drag.exec(Qt.DropAction.MoveAction | Qt.DropAction.CopyAction,
+                  Qt.DropAction.MoveAction)
 
 @<Say where a drop puts a scene@>
 
@@ -654,7 +657,11 @@ The title names the node's type and, in grey, its id.  Each editor is made
 by \texttt{make\_editor} from the parameter, shown with the node's value,
 and its edits are tied to the parameter's name.  A label's tool tip is the
 parameter's description and range, so a user who wonders what
-\texttt{k} means finds out where the value is.
+\texttt{k} means finds out where the value is.  Two small methods are the hooks by
+which the animation editor (chapter~\ref{chap:animation-editor}) adds a
+key button to a row and shows an animated value at the playhead:
+\texttt{\_row} gives the widget of a parameter's row, here the editor
+itself, and \texttt{\_value} the value an editor shows, here the node's.
 
 @d Add the rows of a node's parameters
 @{def _add_parameters(self, node, layout):
@@ -666,16 +673,22 @@ parameter's description and range, so a user who wonders what
     form.setFieldGrowthPolicy(form.FieldGrowthPolicy.AllNonFixedFieldsGrow)
     for parameter in definition.parameters:
         editor = make_editor(parameter, self.document.gesture)
-        editor.show_value(node.value(parameter.name))
+        editor.show_value(self._value(node, parameter.name))
         editor.edited.connect(functools.partial(self._edit, parameter.name))
         label = QtWidgets.QLabel(parameter_label(parameter))
         label.setToolTip(parameter_tip(parameter))
         label.setBuddy(editor.focus_widget())
-        form.addRow(label, editor)
         self.editors[parameter.name] = editor
+        form.addRow(label, self._row(parameter, editor))
     if not definition.parameters:
         form.addRow(QtWidgets.QLabel("<i>This node has no parameters.</i>"))
-    layout.addLayout(form)@}
+    layout.addLayout(form)
+
+def _row(self, parameter, editor):
+    return editor
+
+def _value(self, node, name):
+    return node.value(name)@}
 
 The graph announces every change; the view cares about the values of its
 node, and about its node being removed or coming back.  A new value goes to
@@ -688,7 +701,8 @@ command never produces a second one.
     if change.kind == "value" and change.node == self.node_id:
         editor = self.editors.get(change.input)
         if editor is not None:
-            editor.show_value(self._graph.node(self.node_id).value(change.input))
+            editor.show_value(self._value(self._graph.node(self.node_id),
+                                          change.input))
     elif change.kind in ("added", "removed") and (
             change.node == self.node_id or change.node in self.document.selection):
         self._show_selection()@}
@@ -708,7 +722,7 @@ set back to the model's value and the reason goes to the status bar.
                                            merge_key=merge_key))
     except GraphError as error:
         self.status_message.emit(str(error))
-        self.editors[name].show_value(scene.graph.node(node_id).value(name))@}
+        self.editors[name].show_value(self._value(scene.graph.node(node_id), name))@}
 
 \section{Editors generated from the definition}
 \label{sec:parameter-editors}

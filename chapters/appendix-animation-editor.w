@@ -1,0 +1,55 @@
+\section{The animation editor's modules}
+\label{sec:animation-editor-boilerplate}
+
+The imports of the four modules of chapter~\ref{chap:animation-editor}.
+The arithmetic of \texttt{qde.editor.timing} needs nothing but the
+standard library; the widgets take Qt from its one door
+(section~\ref{sec:qt-door}) and the commands from the application layer.
+
+@d Imports of the timing module
+@{import collections
+import dataclasses
+import math@}
+
+@d Imports of the time line module
+@{import dataclasses
+import zlib
+
+from qde.app import commands
+from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets, Signal
+from qde.editor.scene_tree import SCENE_MIME_TYPE
+from qde.editor.timing import (DRAG_THRESHOLD, EDGE_PIXELS, Axis, clip_part,
+                               dragged_clip, film_time, frame_step, looped,
+                               neighbour_time, ruler_ticks, selected_curves,
+                               snap_to_frame, time_text)
+from qde.model import SceneError
+from qde.model.timeline import Clip, TimelineError@}
+
+@d Imports of the key buttons module
+@{import dataclasses
+import functools
+
+from qde.app import commands
+from qde.editor.parameters import ParameterView
+from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets
+from qde.editor.timing import key_state, scene_time
+from qde.model import GraphError
+from qde.model.curves import Curve, CurveError, Key
+from qde.model.graph import ANIMATABLE_TYPES@}
+
+@d Imports of the key views module
+@{import dataclasses
+import functools
+import json
+import math
+
+from qde.app import commands
+from qde.editor.key_buttons import diamond_polygon
+from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets, Signal
+from qde.editor.timeline import RULER_HEIGHT, draw_playhead, draw_ticks
+from qde.editor.timing import (DRAG_THRESHOLD, Axis, film_time, ruler_ticks,
+                               scene_time, selected_curves, selected_node,
+                               snap_to_frame)
+from qde.model import GraphError
+from qde.model.curves import INTERPOLATIONS, Curve, CurveError, Key
+from qde.model.graph import ANIMATABLE_TYPES@}
