@@ -427,7 +427,7 @@ clip stays where it was last allowed to be.
 @{"""The time line dock: the transport, the ruler, the loop range and the clips of
 the track, edited through commands."""
 
-@<Imports of the time line module@>
+@<Imports of the time line dock@>
 
 DEFAULT_CLIP_SECONDS = 5.0
 RULER_HEIGHT, TRACK_HEIGHT = 24, 44
@@ -723,7 +723,12 @@ def _time_moved(self, time):
 def set_unit(self, unit):
     """Show the ruler in 'seconds', 'frames' or 'bars'."""
     self.unit = unit
-    self.update()@| set_unit @}
+    self.update()
+
+def set_axis(self, axis):
+    """Show the track through axis (an Axis), as a zoom of the user would."""
+    self.axis, self._fitting = axis, False
+    self.update()@| set_unit set_axis @}
 
 Painting goes from the back to the front: the ruler with its ticks, the
 clips, the loop range over both, and the playhead over everything.  A
@@ -955,9 +960,9 @@ def _set_loop(self, drag):
     low, high = sorted((drag.anchor, drag.moving))
     if high - low >= 1.0 / timeline.fps - 1e-9:
         if (low, high) != timeline.loop:
-            self._do(commands.SetTimeline(timeline, loop=(low, high)))
+            self._do(animation.SetTimeline(timeline, loop=(low, high)))
     elif drag.shift and not drag.moved and timeline.loop is not None:
-        self._do(commands.SetTimeline(timeline, loop=None))@}
+        self._do(animation.SetTimeline(timeline, loop=None))@}
 
 A clip drag gives, at every move, the clip that the whole way from the
 press makes of the clip as it was at the press, with the way rounded to
@@ -984,7 +989,7 @@ than three pixels selects and changes nothing.
     if changed == drag.clip:
         return
     timeline = self.document.project.timeline
-    if self._do(commands.ChangeClip(timeline, drag.clip, changed,
+    if self._do(animation.ChangeClip(timeline, drag.clip, changed,
                                     merge_key=("clip", drag.token))) is not None:
         drag.clip = self.selected = changed
 
@@ -1026,7 +1031,7 @@ def _key_action(self, event):
 def delete_selected(self):
     """Remove the selected clip from the time line."""
     if self.selected is not None:
-        self._do(commands.RemoveClip(self.document.project.timeline, self.selected))@| delete_selected @}
+        self._do(animation.RemoveClip(self.document.project.timeline, self.selected))@| delete_selected @}
 
 The wheel zooms by a factor of $1.25$ a notch about the pointer.  Framing
 puts the time line's length, at least ten seconds, with a twentieth of it
@@ -1097,7 +1102,7 @@ def dropEvent(self, event):
         return
     event.setDropAction(Qt.DropAction.CopyAction)
     event.accept()
-    if self._do(commands.AddClip(self.document.project.timeline, clip)):
+    if self._do(animation.AddClip(self.document.project.timeline, clip)):
         self.selected = clip
         self.update()@}
 
@@ -1276,45 +1281,33 @@ the curve's shape at the playhead.
     if node_id is None:
         return
     time = scene_time(document)
-    make = (commands.unkey_input if self.key_buttons[name].state == "here"
-            else commands.key_input)
+    make = (animation.unkey_input if self.key_buttons[name].state == "here"
+            else animation.key_input)
     try:
-        document.do(make(document.scene, node_id, name, time))
+        command = make(document.scene, node_id, name, time)
+        if command is not None:
+            document.do(command)
     except (GraphError, CurveError) as error:
         self.status_message.emit(str(error))@| toggle_key @}
 
 An edit of an input without curves is a \texttt{SetValue}, as before.  An
 edit of an animated input becomes keys at the playhead, one for every
-component: a key already there gets the new value and keeps its
-interpolation and handles; elsewhere a new key is made.  A component
-without a curve gets a curve of that one key.
+component, made by the application layer's \texttt{key\_value}: a key
+already there gets the new value and keeps its interpolation; elsewhere a
+new key is made, and a component without a curve gets a curve of that one
+key.
 
 @d Key an edit of an animated input at the playhead
 @{def _edit(self, name, value, merge_key):
     node = self._graph.node(self.node_id)
-    curves = node.curves.get(name)
-    if not curves:
+    if not node.curves.get(name):
         return super()._edit(name, value, merge_key)
-    time = scene_time(self.document)
-    numbers = value if isinstance(value, (tuple, list)) else (value,)
-    changed = {(node.id, name, component): keyed(curve, time, float(number))
-               for component, (curve, number) in enumerate(zip(curves, numbers))}
     try:
-        self.document.do(commands.SetCurves(self.document.scene, changed,
-                                            f"Key {node.id}.{name}",
-                                            merge_key=merge_key))
+        self.document.do(animation.key_value(self.document.scene, node.id, name, value,
+                                             scene_time(self.document), merge_key))
     except (GraphError, CurveError) as error:
         self.status_message.emit(str(error))
-        self.editors[name].show_value(self._value(node, name))
-
-
-def keyed(curve, time, value):
-    """curve (or no curve) with a key of value at time."""
-    index = None if curve is None else curve.index_at(time)
-    if index is not None:
-        return curve.with_key(dataclasses.replace(curve.keys[index], value=value))
-    key = Key(time, value)
-    return Curve((key,)) if curve is None else curve.with_key(key)@| keyed @}
+        self.editors[name].show_value(self._value(node, name))@}
 
 The view follows the playhead and the time line, whose clips decide the
 scene time; a change of a curve, by a command, an undo or a redo, comes
@@ -1864,7 +1857,7 @@ status bar, and changes nothing.
         curves = changed()
         if not curves or node_id is None:
             return None
-        done = self.document.do(commands.SetCurves(
+        done = self.document.do(animation.SetCurves(
             self.document.scene,
             {(node_id, name, component): curve
              for (name, component), curve in curves.items()}, text,
@@ -2279,7 +2272,7 @@ from pathlib import Path
 import pytest
 from harness import drag
 
-from qde.app import Document, commands
+from qde.app import Document, animation, commands
 from qde.editor.key_buttons import KeyedParameterView
 from qde.editor.key_views import CurveView, DopeSheet
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets
@@ -2358,3 +2351,192 @@ keeps at least one frame.
     assert dragged_clip(2.0, 4.0, 0.0, "start", -1.0, 1 / 30) == (2.0, 4.0, 0.0)
     assert dragged_clip(2.0, 4.0, 0.0, "end", -9.0, 0.1) == (2.0, 0.1, 0.0)
     assert dragged_clip(2.0, 4.0, 0.0, "body", -5.0, 0.1) == (0.0, 4.0, 0.0)@}
+
+The panels are tested one at a time, each in a window of its own, on a
+new document: its root scene holds a sphere, a camera and a light, and its
+time line one clip of the root scene from 0 to 10 seconds, in which the
+scene time is the film's.  The harness's drags work on a view's viewport;
+a plain widget is its own.
+
+@d Show the panels of the animation editor for a test
+@{def shown(qtbot, widget, width=900, height=300):
+    """widget in an active window of its own, with its status messages kept in
+    widget.messages."""
+    qtbot.addWidget(widget)
+    widget.resize(width, height)
+    with qtbot.waitExposed(widget):
+        widget.show()
+    with qtbot.waitActive(widget):
+        widget.activateWindow()
+    widget.messages = []
+    widget.status_message.connect(widget.messages.append)
+    return widget
+
+
+def surface(widget):
+    """A widget as the harness's drag wants it: something with a viewport."""
+    return types.SimpleNamespace(viewport=lambda: widget)
+
+
+def click(qtbot, widget, point, modifier=Qt.KeyboardModifier.NoModifier):
+    qtbot.mouseClick(widget, Qt.MouseButton.LeftButton, modifier, point)
+
+
+@@pytest.fixture
+def document():
+    made = Document.new()
+    made.select_nodes({"sphere"})
+    return made@}
+
+The first test is the session of the issue: keys through the key button
+at two positions of the playhead, the second one's value typed, the key
+moved in the dope sheet, its neighbour made linear, the curve checked,
+and all of it undone.
+
+@d Test keys set in the parameter view and edited in the dope sheet
+@{def test_keys_set_with_the_key_button_are_moved_retimed_and_undone(qtbot, document):
+    original = text(document)
+    view = shown(qtbot, KeyedParameterView(document), 420, 420)
+    button = view.key_buttons["radius"]
+    assert button.state == "none" and "camera" not in view.key_buttons
+    document.set_time(1.0)
+    qtbot.mouseClick(button, Qt.MouseButton.LeftButton)
+    document.set_time(3.0)
+    qtbot.mouseClick(view.key_buttons["radius"], Qt.MouseButton.LeftButton)
+    field = view.editors["radius"].field
+    field.setFocus()
+    field.selectAll()
+    qtbot.keyClicks(field, "2")
+    qtbot.keyClick(field, Qt.Key.Key_Return)
+    (curve,) = document.scene.graph.node("sphere").curves["radius"]
+    assert [(key.time, key.value) for key in curve.keys] == [(1.0, 1.0), (3.0, 2.0)]
+    states = {}
+    for time in (3.0, 2.0, 4.0, 0.5):
+        document.set_time(time)
+        states[time] = view.key_buttons["radius"].state
+    assert states == {3.0: "here", 2.0: "between", 4.0: "before", 0.5: "after"}
+    assert view.editors["radius"].field.value() == 1.0
+    @<Move the later key in the dope sheet and make the earlier one linear@>
+    steps = 0
+    while document.undo():
+        steps += 1
+    assert steps == 5 and text(document) == original@}
+
+A drag of the diamond of the key at 3 seconds to the place of 2 seconds is
+one undo step; the key L then makes the first key linear, and the value
+half way between the keys is half way between their values.
+
+@d Move the later key in the dope sheet and make the earlier one linear
+@{sheet = shown(qtbot, DopeSheet(document))
+late, early = sheet.key_points()[("radius", 0), 1], sheet.key_points()[("radius", 0), 0]
+target = QtCore.QPointF(sheet.axis.pixel(2.0), late.y())
+drag(surface(sheet), late.toPoint(), target.toPoint())
+sphere = document.scene.graph.node("sphere")
+assert [key.time for key in sphere.curves["radius"][0].keys] == [1.0, 2.0]
+assert document.history.undo_text == "Move keys"
+click(qtbot, sheet, early.toPoint())
+assert sheet.selected == {(("radius", 0), 0)}
+qtbot.keyClick(sheet, Qt.Key.Key_L)
+assert sphere.curves["radius"][0].keys[0].interpolation == "linear"
+assert sphere.value_at("radius", 1.5) == pytest.approx(1.5)
+assert sphere.value_at("radius", 1.25) == pytest.approx(1.25)@}
+
+The time line starts without clips here, the new document's one clip
+removed, so that two scenes can be dropped where the test wants them.  The
+drop is the drag enter, move and drop events that Qt sends, carrying what
+the scene tree puts in a drag (its own drag runs a loop of its own that
+waits for the window system).  The track is shown at 60 pixels a second,
+so that a pixel is less than a frame.
+
+@d Test clips dropped, moved, trimmed and refused on the time line
+@{def drop_scene(tree, track, name, time):
+    """Drag the scene called name from the tree onto the track at time."""
+    item = tree.findItems(name, Qt.MatchFlag.MatchExactly | Qt.MatchFlag.MatchRecursive)
+    data = tree.mimeData(item)
+    assert data.hasFormat(SCENE_MIME_TYPE)
+    point, copy = track.point_at(time), Qt.DropAction.CopyAction
+    none = Qt.KeyboardModifier.NoModifier
+    for kind in (QtGui.QDragEnterEvent, QtGui.QDragMoveEvent):
+        QtWidgets.QApplication.sendEvent(track, kind(point, copy, data,
+                                                     Qt.MouseButton.LeftButton, none))
+    QtWidgets.QApplication.sendEvent(track, QtGui.QDropEvent(
+        QtCore.QPointF(point), copy, data, Qt.MouseButton.LeftButton, none))
+
+
+def test_clips_are_dropped_moved_trimmed_and_refused(qtbot, document):
+    original, timeline = text(document), document.project.timeline
+    scenes = document.project.scenes
+    for name in ("Intro", "Outro"):
+        document.do(commands.CreateScene(scenes, name))
+    document.do(animation.RemoveClip(timeline, timeline.clips[0]))
+    tree = shown(qtbot, SceneTree(document), 200, 300)
+    panel = shown(qtbot, TimelinePanel(document), 1000, 120)
+    track = panel.track
+    track.set_axis(Axis(-0.5, 60.0, 0.0))
+    drop_scene(tree, track, "Intro", 1.0)
+    drop_scene(tree, track, "Outro", 8.0)
+    assert [(c.scene.name, c.start, c.end) for c in timeline.clips] == [
+        ("Intro", 1.0, 6.0), ("Outro", 8.0, 13.0)]
+    @<Move and trim the first clip, and refuse a move onto the second@>
+    qtbot.keyClick(track, Qt.Key.Key_Delete)
+    assert [c.scene.name for c in timeline.clips] == ["Intro"]
+    while document.undo():
+        pass
+    assert text(document) == original@}
+
+Each drag is one step of the history; the trim of the start keeps the
+local time of the clip's last frame.  The move that would overlap the
+second clip says so and leaves the first where it was.
+
+@d Move and trim the first clip, and refuse a move onto the second
+@{def way(seconds):
+    return QtCore.QPoint(round(seconds * track.axis.scale), 0)
+
+middle = track.clip_rect(timeline.clips[0]).center()
+drag(surface(track), middle, middle + way(1.0))
+assert (timeline.clips[0].start, timeline.clips[0].end) == (2.0, 7.0)
+assert document.history.undo_text == "Change Clip Intro"
+box = track.clip_rect(timeline.clips[0])
+end = QtCore.QPoint(box.right() - 1, box.center().y())
+drag(surface(track), end, end - way(0.5))
+start = QtCore.QPoint(box.left() + 1, box.center().y())
+local = timeline.clips[0].local_time(6.0)
+drag(surface(track), start, start + way(1.0))
+clip = timeline.clips[0]
+assert (clip.start, clip.end, clip.offset) == (3.0, 6.5, 1.0)
+assert clip.local_time(6.0) == pytest.approx(local)
+middle = track.clip_rect(clip).center()
+drag(surface(track), middle, middle + way(4.0), steps=1)
+assert timeline.clips[0] is clip and "overlap" in panel.messages[-1]
+click(qtbot, track, track.clip_rect(timeline.clips[1]).center())@}
+
+The keys of the transport are given to the time line, as the user gives
+them with the keyboard in it.  Playing follows the clock: a fifth of a
+second of playing moves the playhead by about that.
+
+@d Test the keys of the transport
+@{def test_the_transport_steps_frames_jumps_to_keys_and_plays(qtbot, document):
+    panel = shown(qtbot, TimelinePanel(document), 900, 120)
+    track, frame = panel.track, 1 / document.project.timeline.fps
+    track.setFocus()
+    qtbot.keyClick(track, Qt.Key.Key_Right)
+    qtbot.keyClick(track, Qt.Key.Key_Right)
+    assert document.time == pytest.approx(2 * frame)
+    qtbot.keyClick(track, Qt.Key.Key_Left)
+    assert document.time == pytest.approx(frame)
+    qtbot.keyClick(track, Qt.Key.Key_End)
+    assert document.time == 10.0
+    qtbot.keyClick(track, Qt.Key.Key_Home)
+    assert document.time == 0.0 and panel.time_label.text() == "0.00 s"
+    for time in (0.5, 2.0):
+        document.do(animation.key_input(document.scene, "sphere", "radius", time))
+    qtbot.keyClick(track, Qt.Key.Key_Right, SHIFT)
+    qtbot.keyClick(track, Qt.Key.Key_Right, SHIFT)
+    assert document.time == 2.0
+    qtbot.keyClick(track, Qt.Key.Key_Left, SHIFT)
+    assert document.time == 0.5
+    qtbot.keyClick(track, Qt.Key.Key_Space)
+    assert panel.is_playing
+    qtbot.wait(200)
+    qtbot.keyClick(track, Qt.Key.Key_Space)
+    assert not panel.is_playing and 0.6 < document.time < 1.5@}

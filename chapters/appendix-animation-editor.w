@@ -11,11 +11,11 @@ standard library; the widgets take Qt from its one door
 import dataclasses
 import math@}
 
-@d Imports of the time line module
+@d Imports of the time line dock
 @{import dataclasses
 import zlib
 
-from qde.app import commands
+from qde.app import animation
 from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.editor.scene_tree import SCENE_MIME_TYPE
 from qde.editor.timing import (DRAG_THRESHOLD, EDGE_PIXELS, Axis, clip_part,
@@ -26,15 +26,14 @@ from qde.model import SceneError
 from qde.model.timeline import Clip, TimelineError@}
 
 @d Imports of the key buttons module
-@{import dataclasses
-import functools
+@{import functools
 
-from qde.app import commands
+from qde.app import animation
 from qde.editor.parameters import ParameterView
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets
 from qde.editor.timing import key_state, scene_time
 from qde.model import GraphError
-from qde.model.curves import Curve, CurveError, Key
+from qde.model.curves import CurveError
 from qde.model.graph import ANIMATABLE_TYPES@}
 
 @d Imports of the key views module
@@ -43,7 +42,7 @@ import functools
 import json
 import math
 
-from qde.app import commands
+from qde.app import animation
 from qde.editor.key_buttons import diamond_polygon
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.editor.timeline import RULER_HEIGHT, draw_playhead, draw_ticks

@@ -608,6 +608,7 @@ rather than another scene.
         self._fail(getattr(error, "node_id", None) or "", str(error))
         return
     self._compiler.updated.connect(self._follow)
+    self._compiler.set_time(self._time)
     self._offer(self._compiler.compiled)
 
 def _follow(self, compiled, need):
@@ -679,7 +680,11 @@ def _fail(self, node_id, message):
 
 The debug views of Section~\ref{sec:debug-views}, the scene time and the
 tracing and shading options are options of the frame, not of the
-program: choosing them draws again and compiles nothing.
+program: choosing them draws again and compiles nothing.  The scene time also
+goes to the compiler, which binds the animated values at it
+(chapter~\ref{chap:timeline}); a scene shown anew is bound at the time
+the view has, so that a scene change during playback shows the new scene
+at its time from its first frame.
 
 @d Choose what the view shows
 @{def set_view_kind(self, kind):
@@ -697,8 +702,11 @@ def view_kind(self):
     return self._view.kind
 
 def set_time(self, seconds):
-    """Draw the scene at time `seconds` (the uniform render_time)."""
+    """Draw the scene at scene time `seconds`: its animated values there, and the
+    uniform render_time."""
     self._time = float(seconds)
+    if self._compiler is not None:
+        self._compiler.set_time(self._time)
     self._invalidate()
 
 def set_options(self, tracing=None, shading=None):
