@@ -51,7 +51,8 @@ check-tangle: tangle
 	  echo "check-tangle: indentation-only lines in tangled Python (a fragment ends in a newline)"; exit 1; fi
 
 # What the thesis shows: the demo picture and the measurements of the benchmarks it quotes.
-THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/bench/render.csv \
+THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor.png \
+	$(BUILD)/bench/render.csv \
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
@@ -94,6 +95,10 @@ $(BUILD)/demo.png: $(PACKAGE_FILES)
 
 $(BUILD)/editor.png: $(PACKAGE_FILES)
 	$(EDITOR) --screenshot $@
+
+# The animation editor's chapter shows the window with the demo film, a node with keys selected.
+$(BUILD)/animation-editor.png: $(PACKAGE_FILES)
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.editor.animation_figure $@
 
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
 BENCHMARKS := qde.bench.compile qde.bench.render qde.bench.speed_error qde.bench.hard_cases \

@@ -148,7 +148,8 @@ def ruler_ticks(axis, width, unit="seconds", fps=30.0, beat=None, beats_per_bar=
                                     spacing)
     low, high = sorted((axis.value(0.0), axis.value(float(width))))
     ticks = []
-    for i in range(math.ceil(low / minor - 1e-9), math.floor(high / minor + 1e-9) + 1):
+    first, last = math.ceil(low / minor - 1e-9), math.floor(high / minor + 1e-9)
+    for i in range(first, last + 1):
         time = i * minor
         major = abs(time / step - round(time / step)) < 1e-6
         ticks.append(Tick(time, name(time) if major else "", major))
@@ -437,7 +438,19 @@ UNITS = ("seconds", "frames", "bars")
 @<Draw a ruler and a playhead@>
 
 
-class TimelinePanel(QtWidgets.QWidget):
+@<Play the time line from a panel with a transport bar above the track@>
+
+
+@<Remember the state of a drag on the track@>
+
+
+@<Draw the track and turn the mouse on it into commands@>@| DEFAULT_CLIP_SECONDS UNITS RULER_HEIGHT @}
+
+The panel holds the transport and the track view; the track view draws
+and edits the time line.
+
+@d Play the time line from a panel with a transport bar above the track
+@{class TimelinePanel(QtWidgets.QWidget):
     """The transport bar above the track view; it plays the time line."""
 
     status_message = Signal(str)
@@ -459,13 +472,10 @@ class TimelinePanel(QtWidgets.QWidget):
 
     @<Make the current scene follow the playhead into a clip@>
 
-    @<Show the playhead's time and the units the time line offers@>
+    @<Show the playhead's time and the units the time line offers@>@| TimelinePanel @}
 
-
-@<Remember the state of a drag on the track@>
-
-
-class TrackView(QtWidgets.QWidget):
+@d Draw the track and turn the mouse on it into commands
+@{class TrackView(QtWidgets.QWidget):
     """The ruler, the loop range, the clips and the playhead of the time line."""
 
     status_message = Signal(str)
@@ -490,7 +500,7 @@ class TrackView(QtWidgets.QWidget):
 
     @<Add a clip of a scene dropped on the track@>
 
-    @<Run a command of the time line, or say why it was refused@>@| TimelinePanel TrackView DEFAULT_CLIP_SECONDS UNITS @}
+    @<Run a command of the time line, or say why it was refused@>@| TrackView @}
 
 The transport bar is one row: the play button, the time, the unit.  Its
 widgets take no keyboard focus, so the keys stay with the track view,
@@ -710,7 +720,14 @@ follows the time line, whose changes it draws, and the playhead.
     self.destroyed.connect(lambda *_: [signal.disconnect(observer)
                                        for signal, observer in followed])
 
-def _timeline_changed(self):
+@<Follow the time line and the playhead on the track@>@}
+
+A change of the time line may take the selected clip away (an undo of its
+move puts the clip of before back), and it may make the time line longer,
+which a framed view follows.
+
+@d Follow the time line and the playhead on the track
+@{def _timeline_changed(self):
     if self.selected not in self.document.project.timeline.clips:
         self.selected = None
     if self._fitting:
@@ -765,8 +782,9 @@ def _draw_clip(self, painter, clip):
 
 @<Draw the loop range and its handles@>@}
 
-The loop range is a shaded band over the ruler and the track, with a
-handle, a small triangle, at each end of it in the ruler.  While the user
+The loop range is a band over the ruler and, lighter, over the track, so
+that the colours of the clips still show, with a line and a handle, a
+small triangle, at each of its ends.  While the user
 draws or moves it, the band shows the range of the drag.
 
 @d Draw the loop range and its handles
@@ -775,8 +793,11 @@ draws or moves it, the band shows the range of the drag.
     if loop is None:
         return
     left, right = (self.axis.pixel(t) for t in loop)
-    painter.fillRect(QtCore.QRectF(left, 0, right - left, self.height()),
-                     QtGui.QColor(255, 196, 0, 40))
+    painter.fillRect(QtCore.QRectF(left, 0, right - left, RULER_HEIGHT),
+                     QtGui.QColor(255, 196, 0, 70))
+    painter.fillRect(QtCore.QRectF(left, RULER_HEIGHT, right - left,
+                                   self.height() - RULER_HEIGHT),
+                     QtGui.QColor(255, 196, 0, 18))
     painter.setPen(QtGui.QPen(QtGui.QColor(255, 196, 0), 1))
     painter.setBrush(QtGui.QColor(255, 196, 0))
     for x, side in ((left, 1), (right, -1)):
@@ -898,12 +919,7 @@ middle button pans in both.
     elif point.y() < RULER_HEIGHT:
         self._press_ruler(point, shift)
     else:
-        clip, part = self._clip_at(point)
-        self.selected = clip
-        if clip is not None:
-            self._drag = _TrackDrag("clip", point, clip=clip, origin=clip, part=part,
-                                    token=self.document.gesture())
-        self.update()
+        self._press_track(point)
 
 def mouseMoveEvent(self, event):
     point = event.pos()
@@ -993,6 +1009,14 @@ than three pixels selects and changes nothing.
                                     merge_key=("clip", drag.token))) is not None:
         drag.clip = self.selected = changed
 
+def _press_track(self, point):
+    clip, part = self._clip_at(point)
+    self.selected = clip
+    if clip is not None:
+        self._drag = _TrackDrag("clip", point, clip=clip, origin=clip, part=part,
+                                token=self.document.gesture())
+    self.update()
+
 def _show_cursor(self, point):
     part = self._clip_at(point)[1]
     shape = (Qt.CursorShape.SizeHorCursor if part in ("start", "end")
@@ -1006,7 +1030,8 @@ the key first, as the node graph does (chapter~\ref{chap:graph-view}).
 
 @d Take the keys of the track view
 @{def event(self, event):
-    if event.type() == QtCore.QEvent.Type.ShortcutOverride and self._key_action(event):
+    claimed = QtCore.QEvent.Type.ShortcutOverride
+    if event.type() == claimed and self._key_action(event):
         event.accept()
         return True
     return super().event(event)
@@ -1053,7 +1078,8 @@ def frame_all(self):
     self._fitting = True
     length = max(self.document.project.timeline.length, 10.0)
     margin = length / 20
-    self.axis = Axis.framing(-margin, length + margin, 0.0, float(max(self.width(), 100)))
+    self.axis = Axis.framing(-margin, length + margin, 0.0,
+                             float(max(self.width(), 100)))
     self.update()
 
 def resizeEvent(self, event):
@@ -1210,34 +1236,46 @@ grey, there are none.  Its tool tip says the same in words.
         self.setToolTip(KEY_TIPS[state])
         self.update()
 
-    def paintEvent(self, event):
-        super().paintEvent(event)
-        painter = QtGui.QPainter(self)
-        painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing)
-        gold = QtGui.QColor(240, 190, 40)
-        colour = gold if self.state != "none" else QtGui.QColor(140, 140, 140)
-        centre, size = QtCore.QPointF(self.rect().center()) + QtCore.QPointF(0.5, 0.5), 6
-        diamond = diamond_polygon(centre, size)
-        painter.setPen(QtGui.QPen(colour, 1.5))
-        painter.setBrush(gold if self.state == "here" else Qt.BrushStyle.NoBrush)
+    @<Paint the diamond of a key button@>
+
+
+@<Draw a diamond@>@| KeyButton show_state @}
+
+A key button paints over the tool button's own frame, which shows the
+hover and the press: the diamond, its half on the side where there are
+keys, or the dot of a key before and after.
+
+@d Paint the diamond of a key button
+@{def paintEvent(self, event):
+    super().paintEvent(event)
+    painter = QtGui.QPainter(self)
+    painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing)
+    gold = QtGui.QColor(240, 190, 40)
+    colour = gold if self.state != "none" else QtGui.QColor(140, 140, 140)
+    centre = QtCore.QPointF(self.rect().center()) + QtCore.QPointF(0.5, 0.5)
+    size = 6
+    diamond = diamond_polygon(centre, size)
+    painter.setPen(QtGui.QPen(colour, 1.5))
+    painter.setBrush(gold if self.state == "here" else Qt.BrushStyle.NoBrush)
+    painter.drawPolygon(diamond)
+    half = {"before": -1, "after": 1}.get(self.state)
+    if half is not None:
+        painter.setClipRect(QtCore.QRectF(centre.x() - (size if half < 0 else 0),
+                                          0, size, self.height()))
+        painter.setBrush(gold)
         painter.drawPolygon(diamond)
-        half = {"before": -1, "after": 1}.get(self.state)
-        if half is not None:
-            painter.setClipRect(QtCore.QRectF(centre.x() - (size if half < 0 else 0),
-                                              0, size, self.height()))
-            painter.setBrush(gold)
-            painter.drawPolygon(diamond)
-        elif self.state == "between":
-            painter.setBrush(gold)
-            painter.drawEllipse(centre, 1.8, 1.8)
-        painter.end()
+    elif self.state == "between":
+        painter.setBrush(gold)
+        painter.drawEllipse(centre, 1.8, 1.8)
+    painter.end()@}
 
-
-def diamond_polygon(centre, size):
+@d Draw a diamond
+@{def diamond_polygon(centre, size):
     """A diamond of half-diagonal size about centre."""
     x, y = centre.x(), centre.y()
     return QtGui.QPolygonF([QtCore.QPointF(x, y - size), QtCore.QPointF(x + size, y),
-                            QtCore.QPointF(x, y + size), QtCore.QPointF(x - size, y)])@| KeyButton show_state diamond_polygon @}
+                            QtCore.QPointF(x, y + size),
+                            QtCore.QPointF(x - size, y)])@| diamond_polygon @}
 
 The row of an animatable input is its editor with the key button on the
 right.  The buttons are made with the page, so a new page starts with
@@ -1303,8 +1341,9 @@ key.
     if not node.curves.get(name):
         return super()._edit(name, value, merge_key)
     try:
-        self.document.do(animation.key_value(self.document.scene, node.id, name, value,
-                                             scene_time(self.document), merge_key))
+        self.document.do(animation.key_value(
+            self.document.scene, node.id, name, value, scene_time(self.document),
+            merge_key))
     except (GraphError, CurveError) as error:
         self.status_message.emit(str(error))
         self.editors[name].show_value(self._value(node, name))@}
@@ -1392,7 +1431,29 @@ INTERPOLATION_KEYS = {"constant": "C", "linear": "L", "smooth": "S", "bezier": "
 @<Remember the state of a drag of keys@>
 
 
-class KeyView(QtWidgets.QWidget):
+@<Show, select and edit the keys of the selected node@>
+
+
+@<Group selected keys by their channel@>
+
+
+@<Draw keys, boxes and the names of channels@>
+
+
+@<Write copied keys as text and read them back@>
+
+
+@<Draw the rows and diamonds of the dope sheet@>
+
+
+@<Draw one channel as a curve with its keys and handles@>@| KEYS_MIME_TYPE INTERPOLATION_KEYS @}
+
+The two views are one class with two subclasses, which differ in their
+vertical axis, in where they draw their keys, and in a few gestures of
+their own.
+
+@d Show, select and edit the keys of the selected node
+@{class KeyView(QtWidgets.QWidget):
     """What the dope sheet and the curve view share: the selected node's keys on
     a time axis, selected, moved, retimed and copied through SetCurves."""
 
@@ -1417,22 +1478,7 @@ class KeyView(QtWidgets.QWidget):
 
     @<Zoom and pan the time of a view of keys@>
 
-    @<Run a key edit as one SetCurves, or say why it was refused@>
-
-
-@<Group selected keys by their channel@>
-
-
-@<Draw keys, boxes and the names of channels@>
-
-
-@<Write copied keys as text and read them back@>
-
-
-@<Draw the rows and diamonds of the dope sheet@>
-
-
-@<Draw one channel as a curve with its keys and handles@>@| KeyView KEYS_MIME_TYPE INTERPOLATION_KEYS @}
+    @<Run a key edit as one SetCurves, or say why it was refused@>@| KeyView @}
 
 A selected key is named by its channel and its index in the channel's
 curve.  Indices stay valid through a move, since moved keys keep their
@@ -1450,7 +1496,7 @@ without a key.
     self._drag = self._pan = self._message = None
     self._fitting = True
     self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
-    self.setMinimumSize(240, 120)
+    self.setMinimumSize(240, 190)
     self.setContextMenuPolicy(Qt.ContextMenuPolicy.PreventContextMenu)
     timeline = document.project.timeline
     followed = [(document.changed, self._model_changed),
@@ -1467,7 +1513,10 @@ without a key.
 def set_unit(self, unit):
     """Show the ruler in 'seconds', 'frames' or 'bars'."""
     self.unit = unit
-    self.update()@| set_unit @}
+    self.update()
+
+def sizeHint(self):
+    return QtCore.QSize(640, 220)@| set_unit @}
 
 @d Follow the selected node and its curves
 @{def curves(self):
@@ -1560,7 +1609,17 @@ def _press(self, point):
     """Start a gesture of the view's own at point; True if it did."""
     return False
 
-def _press_key(self, point, key, toggled):
+@<Select a pressed key and start moving it, or start a box@>
+
+@<Follow the mouse while a gesture on keys is under way@>@}
+
+A press on a key makes it the selection, unless it is selected already;
+with Ctrl or Shift it goes in or out of the selection.  A press on a
+selected key starts a move of all selected keys, and tells the view which
+channel was pressed.
+
+@d Select a pressed key and start moving it, or start a box
+@{def _press_key(self, point, key, toggled):
     if key is None:
         if not toggled:
             self.selected = set()
@@ -1576,9 +1635,7 @@ def _press_key(self, point, key, toggled):
                               self.document.gesture())
 
 def _chosen(self, channel):
-    """Called when a key of channel is pressed."""
-
-@<Follow the mouse while a gesture on keys is under way@>@}
+    """Called when a key of channel is pressed."""@}
 
 @d Follow the mouse while a gesture on keys is under way
 @{def mouseMoveEvent(self, event):
@@ -1659,7 +1716,8 @@ def delete_selected(self):
     curves, selected = self.curves(), self.selected
     self.selected = set()
     self._edit(lambda: {c: curves[c].without_keys(indices)
-                        for c, indices in by_channel(selected).items()}, "Delete Keys")
+                        for c, indices in by_channel(selected).items()},
+               "Delete Keys")
 
 def show_menu(self, point):
     """The menu of the selected keys: their interpolation, and Delete."""
@@ -1701,7 +1759,10 @@ the same time; the pasted keys are selected afterwards.
         data.setText(text)
         QtWidgets.QApplication.clipboard().setMimeData(data)
 
-def paste(self):
+@<Paste the keys on the clipboard at the playhead@>@| copy @}
+
+@d Paste the keys on the clipboard at the playhead
+@{def paste(self):
     """Paste the keys on the clipboard at the playhead."""
     data = QtWidgets.QApplication.clipboard().mimeData()
     node = selected_node(self.document)
@@ -1725,7 +1786,7 @@ def paste(self):
         return {channel: found[channel] for channel, _ in pasted}
     if self._edit(changed, "Paste Keys"):
         curves = self.curves()
-        self.selected = {(c, curves[c].index_at(t)) for c, t in pasted}@| copy paste @}
+        self.selected = {(c, curves[c].index_at(t)) for c, t in pasted}@| paste @}
 
 The text is a small JSON document, like the clipboard's nodes.
 
@@ -1743,7 +1804,14 @@ The text is a small JSON document, like the clipboard's nodes.
     return json.dumps({"qde": "keys", "keys": entries}, indent=1)
 
 
-def read_copied_keys(text):
+@<Read copied keys from clipboard text@>@| copied_keys_text @}
+
+Reading takes each entry apart and makes a curve of each key alone, which
+runs the checks of a key (a finite time and value, a known interpolation,
+handles of the right sign) before anything is pasted.
+
+@d Read copied keys from clipboard text
+@{def read_copied_keys(text):
     """[(channel, Key)] of clipboard text; CurveError when it holds no keys."""
     nothing = CurveError("the clipboard holds no QDE keys")
     try:
@@ -1769,7 +1837,7 @@ def _pair(value):
 def animatable_sizes(node):
     """{input: number of components} of node's animatable inputs."""
     return {parameter.name: parameter.size for parameter in node.definition.parameters
-            if parameter.type in ANIMATABLE_TYPES}@| copied_keys_text read_copied_keys animatable_sizes @}
+            if parameter.type in ANIMATABLE_TYPES}@| read_copied_keys animatable_sizes @}
 
 The views answer their keys while they have the keyboard, and claim
 those that the window's menus also have (Del, Ctrl+C, Ctrl+V, Ctrl+A)
@@ -1777,7 +1845,8 @@ before the menus see them.
 
 @d Take the keys of a view of keys
 @{def event(self, event):
-    if event.type() == QtCore.QEvent.Type.ShortcutOverride and self._key_action(event):
+    claimed = QtCore.QEvent.Type.ShortcutOverride
+    if event.type() == claimed and self._key_action(event):
         event.accept()
         return True
     return super().event(event)
@@ -1921,9 +1990,9 @@ the curve view; a press in the ruler moves the playhead.
 
     @<Paint the dope sheet@>@| DopeSheet channel_chosen row_middle @}
 
-Painting draws the label column, the ruler, stripes for the rows, the
-keys as diamonds, selected ones white, the box of a box selection and
-the playhead at the scene time.
+Painting draws the label column, headed by the node's id, the ruler,
+stripes for the rows, the keys as diamonds, selected ones white, the box
+of a box selection and the playhead at the scene time.
 
 @d Paint the dope sheet
 @{def paintEvent(self, event):
@@ -1933,6 +2002,10 @@ the playhead at the scene time.
     curves, left = self.curves(), self.TIME_LEFT
     painter.fillRect(0, 0, left, self.height(), QtGui.QColor(52, 52, 56))
     painter.fillRect(left, 0, self.width(), RULER_HEIGHT, QtGui.QColor(58, 58, 62))
+    node = selected_node(self.document)
+    painter.setPen(QtGui.QColor(150, 150, 156))
+    painter.drawText(QtCore.QRectF(8, 0, left - 12, RULER_HEIGHT),
+                     int(Qt.AlignmentFlag.AlignVCenter), node.id if node else "")
     if not curves:
         painter.setPen(QtGui.QColor(150, 150, 150))
         painter.drawText(self.rect().adjusted(left + 10, RULER_HEIGHT, 0, 0),
@@ -1947,7 +2020,7 @@ the playhead at the scene time.
         painter.drawText(QtCore.QRectF(8, y - self.ROW_HEIGHT / 2, left - 12,
                                        self.ROW_HEIGHT),
                          int(Qt.AlignmentFlag.AlignVCenter),
-                         channel_label(selected_node(self.document), channel))
+                         channel_label(node, channel))
     painter.setClipRect(left, 0, self.width() - left, self.height())
     draw_ticks(painter, self.axis, self.width(), RULER_HEIGHT, self.unit,
                self.document.project.timeline)
@@ -2019,27 +2092,7 @@ the left handle, at least 0 for the right), through
         self.values = Axis(0.0, -60.0, 200.0)
         super().__init__(document, parent)
 
-    def show_channel(self, channel):
-        """Show the channel (input, component) of the selected node."""
-        self.channel = channel
-        self.selected = {key for key in self.selected if key[0] == channel}
-        self.frame_all()
-
-    def shown_channel(self):
-        """The channel shown: the chosen one, else the node's first; None if none."""
-        curves = self.curves()
-        return self.channel if self.channel in curves else next(iter(curves), None)
-
-    def _node_changed(self):
-        self.channel = None
-
-    def key_points(self):
-        channel = self.shown_channel()
-        if channel is None:
-            return {}
-        return {(channel, index): QtCore.QPointF(self.axis.pixel(key.time),
-                                                 self.values.pixel(key.value))
-                for index, key in enumerate(self.curves()[channel].keys)}
+    @<Choose the channel that the curve view shows@>
 
     @<Find the tangent handles of the selected keys@>
 
@@ -2047,7 +2100,33 @@ the left handle, at least 0 for the right), through
 
     @<Zoom, pan and frame both axes of the curve view@>
 
-    @<Paint the curve view@>@| CurveView show_channel shown_channel @}
+    @<Paint the curve view@>@| CurveView @}
+
+The channel shown is the one chosen, while the selected node has it, and
+the node's first otherwise; a new node starts again from its first.
+
+@d Choose the channel that the curve view shows
+@{def show_channel(self, channel):
+    """Show the channel (input, component) of the selected node."""
+    self.channel = channel
+    self.selected = {key for key in self.selected if key[0] == channel}
+    self.frame_all()
+
+def shown_channel(self):
+    """The channel shown: the chosen one, else the node's first; None if none."""
+    curves = self.curves()
+    return self.channel if self.channel in curves else next(iter(curves), None)
+
+def _node_changed(self):
+    self.channel = None
+
+def key_points(self):
+    channel = self.shown_channel()
+    if channel is None:
+        return {}
+    return {(channel, index): QtCore.QPointF(self.axis.pixel(key.time),
+                                             self.values.pixel(key.value))
+            for index, key in enumerate(self.curves()[channel].keys)}@| show_channel shown_channel @}
 
 @d Find the tangent handles of the selected keys
 @{def handle_points(self):
@@ -2061,11 +2140,11 @@ the left handle, at least 0 for the right), through
         key = keys[index]
         sides = []
         if index + 1 < len(keys) and key.interpolation == "bezier":
-            sides.append(("right", key.right or ((keys[index + 1].time - key.time) / 3,
-                                                 0.0)))
+            third = (keys[index + 1].time - key.time) / 3
+            sides.append(("right", key.right or (third, 0.0)))
         if index > 0 and keys[index - 1].interpolation == "bezier":
-            sides.append(("left", key.left or (-(key.time - keys[index - 1].time) / 3,
-                                               0.0)))
+            third = (key.time - keys[index - 1].time) / 3
+            sides.append(("left", key.left or (-third, 0.0)))
         for side, (dt, dv) in sides:
             found[channel, index, side] = (
                 self._point(key.time, key.value),
@@ -2163,7 +2242,13 @@ names its channel in the corner.
     draw_playhead(painter, self.axis.pixel(scene_time(self.document)), self.height())
     painter.end()
 
-def _paint_channel(self, painter, channel):
+@<Paint the curve of a channel with its handles and keys@>@}
+
+The curve is drawn over the whole width, beyond the keys too, where it
+holds or cycles; the handles go under the keys, which stay on top.
+
+@d Paint the curve of a channel with its handles and keys
+@{def _paint_channel(self, painter, channel):
     curve = self.curves()[channel]
     line = QtGui.QPolygonF([self._point(self.axis.value(x),
                                         curve.value(self.axis.value(x)))
@@ -2229,11 +2314,17 @@ of the test harness, with real clicks, key presses and mouse drags:
   L makes the first key linear, and the curve then has the value of a
   straight line between the keys; undoing everything gives the project's
   text of the start, byte for byte;
+\item in the curve view, a drag of the automatic handle of a Bézier key
+  sets the handle and bends the curve, a drag of a key moves it in value,
+  a box selects keys, Ctrl+C and Ctrl+V copy them to the playhead, Del
+  removes them; each is one undo step;
 \item in the time line, two scenes dragged from the scene tree and dropped
   on the track become clips; a clip is moved and trimmed at both ends by
   drags, each one undo step, a trim from the start keeping the picture in
   place; a move onto the other clip is refused with the reason in the
-  status bar; Del removes a clip; undo gives back the start;
+  status bar; a Shift drag in the ruler sets the loop range, and a press
+  there moves the playhead; Del removes a clip; undo gives back the
+  start;
 \item with the keyboard in the time line, → and ← move the playhead by one
   frame, End and Home go to the ends, Shift+→ goes to the next key, and
   Space plays by the clock and pauses.
@@ -2258,6 +2349,9 @@ the time line, key buttons, dope sheet and curve view with real mouse and keys."
 @<Test keys set in the parameter view and edited in the dope sheet@>
 
 
+@<Test the curve view's handles, moves in value, box, copy and paste@>
+
+
 @<Test clips dropped, moved, trimmed and refused on the time line@>
 
 
@@ -2280,6 +2374,7 @@ from qde.editor.scene_tree import SCENE_MIME_TYPE, SceneTree
 from qde.editor.timeline import TimelinePanel
 from qde.editor.timing import (Axis, clip_part, dragged_clip, frame_step, looped,
                                neighbour_time, ruler_ticks, time_text)
+from qde.model.curves import Curve, Key
 from qde.model.project import project_document
 
 DEMO = Path(__file__).resolve().parent.parent / "qde" / "projects" / "demo.json"
@@ -2324,7 +2419,13 @@ def test_the_ruler_has_round_steps_in_seconds_frames_and_bars():
     assert time_text(2.0, "frames", fps=24.0) == "frame 48"
 
 
-def test_the_playhead_steps_to_frame_boundaries_and_loops():
+@<Test the steps of the playhead and the loop@>@}
+
+A step from a time between two frames goes to the nearer boundary on its
+side; a step left from frame 0 stays there.
+
+@d Test the steps of the playhead and the loop
+@{def test_the_playhead_steps_to_frame_boundaries_and_loops():
     assert frame_step(1.0, 30.0, 1) == pytest.approx(31 / 30)
     assert frame_step(1.01, 30.0, -1) == pytest.approx(1.0)
     assert frame_step(1.01, 30.0, 1) == pytest.approx(31 / 30)
@@ -2343,7 +2444,8 @@ keeps at least one frame.
 @{def test_a_clip_has_two_edges_and_a_body_and_a_trim_keeps_the_picture():
     assert [clip_part(x, 100, 200) for x in (99, 101, 150, 198)] == [
         None, "start", "body", "end"]
-    assert [clip_part(x, 100, 106) for x in (101, 103, 105)] == ["start", "body", "end"]
+    assert [clip_part(x, 100, 106) for x in (101, 103, 105)] == [
+        "start", "body", "end"]
     start, duration, offset = dragged_clip(2.0, 4.0, 0.5, "start", 1.0, 1 / 30)
     assert (start, duration, offset) == (3.0, 3.0, 1.5)
     local = lambda t, s, o: t - s + o  # noqa: E731
@@ -2428,7 +2530,8 @@ half way between the keys is half way between their values.
 
 @d Move the later key in the dope sheet and make the earlier one linear
 @{sheet = shown(qtbot, DopeSheet(document))
-late, early = sheet.key_points()[("radius", 0), 1], sheet.key_points()[("radius", 0), 0]
+points = sheet.key_points()
+late, early = points[("radius", 0), 1], points[("radius", 0), 0]
 target = QtCore.QPointF(sheet.axis.pixel(2.0), late.y())
 drag(surface(sheet), late.toPoint(), target.toPoint())
 sphere = document.scene.graph.node("sphere")
@@ -2441,6 +2544,57 @@ assert sphere.curves["radius"][0].keys[0].interpolation == "linear"
 assert sphere.value_at("radius", 1.5) == pytest.approx(1.5)
 assert sphere.value_at("radius", 1.25) == pytest.approx(1.25)@}
 
+The curve view is tested on a curve of two keys made by a command, the
+first a Bézier key with automatic handles.  Its right handle, dragged 40
+pixels up, gets the value of those pixels and lifts the curve after the
+key; the second key, dragged 30 pixels down, loses the value of those
+pixels and stays at its time.
+
+@d Test the curve view's handles, moves in value, box, copy and paste
+@{def test_the_curve_view_moves_handles_and_keys_and_copies_keys(qtbot, document):
+    original = text(document)
+    document.do(animation.SetCurves(document.scene, {("sphere", "radius", 0): Curve((
+        Key(0.0, 1.0, "bezier"), Key(2.0, 2.0)))}, "Keys"))
+    view = shown(qtbot, CurveView(document), 700, 320)
+    sphere = document.scene.graph.node("sphere")
+    before = sphere.value_at("radius", 0.5)
+    click(qtbot, view, view.key_points()[("radius", 0), 0].toPoint())
+    ((handle, (_, end)),) = view.handle_points().items()
+    assert handle == (("radius", 0), 0, "right")
+    drag(surface(view), end.toPoint(), end.toPoint() - QtCore.QPoint(0, 40))
+    rise = 40 / abs(view.values.scale)
+    (curve,) = sphere.curves["radius"]
+    assert curve.keys[0].right == pytest.approx((2 / 3, rise), abs=0.02)
+    assert sphere.value_at("radius", 0.5) > before
+    assert document.history.undo_text == "Move Handle"
+    late = view.key_points()[("radius", 0), 1].toPoint()
+    drag(surface(view), late, late + QtCore.QPoint(0, 30))
+    key = sphere.curves["radius"][0].keys[1]
+    assert key.time == 2.0
+    assert key.value == pytest.approx(2.0 - 30 / abs(view.values.scale), abs=1e-6)
+    @<Box-select, copy, paste and delete keys in the curve view@>
+    while document.undo():
+        pass
+    assert text(document) == original@}
+
+A box from the top left corner to the bottom right one selects both keys;
+pasted at the playhead at 5 seconds, they make keys at 5 and 7, which Del
+removes again.
+
+@d Box-select, copy, paste and delete keys in the curve view
+@{drag(surface(view), QtCore.QPoint(2, 30), QtCore.QPoint(698, 318))
+assert view.selected == {(("radius", 0), 0), (("radius", 0), 1)}
+view.setFocus()
+qtbot.keyClick(view, Qt.Key.Key_C, Qt.KeyboardModifier.ControlModifier)
+document.set_time(5.0)
+qtbot.keyClick(view, Qt.Key.Key_V, Qt.KeyboardModifier.ControlModifier)
+keys = sphere.curves["radius"][0].keys
+assert [k.time for k in keys] == [0.0, 2.0, 5.0, 7.0]
+assert keys[2].right == keys[0].right and keys[3].value == keys[1].value
+assert view.selected == {(("radius", 0), 2), (("radius", 0), 3)}
+qtbot.keyClick(view, Qt.Key.Key_Delete)
+assert [k.time for k in sphere.curves["radius"][0].keys] == [0.0, 2.0]@}
+
 The time line starts without clips here, the new document's one clip
 removed, so that two scenes can be dropped where the test wants them.  The
 drop is the drag enter, move and drop events that Qt sends, carrying what
@@ -2451,7 +2605,8 @@ so that a pixel is less than a frame.
 @d Test clips dropped, moved, trimmed and refused on the time line
 @{def drop_scene(tree, track, name, time):
     """Drag the scene called name from the tree onto the track at time."""
-    item = tree.findItems(name, Qt.MatchFlag.MatchExactly | Qt.MatchFlag.MatchRecursive)
+    match = Qt.MatchFlag.MatchExactly | Qt.MatchFlag.MatchRecursive
+    item = tree.findItems(name, match)
     data = tree.mimeData(item)
     assert data.hasFormat(SCENE_MIME_TYPE)
     point, copy = track.point_at(time), Qt.DropAction.CopyAction
@@ -2480,11 +2635,13 @@ def test_clips_are_dropped_moved_trimmed_and_refused(qtbot, document):
     @<Move and trim the first clip, and refuse a move onto the second@>
     qtbot.keyClick(track, Qt.Key.Key_Delete)
     assert [c.scene.name for c in timeline.clips] == ["Intro"]
+    steps = 0
     while document.undo():
-        pass
-    assert text(document) == original@}
+        steps += 1
+    assert steps == 10 and text(document) == original@}
 
-Each drag is one step of the history; the trim of the start keeps the
+Each drag is one step of the history (ten steps in all, from the two new
+scenes to the deleted clip); the trim of the start keeps the
 local time of the clip's last frame.  The move that would overlap the
 second clip says so and leaves the first where it was.
 
@@ -2508,6 +2665,11 @@ assert clip.local_time(6.0) == pytest.approx(local)
 middle = track.clip_rect(clip).center()
 drag(surface(track), middle, middle + way(4.0), steps=1)
 assert timeline.clips[0] is clip and "overlap" in panel.messages[-1]
+drag(surface(track), track.point_at(2.0, "ruler"), track.point_at(4.0, "ruler"),
+     modifier=SHIFT)
+assert timeline.loop == (2.0, 4.0) and document.history.undo_text == "Set loop"
+click(qtbot, track, track.point_at(3.0, "ruler"))
+assert document.time == 3.0
 click(qtbot, track, track.clip_rect(timeline.clips[1]).center())@}
 
 The keys of the transport are given to the time line, as the user gives
@@ -2540,3 +2702,119 @@ second of playing moves the playhead by about that.
     qtbot.wait(200)
     qtbot.keyClick(track, Qt.Key.Key_Space)
     assert not panel.is_playing and 0.6 < document.time < 1.5@}
+
+\section{The picture of this chapter}
+\label{sec:animation-figure}
+
+The picture at the start of this chapter is made by \texttt{make pdf}
+with a small program of its own, \texttt{python -m
+qde.editor.animation\_figure PNG}, which does what a user would do to get
+the same view: it opens the demo film in the editor's window, with
+settings and a recovery folder of its own as the editor's screenshot run
+has, selects the node with the most keys, moves the playhead into the
+node's clip, sets a loop range over that clip (a command, in a document
+that is never saved), shows in the curve view the channel with the most
+keys, selects its keys so that their tangent handles show, waits until the
+render view has refined its picture, and writes a picture of the window.
+Without a display it starts a virtual X server of its own.
+
+@o qde/editor/animation_figure.py
+@{"""python -m qde.editor.animation_figure PNG [PROJECT]: the editor with a film (the
+demo's by default) at a moment of it, the node with the most keys selected."""
+
+@<Imports of the animation figure@>
+
+DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
+
+
+def main(argv=None):
+    """Write the picture of the animation editor to the PNG named in argv."""
+    path, *project = sys.argv[1:] if argv is None else argv
+    server = None
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        server = VirtualDisplay()
+    try:
+        return _shoot(Path(path), Path(project[0]) if project else DEMO)
+    finally:
+        if server is not None:
+            server.stop()
+
+
+@<Open the demo film and show the node with the most keys@>
+
+
+@<Find the moment of the film that the picture shows@>
+
+
+@<Show the moment of the film in the window@>
+
+
+if __name__ == "__main__":
+    sys.exit(main())@}
+
+@d Open the demo film and show the node with the most keys
+@{def _shoot(path, project):
+    use_gl33_core()
+    application = QtWidgets.QApplication(sys.argv[:1])
+    folder = tempfile.TemporaryDirectory()
+    settings = QtCore.QSettings(f"{folder.name}/editor.ini",
+                                QtCore.QSettings.Format.IniFormat)
+    window = MainWindow(settings, Recovery(folder.name))
+    window.show()
+    if not window.open_file(project):
+        return 1
+    _show_moment(window)
+    deadline = time.monotonic() + 120
+    while not window.render_view.is_refined and time.monotonic() < deadline:
+        application.processEvents(QtCore.QEventLoop.ProcessEventsFlag.AllEvents, 50)
+    partial = path.with_name(path.name + ".partial.png")
+    if not window.grab().save(str(partial)):
+        print(f"qde.editor.animation_figure: {path}: cannot be written",
+              file=sys.stderr)
+        return 1
+    os.replace(partial, path)
+    window.ask_save_changes = lambda: "discard"
+    window.close()
+    return 0@}
+
+The node shown is the one with the most keys of all scenes on the time
+line, and the channel the one of its channels with the most keys; the
+clip is the first one that shows the node's scene.  The playhead stands
+at two fifths of the clip.
+
+@d Find the moment of the film that the picture shows
+@{def _moment(project):
+    """(clip, node, channel) that the picture shows; (None, None, None) if the film
+    has no keys."""
+    found = []
+    for clip in project.timeline.clips:
+        for node in clip.scene.graph.nodes:
+            curves = node_curves(node)
+            if curves:
+                count = sum(len(curve.keys) for curve in curves.values())
+                channel = max(curves, key=lambda c: len(curves[c].keys))
+                found.append((count, clip, node, channel))
+    if not found:
+        return None, None, None
+    return max(found, key=lambda entry: entry[0])[1:]@}
+
+A film without keys still makes a picture, of its first clip, and the
+program says that the dope sheet and the curves are empty.
+
+@d Show the moment of the film in the window
+@{def _show_moment(window):
+    document = window.document
+    clip, node, channel = _moment(document.project)
+    if clip is None:
+        print("qde.editor.animation_figure: the film has no keys: the dope sheet "
+              "and the curves are empty", file=sys.stderr)
+        clip = document.project.timeline.clips[0]
+    document.set_time(clip.start + 0.4 * clip.duration)
+    document.select_scene(clip.scene)
+    document.do(animation.SetTimeline(document.project.timeline,
+                                      loop=(clip.start, clip.end)))
+    if node is not None:
+        document.select_nodes({node.id})
+        window.curve_view.show_channel(channel)
+        window.curve_view.select_all()
+        window.curve_view.frame_all()@}

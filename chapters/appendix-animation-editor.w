@@ -1,7 +1,7 @@
 \section{The animation editor's modules}
 \label{sec:animation-editor-boilerplate}
 
-The imports of the four modules of chapter~\ref{chap:animation-editor}.
+The imports of the modules of chapter~\ref{chap:animation-editor}.
 The arithmetic of \texttt{qde.editor.timing} needs nothing but the
 standard library; the widgets take Qt from its one door
 (section~\ref{sec:qt-door}) and the commands from the application layer.
@@ -52,3 +52,22 @@ from qde.editor.timing import (DRAG_THRESHOLD, Axis, film_time, ruler_ticks,
 from qde.model import GraphError
 from qde.model.curves import INTERPOLATIONS, Curve, CurveError, Key
 from qde.model.graph import ANIMATABLE_TYPES@}
+
+The picture's program opens the editor's window as the editor's command
+line does (section~\ref{sec:editor-start}).
+
+@d Imports of the animation figure
+@{import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import qde
+# qde.render chooses PyOpenGL's platform before OpenGL is imported
+import qde.render  # noqa: F401
+from qde.app import Recovery, animation
+from qde.editor.display import VirtualDisplay
+from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
+from qde.editor.timing import node_curves
+from qde.editor.window import MainWindow@}
