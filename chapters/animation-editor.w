@@ -1426,6 +1426,8 @@ SetCurves commands."""
 KEYS_MIME_TYPE = "application/x-qde-keys"
 KEY_REACH = 7
 INTERPOLATION_KEYS = {"constant": "C", "linear": "L", "smooth": "S", "bezier": "B"}
+INTERPOLATION_NAMES = {"constant": "Constant", "linear": "Linear", "smooth": "Smooth",
+                       "bezier": "Bézier"}
 
 
 @<Remember the state of a drag of keys@>
@@ -1446,7 +1448,7 @@ INTERPOLATION_KEYS = {"constant": "C", "linear": "L", "smooth": "S", "bezier": "
 @<Draw the rows and diamonds of the dope sheet@>
 
 
-@<Draw one channel as a curve with its keys and handles@>@| KEYS_MIME_TYPE INTERPOLATION_KEYS @}
+@<Draw one channel as a curve with its keys and handles@>@| KEYS_MIME_TYPE INTERPOLATION_KEYS INTERPOLATION_NAMES @}
 
 The two views are one class with two subclasses, which differ in their
 vertical axis, in where they draw their keys, and in a few gestures of
@@ -1709,7 +1711,7 @@ no longer animated and has its own value again.
     curves = self.curves()
     self._edit(lambda: {c: curves[c].with_interpolation(indices, interpolation)
                         for c, indices in by_channel(self.selected).items()},
-               f"Set {interpolation.capitalize()} Interpolation")
+               f"Set {INTERPOLATION_NAMES[interpolation]} Interpolation")
 
 def delete_selected(self):
     """Remove the selected keys."""
@@ -1725,7 +1727,7 @@ def show_menu(self, point):
     used = {curves[c].keys[i].interpolation for c, i in self.selected}
     menu = QtWidgets.QMenu(self)
     for interpolation in INTERPOLATIONS:
-        action = menu.addAction(interpolation.capitalize())
+        action = menu.addAction(INTERPOLATION_NAMES[interpolation])
         action.setShortcut(QtGui.QKeySequence(INTERPOLATION_KEYS[interpolation]))
         action.setCheckable(True)
         action.setChecked(used == {interpolation})
@@ -2327,7 +2329,12 @@ of the test harness, with real clicks, key presses and mouse drags:
   start;
 \item with the keyboard in the time line, → and ← move the playhead by one
   frame, End and Home go to the ends, Shift+→ goes to the next key, and
-  Space plays by the clock and pauses.
+  Space plays by the clock and pauses;
+\item in the editor's window, the Playback menu has the transport's
+  actions and → works in the render view; a channel chosen in the dope
+  sheet is the curve view's; the playhead entering a clip of another scene
+  makes it the current scene, and moving within the clip does not take
+  back a scene chosen since.
 \end{itemize}
 
 @o tests/test_animation_editor.py
@@ -2355,7 +2362,10 @@ the time line, key buttons, dope sheet and curve view with real mouse and keys."
 @<Test clips dropped, moved, trimmed and refused on the time line@>
 
 
-@<Test the keys of the transport@>@}
+@<Test the keys of the transport@>
+
+
+@<Test the panels joined in the editor's window@>@}
 
 @d Imports of the animation editor tests
 @{import json
@@ -2366,7 +2376,7 @@ from pathlib import Path
 import pytest
 from harness import drag
 
-from qde.app import Document, animation, commands
+from qde.app import Document, Recovery, animation, commands
 from qde.editor.key_buttons import KeyedParameterView
 from qde.editor.key_views import CurveView, DopeSheet
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets
@@ -2374,6 +2384,8 @@ from qde.editor.scene_tree import SCENE_MIME_TYPE, SceneTree
 from qde.editor.timeline import TimelinePanel
 from qde.editor.timing import (Axis, clip_part, dragged_clip, frame_step, looped,
                                neighbour_time, ruler_ticks, time_text)
+from qde.editor.window import MainWindow
+from qde.model import Clip
 from qde.model.curves import Curve, Key
 from qde.model.project import project_document
 
@@ -2818,3 +2830,37 @@ program says that the dope sheet and the curves are empty.
         window.curve_view.show_channel(channel)
         window.curve_view.select_all()
         window.curve_view.frame_all()@}
+
+The window is the editor's own, with settings and a recovery folder of
+the test's, as in the editor's tests (chapter~\ref{chap:editor}).
+
+@d Test the panels joined in the editor's window
+@{def test_the_window_joins_the_panels_and_follows_the_playhead(qtbot, tmp_path):
+    settings = QtCore.QSettings(str(tmp_path / "editor.ini"),
+                                QtCore.QSettings.Format.IniFormat)
+    window = MainWindow(settings, Recovery(tmp_path / "recovery"))
+    window.ask_save_changes = lambda: "discard"
+    qtbot.addWidget(window)
+    with qtbot.waitExposed(window):
+        window.show()
+    with qtbot.waitActive(window):
+        window.activateWindow()
+    document, scenes = window.document, window.document.project.scenes
+    assert [a.text() for a in window.playback_menu.actions()][:3] == [
+        "Play / Pause", "Go to Start", "Go to End"]
+    view = window.render_view
+    view.setFocus()
+    qtbot.keyClick(view, Qt.Key.Key_Right)
+    assert document.time == pytest.approx(1 / document.project.timeline.fps)
+    document.select_nodes({"point_light"})
+    document.do(animation.key_input(document.scene, "point_light", "position", 0.0))
+    click(qtbot, window.dope_sheet, QtCore.QPoint(20, round(
+        window.dope_sheet.row_middle(1))))
+    assert window.curve_view.shown_channel() == ("position", 1)
+    intro = document.do(commands.CreateScene(scenes, "Intro")).scene
+    document.do(animation.AddClip(document.project.timeline, Clip(intro, 10.0, 5.0)))
+    document.set_time(12.0)
+    assert document.scene is intro
+    document.select_scene(scenes.root)
+    document.set_time(12.5)
+    assert document.scene is scenes.root@}
