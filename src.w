@@ -34,6 +34,7 @@
 \InputIfFileExists{chapters/bib-speed.tex}{}{}
 \InputIfFileExists{chapters/bib-hard.tex}{}{}
 \InputIfFileExists{chapters/bib-editor.tex}{}{}
+\InputIfFileExists{chapters/bib-animation-editor.tex}{}{}
 \InputIfFileExists{chapters/bib-curves.tex}{}{}
 \end{thebibliography}
 

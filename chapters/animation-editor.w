@@ -33,6 +33,12 @@ The playhead is not part of the project: it is the document's
 \texttt{time}, set with \texttt{Document.set\_time}, like the current
 scene, and moving it is no undo step.
 
+The panels follow the conventions that users of animation programs bring
+along, those of Blender's animation editors \cite{blender-animation}:
+diamonds for keys, a dope sheet of channels and a graph of one channel
+with tangent handles, keys set with a button beside the value, Space to
+play, the arrows to step frames.
+
 The arithmetic of the panels, which time a pixel shows, where the ruler
 has its ticks, which frame comes next, is kept in a module without Qt,
 \texttt{qde.editor.timing}, and tested without a window, as the style of
