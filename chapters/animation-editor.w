@@ -331,7 +331,7 @@ panels edit.
 
 The keys of the dope sheet and the curve view are in scene time too, and
 the way back from a scene time to the film's, for the next key with
-Shift+→, is the inverse map through the same clip.
+Shift+$\rightarrow$, is the inverse map through the same clip.
 
 @d Find the scene time at the playhead
 @{def scene_time(document):
@@ -755,8 +755,11 @@ def set_axis(self, axis):
 
 Painting goes from the back to the front: the ruler with its ticks, the
 clips, the loop range over both, and the playhead over everything.  A
-clip's colour is chosen by its scene's name, so that the clips of one
-scene look alike and keep their colour from one run to the next.
+clip's colour is chosen by its scene's place in the scene tree, so that
+the clips of one scene look alike and keep their colour from one run to
+the next: the hue of the $i$-th scene is $20^\circ + 137.5^\circ\,i$, the golden
+angle, which keeps the hues of neighbours far apart however many scenes
+there are.
 
 @d Draw the ruler, the loop range, the clips and the playhead
 @{def paintEvent(self, event):
@@ -774,7 +777,7 @@ scene look alike and keep their colour from one run to the next.
 
 def _draw_clip(self, painter, clip):
     box = self.clip_rect(clip)
-    colour = scene_colour(clip.scene.name)
+    colour = scene_colour(list(self.document.project.scenes).index(clip.scene))
     painter.setBrush(colour)
     selected = clip is self.selected
     painter.setPen(QtGui.QPen(QtGui.QColor("white") if selected else colour.darker(),
@@ -851,9 +854,12 @@ def draw_playhead(painter, x, height):
                                          QtCore.QPointF(x, 8)]))
 
 
-def scene_colour(name):
-    """A light colour of its own for the clips of the scene called name."""
-    return QtGui.QColor.fromHsv(zlib.crc32(name.encode("utf-8")) % 360, 80, 200)@| draw_ticks draw_playhead scene_colour @}
+def scene_colour(index):
+    """A light colour of its own for the clips of the scene at index in the tree."""
+    return QtGui.QColor.fromHsv(round(20 + index * GOLDEN_ANGLE) % 360, 80, 200)
+
+
+GOLDEN_ANGLE = 137.508@| draw_ticks draw_playhead scene_colour @}
 
 The places of the track are computed in one spot, which the painting, the
 mouse and the tests share: the box of a clip, and the point of the ruler
@@ -2226,7 +2232,8 @@ def frame_all(self):
 The curve view paints a grid of round values (the ticks of a ruler on
 the value axis), the ruler of time, the curve, the handles of the
 selected keys, the keys, the box of a selection and the playhead, and
-names its channel in the corner.
+names its channel in the top right corner, away from the values of the
+grid.
 
 @d Paint the curve view
 @{def paintEvent(self, event):
@@ -2270,7 +2277,8 @@ holds or cycles; the handles go under the keys, which stay on top.
     for key, place in self.key_points().items():
         draw_key(painter, place, key in self.selected)
     painter.setPen(QtGui.QColor(220, 220, 220))
-    painter.drawText(QtCore.QPointF(8, RULER_HEIGHT + 16),
+    painter.drawText(QtCore.QRectF(0, RULER_HEIGHT + 2, self.width() - 8, 20),
+                     int(Qt.AlignmentFlag.AlignRight),
                      channel_label(selected_node(self.document), channel))@}
 
 \section{The panels in the window}
@@ -2333,11 +2341,11 @@ of the test harness, with real clicks, key presses and mouse drags:
   status bar; a Shift drag in the ruler sets the loop range, and a press
   there moves the playhead; Del removes a clip; undo gives back the
   start;
-\item with the keyboard in the time line, → and ← move the playhead by one
-  frame, End and Home go to the ends, Shift+→ goes to the next key, and
+\item with the keyboard in the time line, $\rightarrow$ and $\leftarrow$ move the playhead by one
+  frame, End and Home go to the ends, Shift+$\rightarrow$ goes to the next key, and
   Space plays by the clock and pauses;
 \item in the editor's window, the Playback menu has the transport's
-  actions and → works in the render view; a channel chosen in the dope
+  actions and $\rightarrow$ works in the render view; a channel chosen in the dope
   sheet is the curve view's; the playhead entering a clip of another scene
   makes it the current scene, and moving within the clip does not take
   back a scene chosen since.
@@ -2729,16 +2737,17 @@ with a small program of its own, \texttt{python -m
 qde.editor.animation\_figure PNG}, which does what a user would do to get
 the same view: it opens the demo film in the editor's window, with
 settings and a recovery folder of its own as the editor's screenshot run
-has, selects the node with the most keys, moves the playhead into the
-node's clip, sets a loop range over that clip (a command, in a document
-that is never saved), shows in the curve view the channel with the most
-keys, selects its keys so that their tangent handles show, waits until the
-render view has refined its picture, and writes a picture of the window.
+has, selects the node whose keys show the most (as said below), moves the
+playhead into the node's clip, sets a loop range over that clip (a
+command, in a document that is never saved), shows in the curve view the
+channel with the most keys, selects its keys so that their tangent
+handles show, waits until the render view has refined its picture, and
+writes a picture of the window.
 Without a display it starts a virtual X server of its own.
 
 @o qde/editor/animation_figure.py
 @{"""python -m qde.editor.animation_figure PNG [PROJECT]: the editor with a film (the
-demo's by default) at a moment of it, the node with the most keys selected."""
+demo's by default) at a moment of it, a node with keys selected."""
 
 @<Imports of the animation figure@>
 
@@ -2795,9 +2804,11 @@ if __name__ == "__main__":
     window.close()
     return 0@}
 
-The node shown is the one with the most keys of all scenes on the time
-line, and the channel the one of its channels with the most keys; the
-clip is the first one that shows the node's scene.  The playhead stands
+The node shown is the one of all scenes on the time line whose keys have
+the most tangent handles set by hand, then the most kinds of
+interpolation, then the most keys, so that the curve view has the most to
+show; the channel is the one of its channels with the most keys, and the
+clip the first one that shows the node's scene.  The playhead stands
 at two fifths of the clip.
 
 @d Find the moment of the film that the picture shows
@@ -2808,10 +2819,13 @@ at two fifths of the clip.
     for clip in project.timeline.clips:
         for node in clip.scene.graph.nodes:
             curves = node_curves(node)
+            keys = [key for curve in curves.values() for key in curve.keys]
             if curves:
-                count = sum(len(curve.keys) for curve in curves.values())
+                score = (sum(key.left is not None or key.right is not None
+                             for key in keys),
+                         len({key.interpolation for key in keys}), len(keys))
                 channel = max(curves, key=lambda c: len(curves[c].keys))
-                found.append((count, clip, node, channel))
+                found.append((score, clip, node, channel))
     if not found:
         return None, None, None
     return max(found, key=lambda entry: entry[0])[1:]@}

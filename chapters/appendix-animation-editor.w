@@ -13,7 +13,6 @@ import math@}
 
 @d Imports of the time line dock
 @{import dataclasses
-import zlib
 
 from qde.app import animation
 from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets, Signal
