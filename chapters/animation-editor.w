@@ -15,9 +15,10 @@ demo film open, taken by \texttt{make pdf}.
 
 \begin{center}
 \includegraphics[width=\textwidth]{animation-editor.png}\\
-\small The editor playing the demo film: the time line with its clips and
-loop range (bottom), the dope sheet of the selected node (bottom left) and
-the curve view of one of its channels (bottom right).
+\small The editor with the demo film: the time line with its clips and a
+loop range over the clip under the playhead (bottom), the dope sheet of
+the selected node (bottom left) and the curve view of one of its
+channels, with the tangent handles of its keys (bottom right).
 \end{center}
 
 The panels keep the rule of the application layer
@@ -127,7 +128,7 @@ class Axis:
         """The axis that draws values low..high at the pixels first..last."""
         if high - low < 1e-9:
             low, high = low - 0.5, high + 0.5
-        return Axis(low, (last - first) / (high - low), first)@| Axis pixel value zoomed panned framing @}
+        return Axis(low, (last - first) / (high - low), first)@| Axis @}
 
 \subsection{The ruler}
 
@@ -272,8 +273,8 @@ is the loop.
 A clip is drawn as a box from $p(\mathit{start})$ to $p(\mathit{end})$.
 Its two edges, the outer five pixels at each end, trim it; the rest is
 its body, which moves it; as in the node graph, a press becomes a drag
-once the mouse has moved three pixels.  A box too narrow for two edges and a body is
-cut in thirds.  A move adds the mouse's way in seconds, $\delta$, to the
+once the mouse has moved three pixels.  A box too narrow for two edges
+and a body is cut in thirds.  A move adds the mouse's way in seconds, $\delta$, to the
 start.  Trimming the end adds $\delta$ to the duration.  Trimming the
 start moves the start by $\delta$ and takes $\delta$ from the duration
 and adds it to the offset, so that the picture at every time the clip
@@ -308,7 +309,7 @@ def dragged_clip(start, duration, offset, part, delta, shortest):
     if part == "end":
         return start, max(shortest, duration + delta), offset
     delta = min(max(delta, -offset, -start), duration - shortest)
-    return start + delta, duration - delta, offset + delta@| clip_part dragged_clip EDGE_PIXELS DRAG_THRESHOLD @}
+    return start + delta, duration - delta, offset + delta@| clip_part dragged_clip EDGE_PIXELS @}
 
 \section{The scene time at the playhead}
 \label{sec:scene-time}
@@ -334,7 +335,7 @@ the way back from a scene time to the film's, for the next key with
 Shift+$\rightarrow$, is the inverse map through the same clip.
 
 @d Find the scene time at the playhead
-@{def scene_time(document):
+@{def time_in_scene(document):
     """The time of the document's current scene at the playhead."""
     clip = document.project.timeline.clip_at(document.time)
     if clip is not None and clip.scene is document.scene:
@@ -348,7 +349,7 @@ def film_time(document, time):
     clip = document.project.timeline.clip_at(document.time)
     if clip is not None and clip.scene is document.scene:
         return time - clip.offset + clip.start
-    return time@| scene_time film_time @}
+    return time@| time_in_scene film_time @}
 
 The panels of keys show the curves of the selected node, one per
 animated \emph{channel}: an input of one number, or one component of a
@@ -751,15 +752,15 @@ def set_unit(self, unit):
 def set_axis(self, axis):
     """Show the track through axis (an Axis), as a zoom of the user would."""
     self.axis, self._fitting = axis, False
-    self.update()@| set_unit set_axis @}
+    self.update()@| set_axis @}
 
 Painting goes from the back to the front: the ruler with its ticks, the
 clips, the loop range over both, and the playhead over everything.  A
 clip's colour is chosen by its scene's place in the scene tree, so that
 the clips of one scene look alike and keep their colour from one run to
-the next: the hue of the $i$-th scene is $20^\circ + 137.5^\circ\,i$, the golden
-angle, which keeps the hues of neighbours far apart however many scenes
-there are.
+the next: the hue of the $i$-th scene is $20^\circ + 137.5^\circ\,i$,
+steps of the golden angle, which keep the hues of neighbours far apart
+however many scenes there are.
 
 @d Draw the ruler, the loop range, the clips and the playhead
 @{def paintEvent(self, event):
@@ -793,8 +794,8 @@ def _draw_clip(self, painter, clip):
 
 The loop range is a band over the ruler and, lighter, over the track, so
 that the colours of the clips still show, with a line and a handle, a
-small triangle, at each of its ends.  While the user
-draws or moves it, the band shows the range of the drag.
+small triangle, at each of its ends.  While the user draws or moves it,
+the band shows the range of the drag.
 
 @d Draw the loop range and its handles
 @{def _draw_loop(self, painter):
@@ -1068,7 +1069,7 @@ def _key_action(self, event):
 def delete_selected(self):
     """Remove the selected clip from the time line."""
     if self.selected is not None:
-        self._do(animation.RemoveClip(self.document.project.timeline, self.selected))@| delete_selected @}
+        self._do(animation.RemoveClip(self.document.project.timeline, self.selected))@}
 
 The wheel zooms by a factor of $1.25$ a notch about the pointer.  Framing
 puts the time line's length, at least ten seconds, with a twentieth of it
@@ -1097,7 +1098,7 @@ def frame_all(self):
 def resizeEvent(self, event):
     super().resizeEvent(event)
     if self._fitting:
-        self.frame_all()@| frame_all @}
+        self.frame_all()@}
 
 A scene is dragged from the scene tree, which puts its name in the drag
 under the tree's own type (chapter~\ref{chap:panels}).  Over the track,
@@ -1186,8 +1187,9 @@ parameter's row, and \texttt{\_value}, the value an editor shows):
   playhead, and shows it again when the playhead moves;
 \item an edit of an animated input sets a key at the playhead, with the
   edited value, instead of the value of the input, which the curve would
-  hide (\emph{auto-key}, as in Blender and After Effects); a slider drag
-  is still one undo step, one \texttt{SetCurves} of merged steps.
+  hide (\emph{auto-key}, as Blender keys with its auto keying on); a
+  slider drag is still one undo step, one \texttt{SetCurves} of merged
+  steps.
 \end{itemize}
 
 @o qde/editor/key_buttons.py
@@ -1315,14 +1317,14 @@ def _row(self, parameter, editor):
 
 def _value(self, node, name):
     if node.curves.get(name):
-        return node.value_at(name, scene_time(self.document))
+        return node.value_at(name, time_in_scene(self.document))
     return node.value(name)@}
 
 A click on the button asks the application layer for the command:
 \texttt{unkey\_input} where there is a key at the playhead, and
 \texttt{key\_input} elsewhere, which keys every component of the input
-with its value there, so that a key set between two keys does not change
-the curve's shape at the playhead.
+with its value there, so that a key set between two keys keeps the value
+that the curve had at the playhead.
 
 @d Set or remove the key of an input at the playhead
 @{def toggle_key(self, name):
@@ -1330,7 +1332,7 @@ the curve's shape at the playhead.
     document, node_id = self.document, self.node_id
     if node_id is None:
         return
-    time = scene_time(document)
+    time = time_in_scene(document)
     make = (animation.unkey_input if self.key_buttons[name].state == "here"
             else animation.key_input)
     try:
@@ -1354,7 +1356,7 @@ key.
         return super()._edit(name, value, merge_key)
     try:
         self.document.do(animation.key_value(
-            self.document.scene, node.id, name, value, scene_time(self.document),
+            self.document.scene, node.id, name, value, time_in_scene(self.document),
             merge_key))
     except (GraphError, CurveError) as error:
         self.status_message.emit(str(error))
@@ -1395,7 +1397,7 @@ def _show_key(self, name):
     button = self.key_buttons.get(name)
     if button is not None and self.node_id is not None:
         curves = self._graph.node(self.node_id).curves.get(name, ())
-        button.show_state(key_state(curves, scene_time(self.document)))@}
+        button.show_state(key_state(curves, time_in_scene(self.document)))@}
 
 \section{Views of keys}
 \label{sec:key-views}
@@ -1530,7 +1532,7 @@ def set_unit(self, unit):
     self.update()
 
 def sizeHint(self):
-    return QtCore.QSize(640, 220)@| set_unit @}
+    return QtCore.QSize(640, 220)@}
 
 @d Follow the selected node and its curves
 @{def curves(self):
@@ -1749,7 +1751,7 @@ def show_menu(self, point):
     remove = menu.addAction("Delete Keys")
     remove.setShortcut(QtGui.QKeySequence(QtGui.QKeySequence.StandardKey.Delete))
     remove.triggered.connect(self.delete_selected)
-    menu.exec(self.mapToGlobal(point))@| set_interpolation delete_selected show_menu @}
+    menu.exec(self.mapToGlobal(point))@| set_interpolation show_menu @}
 
 Keys travel through the system's clipboard as text, as nodes do
 (section~\ref{sec:clipboard}): each key with its channel, its time from
@@ -1773,7 +1775,7 @@ the same time; the pasted keys are selected afterwards.
         data.setText(text)
         QtWidgets.QApplication.clipboard().setMimeData(data)
 
-@<Paste the keys on the clipboard at the playhead@>@| copy @}
+@<Paste the keys on the clipboard at the playhead@>@}
 
 @d Paste the keys on the clipboard at the playhead
 @{def paste(self):
@@ -1785,7 +1787,7 @@ the same time; the pasted keys are selected afterwards.
         return
     text = (bytes(data.data(KEYS_MIME_TYPE)).decode("utf-8")
             if data.hasFormat(KEYS_MIME_TYPE) else data.text())
-    time, sizes = scene_time(self.document), animatable_sizes(node)
+    time, sizes = time_in_scene(self.document), animatable_sizes(node)
     pasted = []
 
     def changed():
@@ -1800,7 +1802,7 @@ the same time; the pasted keys are selected afterwards.
         return {channel: found[channel] for channel, _ in pasted}
     if self._edit(changed, "Paste Keys"):
         curves = self.curves()
-        self.selected = {(c, curves[c].index_at(t)) for c, t in pasted}@| paste @}
+        self.selected = {(c, curves[c].index_at(t)) for c, t in pasted}@}
 
 The text is a small JSON document, like the clipboard's nodes.
 
@@ -1892,7 +1894,7 @@ def _key_action(self, event):
 def select_all(self):
     """Select every key the view shows."""
     self.selected = set(self.key_points())
-    self.update()@| select_all @}
+    self.update()@}
 
 The wheel zooms time by a factor of 1.25 a notch about the pointer, the
 middle button moves time with the mouse; the curve view adds its value
@@ -1924,7 +1926,7 @@ def frame_all(self):
     self.update()
 
 def _framed_curves(self):
-    return list(self.curves().values())@| frame_all @}
+    return list(self.curves().values())@}
 
 Every key edit is made in one place.  The new curves are computed inside
 it, so that a refusal of \texttt{Curve} (keys out of order, a handle of
@@ -2041,7 +2043,8 @@ of a box selection and the playhead at the scene time.
     for key, place in self.key_points().items():
         draw_key(painter, place, key in self.selected)
     draw_box(painter, self._drag)
-    draw_playhead(painter, self.axis.pixel(scene_time(self.document)), self.height())
+    playhead = self.axis.pixel(time_in_scene(self.document))
+    draw_playhead(painter, playhead, self.height())
     painter.end()@}
 
 Both views draw keys and boxes alike, and name a channel by its input,
@@ -2254,7 +2257,8 @@ grid.
     if channel is not None:
         self._paint_channel(painter, channel)
     draw_box(painter, self._drag)
-    draw_playhead(painter, self.axis.pixel(scene_time(self.document)), self.height())
+    playhead = self.axis.pixel(time_in_scene(self.document))
+    draw_playhead(painter, playhead, self.height())
     painter.end()
 
 @<Paint the curve of a channel with its handles and keys@>@}
@@ -2310,7 +2314,7 @@ clips do.
         widget.addActions(actions)
 
 def _show_time(self, *_):
-    self.render_view.set_time(scene_time(self.document))@}
+    self.render_view.set_time(time_in_scene(self.document))@}
 
 \section{How the animation editor is tested}
 \label{sec:animation-editor-tests}
@@ -2341,15 +2345,20 @@ of the test harness, with real clicks, key presses and mouse drags:
   status bar; a Shift drag in the ruler sets the loop range, and a press
   there moves the playhead; Del removes a clip; undo gives back the
   start;
-\item with the keyboard in the time line, $\rightarrow$ and $\leftarrow$ move the playhead by one
-  frame, End and Home go to the ends, Shift+$\rightarrow$ goes to the next key, and
-  Space plays by the clock and pauses;
+\item with the keyboard in the time line, $\rightarrow$ and $\leftarrow$
+  move the playhead by one frame, End and Home go to the ends,
+  Shift+$\rightarrow$ goes to the next key, and Space plays by the clock
+  and pauses;
 \item in the editor's window, the Playback menu has the transport's
-  actions and $\rightarrow$ works in the render view; a channel chosen in the dope
-  sheet is the curve view's; the playhead entering a clip of another scene
-  makes it the current scene, and moving within the clip does not take
-  back a scene chosen since.
+  actions and $\rightarrow$ works in the render view; a channel chosen in
+  the dope sheet is the curve view's; the playhead entering a clip of
+  another scene makes it the current scene, and moving within the clip
+  does not take back a scene chosen since.
 \end{itemize}
+
+The tests of drags count the steps of the history; they were checked once
+against views whose drags give no merge key, and then fail: a drag of six
+moves of the mouse is six undo steps.
 
 @o tests/test_animation_editor.py
 @{"""The panels of chapter 'The animation editor': the arithmetic without a window,

@@ -30,7 +30,7 @@ from qde.model.timeline import Clip, TimelineError@}
 from qde.app import animation
 from qde.editor.parameters import ParameterView
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets
-from qde.editor.timing import key_state, scene_time
+from qde.editor.timing import key_state, time_in_scene
 from qde.model import GraphError
 from qde.model.curves import CurveError
 from qde.model.graph import ANIMATABLE_TYPES@}
@@ -46,7 +46,7 @@ from qde.editor.key_buttons import diamond_polygon
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.editor.timeline import RULER_HEIGHT, draw_playhead, draw_ticks
 from qde.editor.timing import (DRAG_THRESHOLD, Axis, film_time, ruler_ticks,
-                               scene_time, selected_curves, selected_node,
+                               time_in_scene, selected_curves, selected_node,
                                snap_to_frame)
 from qde.model import GraphError
 from qde.model.curves import INTERPOLATIONS, Curve, CurveError, Key

@@ -23,7 +23,7 @@ from qde.editor.qt import QT_BINDING, QActionGroup, Qt, QtCore, QtGui, QtWidgets
 from qde.editor.render_view import RenderView
 from qde.editor.scene_tree import SceneTree
 from qde.editor.timeline import TimelinePanel
-from qde.editor.timing import scene_time
+from qde.editor.timing import time_in_scene
 from qde.model import GraphError, ProjectError
 from qde.render import VIEW_KINDS, Renderer, ShaderError@}
 
