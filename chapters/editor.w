@@ -243,7 +243,9 @@ def _clear_compile_errors(self):
 \subsection{Menus and shortcuts}
 
 The menus are the four of every desktop program, with Qt's standard key
-sequences, so that the shortcuts are those the user's platform expects.
+sequences, so that the shortcuts are those the user's platform expects,
+and a fifth, Playback, which the time line of each document fills with
+its transport (section~\ref{sec:animation-window}).
 Redo answers to all three sequences that users bring along:
 Ctrl+Shift+Z, Ctrl+Y and the platform's own, each once (a key sequence
 given twice to one action would be ambiguous, and Qt would run neither).  The Edit menu's node
