@@ -1105,7 +1105,8 @@ under the tree's own type (chapter~\ref{chap:panels}).  Over the track,
 the drag says where the clip would go: from the frame under the pointer,
 for five seconds or up to the next clip, whichever is shorter.  What the
 time line would refuse, a clip that starts inside another, is said in the
-status bar while dragging and refused on the drop.
+status bar while dragging and refused on the drop.  The drop is a copy:
+the scene stays in the tree, and the pointer shows so.
 
 @d Add a clip of a scene dropped on the track
 @{def _dropped_clip(self, event):
@@ -1126,11 +1127,14 @@ status bar while dragging and refused on the drop.
     return Clip(scene, start, duration if duration > 0 else DEFAULT_CLIP_SECONDS)
 
 def dragEnterEvent(self, event):
-    event.setAccepted(self._dropped_clip(event) is not None)
+    if self._dropped_clip(event) is not None:
+        event.setDropAction(Qt.DropAction.CopyAction)
+        event.accept()
 
 def dragMoveEvent(self, event):
     clip = self._dropped_clip(event)
     refusal = clip and self.document.project.timeline.refusal(clip)
+    event.setDropAction(Qt.DropAction.CopyAction)
     event.setAccepted(clip is not None and refusal is None)
     self._say(f"Cannot add {clip.scene.name} here: {refusal}" if refusal else "")
 
@@ -2339,7 +2343,8 @@ of the test harness, with real clicks, key presses and mouse drags:
   a box selects keys, Ctrl+C and Ctrl+V copy them to the playhead, Del
   removes them; each is one undo step;
 \item in the time line, two scenes dragged from the scene tree and dropped
-  on the track become clips; a clip is moved and trimmed at both ends by
+  on the track become clips, and a third dropped inside one of them is
+  refused with the reason; a clip is moved and trimmed at both ends by
   drags, each one undo step, a trim from the start keeping the picture in
   place; a move onto the other clip is refused with the reason in the
   status bar; a Shift drag in the ruler sets the loop range, and a press
@@ -2667,6 +2672,8 @@ def test_clips_are_dropped_moved_trimmed_and_refused(qtbot, document):
     drop_scene(tree, track, "Outro", 8.0)
     assert [(c.scene.name, c.start, c.end) for c in timeline.clips] == [
         ("Intro", 1.0, 6.0), ("Outro", 8.0, 13.0)]
+    drop_scene(tree, track, "Outro", 3.0)
+    assert len(timeline.clips) == 2 and "overlap" in panel.messages[-1]
     @<Move and trim the first clip, and refuse a move onto the second@>
     qtbot.keyClick(track, Qt.Key.Key_Delete)
     assert [c.scene.name for c in timeline.clips] == ["Intro"]
