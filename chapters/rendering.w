@@ -214,11 +214,19 @@ class FloatTarget:
 
 Binding allocates texture storage only when the size changes, attaches
 every texture, and routes fragment output $i$ to attachment $i$ with
-\texttt{glDrawBuffers}. The viewport follows the target's size.
+\texttt{glDrawBuffers}. The viewport follows the target's size.  A size
+beyond what the driver allows, the largest texture and the largest
+viewport, is refused with both numbers before anything is allocated
+(llvmpipe allows $16384 \times 16384$).
 
 @d Bind the target at a given size
 @{def bind(self, width, height):
     """Make this the draw framebuffer, (re)allocating its textures for width x height."""
+    largest = min(GL.glGetIntegerv(GL.GL_MAX_TEXTURE_SIZE),
+                  *GL.glGetIntegerv(GL.GL_MAX_VIEWPORT_DIMS))
+    if not (0 < width <= largest and 0 < height <= largest):
+        raise ValueError(f"size {width}x{height}: the driver draws at most "
+                         f"{largest}x{largest} pixels")
     GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._framebuffer)
     if (width, height) != (self.width, self.height):
         for index, texture in enumerate(self._textures):
@@ -1813,11 +1821,10 @@ class Frame:
 @d Save the frame as a PNG file
 @{def save_png(self, path):
     """Write the colour as an 8-bit RGB PNG at `path`, atomically."""
-    path = Path(path)
     pixels = np.clip(np.rint(self.colour[..., :3] * 255.0), 0, 255).astype(np.uint8)
-    partial = path.with_name(path.name + ".partial")
-    Image.fromarray(pixels, "RGB").save(partial, format="PNG")
-    os.replace(partial, path)@}
+    png = io.BytesIO()
+    Image.fromarray(pixels, "RGB").save(png, format="PNG")
+    write_file(path, png.getvalue())@}
 
 @o qde/render/frame.py
 @{@<Imports of the frame module@>
@@ -2133,14 +2140,13 @@ on its first line of output, and prints each row once all are measured.
 
 @d Write the rows of the render benchmark
 @{OUTPUT.parent.mkdir(parents=True, exist_ok=True)
-partial = OUTPUT.with_name(OUTPUT.name + ".partial")
-with open(partial, "w", newline="") as file:
-    writer = csv.writer(file)
-    writer.writerow(("scene", "width", "height", "fps_median", "fps_min",
-                     "mean_steps", "p99_steps"))
-    writer.writerows((name, width, height, *(f"{value:.2f}" for value in result[:4]))
-                     for name, width, height, _, result in rows)
-os.replace(partial, OUTPUT)
+table = io.StringIO(newline="")
+writer = csv.writer(table)
+writer.writerow(("scene", "width", "height", "fps_median", "fps_min",
+                 "mean_steps", "p99_steps"))
+writer.writerows((name, width, height, *(f"{value:.2f}" for value in result[:4]))
+                 for name, width, height, _, result in rows)
+write_file(OUTPUT, table.getvalue())
 print(f"wrote {OUTPUT}")@}
 
 The text reads the measurements from
@@ -2188,9 +2194,7 @@ def write_numbers(rows, machine, path):
             digits = 2 if field == "ratio" else 0 if field == "p99" else 1
             lines.append(f"\\expandafter\\def\\csname render:{name}:{width}:{field}"
                          f"\\endcsname{{{value:.{digits}f}}}")
-    partial = path.with_name(path.name + ".partial")
-    partial.write_text("\n".join(lines) + "\n")
-    os.replace(partial, path)
+    write_file(path, "\n".join(lines) + "\n")
 
 
 @<Say whether the demo reaches the target frame rate@>@|
