@@ -49,11 +49,14 @@ tangle:
 	@mkdir -p $(OUTPUT_FOLDERS)
 	@$(NUWEB) -t -p $(BUILD) src.w
 
-# Tangled Python must compile and must hold no indentation-only lines.
+# Tangled Python must compile and must hold no indentation-only lines; no fragment name may be
+# defined twice, since nuweb would silently join the two definitions.
 check-tangle: tangle
 	@$(PYTHON) -m compileall -q $(BUILD)/qde >/dev/null
 	@if grep -rn -E '^[[:space:]]+$$' --include='*.py' $(BUILD); then \
 	  echo "check-tangle: indentation-only lines in tangled Python (a fragment ends in a newline)"; exit 1; fi
+	@twice=$$(grep -h '^@[dD] ' src.w chapters/*.w | sed 's/^@[dD] //' | sort | uniq -d); \
+	if [ -n "$$twice" ]; then echo "check-tangle: fragments defined twice: $$twice"; exit 1; fi
 
 # What the thesis shows: the demo picture and the measurements of the benchmarks it quotes.
 THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor.png \

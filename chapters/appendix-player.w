@@ -9,7 +9,7 @@ OpenGL, so that PyOpenGL is set up for EGL.
 @o qde/player/__init__.py
 @{"""QDE's player: a film in a window, or exported headless as frames or video."""@}
 
-@d Imports of the timing module
+@d Imports of the player's timing module
 @{import math
 import re
 from fractions import Fraction@}

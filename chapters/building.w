@@ -121,7 +121,8 @@ Target & What it does \\
   writes the code into \texttt{build/}: the package \texttt{build/qde},
   importable with \texttt{PYTHONPATH=build}. \\
 \texttt{make test} & Setup and tangle, then checks the tangled code
-  (\texttt{compileall}, no indentation-only lines), runs the tests with pytest
+  (\texttt{compileall}, no indentation-only lines, no fragment name defined
+  twice, which nuweb would silently join), runs the tests with pytest
   and the nuweb conformance corpus of \texttt{../shared}; a checkout without
   it says so in one line and skips the corpus. \\
 \texttt{make pdf} & Weaves \texttt{build/src.tex} and runs \texttt{pdflatex}

@@ -69,7 +69,7 @@ of the settings that feed it, as plain functions with no GL and no Qt.
 @o qde/player/timing.py
 @{"""Frame arithmetic of the player: rates, sizes, ranges and frame times."""
 
-@<Imports of the timing module@>
+@<Imports of the player's timing module@>
 
 
 class PlayerError(ValueError):
