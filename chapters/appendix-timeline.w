@@ -9,6 +9,8 @@ from qde.foundation import Signal
 from qde.storage.documents import shown@}
 
 @d Imports of the animation commands
-@{from qde.app.history import Command
+@{import dataclasses
+
+from qde.app.history import Command
 from qde.model import GraphError
 from qde.model.curves import Curve, Key@}

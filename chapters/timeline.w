@@ -745,7 +745,8 @@ def _curve(graph, node_id, name, component):
 
 A key button keys an input at the playhead with the value it has there;
 editing an animated input keys the value typed.  Both key every component,
-keep the interpolation of a key that stands at that time already, and
+keep the time, interpolation and handles of a key that stands at that time
+already, changing only its value, and
 start a component without a curve with a curve of one key.  Removing the
 keys at a time removes the curves that lose their last key.
 
@@ -758,8 +759,8 @@ keys at a time removes the curves that lose their last key.
     changed = {}
     for component, (curve, part) in enumerate(zip(curves, parts)):
         index = curve.index_at(time) if curve else None
-        kind = curve.keys[index].interpolation if index is not None else "smooth"
-        key = Key(float(time), float(part), kind)
+        old = curve.keys[index] if index is not None else Key(float(time), 0.0)
+        key = dataclasses.replace(old, value=float(part))
         changed[node_id, name, component] = curve.with_key(key) if curve else Curve((key,))
     return SetCurves(scene, changed, f"Key {node_id}.{name}", merge_key)
 
@@ -1193,7 +1194,7 @@ from qde.app import Document
 from qde.app.animation import (AddClip, ChangeClip, RemoveClip, SetCurves, SetTimeline,
                                key_input, key_value, unkey_input)
 from qde.app.commands import DeleteScene
-from qde.model import Clip, GraphError, Tempo, TimelineError
+from qde.model import Clip, Curve, GraphError, Key, Tempo, TimelineError
 from qde.model.project import project_document
 
 
@@ -1219,6 +1220,10 @@ def text(document):
     document.do(unkey_input(scene, "sphere", "radius", 1.0))
     assert ball.value_at("radius", 0.5) == 1.0
     assert unkey_input(scene, "sphere", "radius", 7.0) is None
+    handled = Curve((Key(0.0, 1.0, "bezier", right=(0.4, 0.2)), Key(2.0, 3.0)))
+    document.do(SetCurves(scene, {("sphere", "radius", 0): handled}, "Handles"))
+    document.do(key_value(scene, "sphere", "radius", 1.5, 0.0))
+    assert ball.curves["radius"][0].keys[0] == Key(0.0, 1.5, "bezier", right=(0.4, 0.2))
     while document.undo():
         pass
     assert text(document) == before
