@@ -2807,15 +2807,11 @@ if __name__ == "__main__":
     if not window.open_file(project):
         return 1
     _show_moment(window)
-    deadline = time.monotonic() + 120
-    while not window.render_view.is_refined and time.monotonic() < deadline:
-        application.processEvents(QtCore.QEventLoop.ProcessEventsFlag.AllEvents, 50)
-    partial = path.with_name(path.name + ".partial.png")
-    if not window.grab().save(str(partial)):
-        print(f"qde.editor.animation_figure: {path}: cannot be written",
-              file=sys.stderr)
+    try:
+        window.save_picture(path)
+    except FileWriteError as error:
+        print(f"qde.editor.animation_figure: {error}", file=sys.stderr)
         return 1
-    os.replace(partial, path)
     window.ask_save_changes = lambda: "discard"
     window.close()
     return 0@}

@@ -59,7 +59,6 @@ line does (section~\ref{sec:editor-start}).
 @{import os
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import qde
@@ -69,4 +68,5 @@ from qde.app import Recovery, animation
 from qde.editor.display import VirtualDisplay
 from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
 from qde.editor.timing import node_curves
-from qde.editor.window import MainWindow@}
+from qde.editor.window import MainWindow
+from qde.storage.files import FileWriteError@}

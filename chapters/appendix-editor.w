@@ -8,6 +8,7 @@ import Qt only through \texttt{qde.editor.qt} (section~\ref{sec:qt-door}).
 
 @d Imports of the main window module
 @{import functools
+import time
 from pathlib import Path
 
 import OpenGL
@@ -25,14 +26,14 @@ from qde.editor.scene_tree import SceneTree
 from qde.editor.timeline import TimelinePanel
 from qde.editor.timing import time_in_scene
 from qde.model import GraphError, ProjectError
-from qde.render import VIEW_KINDS, Renderer, ShaderError@}
+from qde.render import VIEW_KINDS, Renderer, ShaderError
+from qde.storage.files import write_file@}
 
 @d Imports of the editor command
 @{import argparse
 import os
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 # qde.render chooses PyOpenGL's platform before OpenGL is imported
@@ -40,7 +41,8 @@ import qde.render  # noqa: F401
 from qde.app import Recovery
 from qde.editor.display import VirtualDisplay
 from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
-from qde.editor.window import MainWindow@}
+from qde.editor.window import MainWindow
+from qde.storage.files import FileWriteError@}
 
 @d Imports of the display module
 @{import os

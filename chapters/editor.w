@@ -129,6 +129,8 @@ class MainWindow(QtWidgets.QMainWindow):
     @<Remember the layout and the recent files@>
 
     @<Show the About box with the versions in use@>
+
+    @<Save a picture of the window@>
 @| MainWindow AUTOSAVE_SECONDS RECENT_FILES @}
 
 \subsection{The panels}
@@ -704,25 +706,39 @@ if __name__ == "__main__":
     window.show()
     opened = arguments.project is None or window.open_file(arguments.project)
     if arguments.screenshot is not None:
-        return (_take_screenshot(application, window, arguments.screenshot)
-                if opened else 1)
+        return _take_screenshot(window, arguments.screenshot) if opened else 1
     window.offer_recovery()
     return application.exec()
 
 
-def _take_screenshot(application, window, path):
+def _take_screenshot(window, path):
+    try:
+        window.save_picture(path)
+    except FileWriteError as error:
+        print(f"qde.editor: {error}", file=sys.stderr)
+        return 1
+    window.close()
+    return 0@}
+
+A picture of the window waits for the render view's refined frame, for two
+minutes at most, lets Qt finish painting, and is written as a PNG with the
+project's one atomic write (section~\ref{sec:atomic-writes}).
+
+@d Save a picture of the window
+@{def save_picture(self, path):
+    """Write the window, once its render view has refined, as a PNG at path;
+    FileWriteError says why not."""
+    application = QtWidgets.QApplication.instance()
     deadline = time.monotonic() + 120
-    while not window.render_view.is_refined and time.monotonic() < deadline:
+    while not self.render_view.is_refined and time.monotonic() < deadline:
         application.processEvents(QtCore.QEventLoop.ProcessEventsFlag.AllEvents, 50)
     for _ in range(10):
         application.processEvents()
-    partial = path.with_name(path.name + ".partial.png")
-    if not window.grab().save(str(partial)):
-        print(f"qde.editor: {path}: cannot be written", file=sys.stderr)
-        return 1
-    os.replace(partial, path)
-    window.close()
-    return 0@}
+    data = QtCore.QByteArray()
+    buffer = QtCore.QBuffer(data)
+    buffer.open(QtCore.QIODevice.OpenModeFlag.WriteOnly)
+    self.grab().save(buffer, "PNG")
+    write_file(path, bytes(data))@| save_picture @}
 
 The virtual X server is started with \texttt{-displayfd}, by which Xvfb
 itself chooses a free display number and tells it through a pipe, so two
