@@ -50,8 +50,7 @@ import shutil
 import subprocess@}
 
 @d Imports of the editor benchmark
-@{import csv
-import math
+@{import math
 import os
 import statistics
 import sys
@@ -68,4 +67,5 @@ from qde.app import Recovery, commands
 from qde.bench.machine import processor
 from qde.editor.display import VirtualDisplay
 from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
-from qde.editor.window import MainWindow@}
+from qde.editor.window import MainWindow
+from qde.storage.files import write_csv, write_file@}

@@ -1002,12 +1002,8 @@ for measure, samples in rows.items():
                         ("verdict", verdict)):
         lines.append(f"\\expandafter\\def\\csname editor:{measure}:{field}\\endcsname"
                      f"{{{text}}}")
-numbers = OUTPUT.with_name("editor_numbers.tex")
-numbers.with_name(numbers.name + ".partial").write_text("\n".join(lines) + "\n")
-os.replace(numbers.with_name(numbers.name + ".partial"), numbers)
-with open(OUTPUT.with_name(OUTPUT.name + ".partial"), "w", newline="") as file:
-    csv.writer(file).writerows(table)
-os.replace(OUTPUT.with_name(OUTPUT.name + ".partial"), OUTPUT)
+write_file(OUTPUT.with_name("editor_numbers.tex"), "\n".join(lines) + "\n")
+write_csv(OUTPUT, table)
 print(f"wrote {OUTPUT}")@}
 
 \section{How the editor is tested}
