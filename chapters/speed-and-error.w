@@ -1469,9 +1469,7 @@ def _latex_text(text):
 
 
 def _write_text(path, text):
-    partial = path.with_name(path.name + ".partial")
-    partial.write_text(text + "\n")
-    os.replace(partial, path)@}
+    write_file(path, text + "\n")@}
 
 \section{Running the benchmark}
 
