@@ -482,7 +482,7 @@ and edits the time line.
     @<Show the playhead's time and the units the time line offers@>@| TimelinePanel @}
 
 @d Draw the track and turn the mouse on it into commands
-@{class TrackView(QtWidgets.QWidget):
+@{class TrackView(ClaimedKeys, QtWidgets.QWidget):
     """The ruler, the loop range, the clips and the playhead of the time line."""
 
     status_message = Signal(str)
@@ -1039,24 +1039,10 @@ def _show_cursor(self, point):
 The track takes Del and Backspace, which remove the selected clip, and F,
 which frames the time line.  The window's Edit menu has an action for
 Del too, which deletes nodes; while the track has the keyboard it claims
-the key first, as the node graph does (chapter~\ref{chap:graph-view}).
+the key first (section~\ref{sec:claimed-keys}).
 
 @d Take the keys of the track view
-@{def event(self, event):
-    claimed = QtCore.QEvent.Type.ShortcutOverride
-    if event.type() == claimed and self._key_action(event):
-        event.accept()
-        return True
-    return super().event(event)
-
-def keyPressEvent(self, event):
-    action = self._key_action(event)
-    if action is None:
-        super().keyPressEvent(event)
-    else:
-        action()
-
-def _key_action(self, event):
+@{def _key_action(self, event):
     held = event.modifiers() & ~Qt.KeyboardModifier.KeypadModifier
     if held:
         return None
@@ -1473,7 +1459,7 @@ vertical axis, in where they draw their keys, and in a few gestures of
 their own.
 
 @d Show, select and edit the keys of the selected node
-@{class KeyView(QtWidgets.QWidget):
+@{class KeyView(ClaimedKeys, QtWidgets.QWidget):
     """What the dope sheet and the curve view share: the selected node's keys on
     a time axis, selected, moved, retimed and copied through SetCurves."""
 
@@ -1864,21 +1850,7 @@ those that the window's menus also have (Del, Ctrl+C, Ctrl+V, Ctrl+A)
 before the menus see them.
 
 @d Take the keys of a view of keys
-@{def event(self, event):
-    claimed = QtCore.QEvent.Type.ShortcutOverride
-    if event.type() == claimed and self._key_action(event):
-        event.accept()
-        return True
-    return super().event(event)
-
-def keyPressEvent(self, event):
-    action = self._key_action(event)
-    if action is None:
-        super().keyPressEvent(event)
-    else:
-        action()
-
-def _key_action(self, event):
+@{def _key_action(self, event):
     standard = QtGui.QKeySequence.StandardKey
     for key, action in ((standard.Copy, self.copy), (standard.Paste, self.paste),
                         (standard.SelectAll, self.select_all)):

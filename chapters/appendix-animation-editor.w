@@ -15,6 +15,7 @@ import math@}
 @{import dataclasses
 
 from qde.app import animation
+from qde.editor.keys import ClaimedKeys
 from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.editor.scene_tree import SCENE_MIME_TYPE
 from qde.editor.timing import (DRAG_THRESHOLD, EDGE_PIXELS, Axis, clip_part,
@@ -43,6 +44,7 @@ import math
 
 from qde.app import animation
 from qde.editor.key_buttons import diamond_polygon
+from qde.editor.keys import ClaimedKeys
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.editor.timeline import RULER_HEIGHT, draw_playhead, draw_ticks
 from qde.editor.timing import (DRAG_THRESHOLD, Axis, film_time, ruler_ticks,

@@ -6,6 +6,7 @@ application layer.
 
 @d Imports of the scene tree module
 @{from qde.app import commands
+from qde.editor.keys import ClaimedKeys
 from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.model import SceneError@}
 

@@ -73,6 +73,45 @@ the first widget is made.
     form.setProfile(QtGui.QSurfaceFormat.OpenGLContextProfile.CoreProfile)
     QtGui.QSurfaceFormat.setDefaultFormat(form)@| use_gl33_core QT_BINDING @}
 
+\section{Keys that a panel claims}
+\label{sec:claimed-keys}
+
+Several panels have keys of their own that the window's menus have too:
+Del deletes nodes in the node graph, a clip in the time line and keys in
+the dope sheet; Ctrl+C copies whatever the panel shows.  Qt asks a widget
+whether it wants a key before it tries the window's shortcuts, with the
+event \texttt{ShortcutOverride}; a panel that accepts it gets the key.
+Every such panel says which action a key press means in one method,
+\texttt{\_key\_action}, which returns the action to run or \texttt{None},
+and takes the rest from this small base class: it claims exactly the keys
+it has an action for, and runs the action when the key arrives.
+
+@o qde/editor/keys.py
+@{"""Keys that a panel claims ahead of the window's shortcuts."""
+
+from qde.editor.qt import QtCore
+
+
+class ClaimedKeys:
+    """A widget base whose keys, given by _key_action(event) -> callable or None,
+    win over the window's shortcuts while it has the keyboard."""
+
+    def _key_action(self, event):
+        return None
+
+    def event(self, event):
+        if event.type() == QtCore.QEvent.Type.ShortcutOverride and self._key_action(event):
+            event.accept()
+            return True
+        return super().event(event)
+
+    def keyPressEvent(self, event):
+        action = self._key_action(event)
+        if action is None:
+            super().keyPressEvent(event)
+        else:
+            action()@| ClaimedKeys @}
+
 \section{The main window}
 \label{sec:main-window}
 

@@ -465,7 +465,7 @@ one Qt signal, \texttt{status\_message}, with a line for the status bar.
 @<Name the ends of a connection@>
 
 
-class GraphView(QtWidgets.QGraphicsView):
+class GraphView(ClaimedKeys, QtWidgets.QGraphicsView):
     """The node graph of a document's current scene; every edit is a command."""
 
     status_message = Signal(str)
@@ -1147,7 +1147,7 @@ each is the rule.  Two details of Qt need care.  Qt uses Tab to move the
 focus to the next widget before any widget sees the key, so the view takes
 Tab in \texttt{event}, ahead of that.  And the window's Edit menu has
 actions with the same keys; while the view has the focus it claims them
-(by accepting Qt's \texttt{ShortcutOverride}), so that the keys work on the
+(section~\ref{sec:claimed-keys}), so that the keys work on the
 nodes, and the menu's actions call the same methods when used from the
 menu.
 
@@ -1158,17 +1158,7 @@ menu.
                                          | Qt.KeyboardModifier.AltModifier)):
         self.open_search()
         return True
-    if event.type() == QtCore.QEvent.Type.ShortcutOverride and self._key_action(event):
-        event.accept()
-        return True
     return super().event(event)
-
-def keyPressEvent(self, event):
-    action = self._key_action(event)
-    if action is None:
-        super().keyPressEvent(event)
-    else:
-        action()
 
 def _key_action(self, event):
     standard = QtGui.QKeySequence.StandardKey

@@ -43,7 +43,7 @@ SCENE_MIME_TYPE = "application/x-qde-scene"
 @<Hand a typed name to the scene tree instead of the item@>
 
 
-class SceneTree(QtWidgets.QTreeWidget):
+class SceneTree(ClaimedKeys, QtWidgets.QTreeWidget):
     """The tree of a document's scenes with their node counts; every edit is a command."""
 
     status_message = Signal(str)
@@ -518,25 +518,13 @@ key arrives.  The context menu offers the actions for the scene under the
 pointer, and Delete and Rename only where they apply.
 
 @d Run the actions of the scene tree from keys and the context menu
-@{def _action_for(self, event):
+@{def _key_action(self, event):
     modifiers = int(event.modifiers()) & ~int(Qt.KeyboardModifier.KeypadModifier)
     pressed = QtGui.QKeySequence(event.key() | modifiers)
-    return next((action for action in self._actions for key in action.shortcuts()
+    return next((action.trigger for action in self._actions
+                 for key in action.shortcuts()
                  if pressed.matches(key) == QtGui.QKeySequence.SequenceMatch.ExactMatch),
                 None)
-
-def event(self, event):
-    if event.type() == QtCore.QEvent.Type.ShortcutOverride and self._action_for(event):
-        event.accept()
-        return True
-    return super().event(event)
-
-def keyPressEvent(self, event):
-    action = self._action_for(event)
-    if action is None:
-        super().keyPressEvent(event)
-    else:
-        action.trigger()
 
 def _show_menu(self, position):
     item = self.itemAt(position)
