@@ -1098,12 +1098,8 @@ the scene stays in the tree, and the pointer shows so.
 @{def _dropped_clip(self, event):
     """The clip that the scene dragged in event would make; None if it carries no
     scene."""
-    if not event.mimeData().hasFormat(SCENE_MIME_TYPE):
-        return None
-    name = bytes(event.mimeData().data(SCENE_MIME_TYPE)).decode("utf-8")
-    try:
-        scene = self.document.project.scenes.find(name)
-    except SceneError:
+    scene = dragged_scene(event.mimeData(), self.document.project.scenes)
+    if scene is None:
         return None
     timeline = self.document.project.timeline
     start = self._time_at(event.pos().x())

@@ -17,12 +17,11 @@ import math@}
 from qde.app import animation
 from qde.editor.keys import ClaimedKeys
 from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets, Signal
-from qde.editor.scene_tree import SCENE_MIME_TYPE
+from qde.editor.scene_tree import dragged_scene
 from qde.editor.timing import (DRAG_THRESHOLD, EDGE_PIXELS, Axis, clip_part,
                                dragged_clip, film_time, frame_step, looped,
                                neighbour_time, ruler_ticks, selected_curves,
                                snap_to_frame, time_text)
-from qde.model import SceneError
 from qde.model.timeline import Clip, TimelineError@}
 
 @d Imports of the key buttons module

@@ -37,6 +37,16 @@ without rebuilding the whole tree and losing what the user has folded.
 SCENE_MIME_TYPE = "application/x-qde-scene"
 
 
+def dragged_scene(mime, scenes):
+    """The scene of scenes that the data of a drag names, or None."""
+    if not mime.hasFormat(SCENE_MIME_TYPE):
+        return None
+    try:
+        return scenes.find(bytes(mime.data(SCENE_MIME_TYPE)).decode("utf-8"))
+    except (SceneError, UnicodeDecodeError):
+        return None
+
+
 @<Find a free name for a new scene@>
 
 
@@ -432,14 +442,8 @@ the command.
 @d Refuse a drop that would put a scene below itself
 @{def _dragged(self, event):
     """The scene that a drag carries and where it would land, or None."""
-    if not event.mimeData().hasFormat(SCENE_MIME_TYPE):
-        return None
-    name = bytes(event.mimeData().data(SCENE_MIME_TYPE)).decode("utf-8")
-    try:
-        scene = self.document.project.scenes.find(name)
-    except SceneError:
-        return None
-    return (scene, *self._drop_place(scene, event.pos()))
+    scene = dragged_scene(event.mimeData(), self.document.project.scenes)
+    return None if scene is None else (scene, *self._drop_place(scene, event.pos()))
 
 def _refusal(self, scene, parent):
     above = parent
