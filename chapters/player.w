@@ -1304,9 +1304,10 @@ demo film on \playerMachine. Playback runs the window at
 is shorter) under the virtual X server, at the film's \playerFilmFps{} frames per second; a frame's rate is
 one over the time since the frame before it. The export renders
 \playerExportFrames{} frames of the film at \playerExportSize{} to PNG with
-one and with two processes; its throughput is the number of frames over the
-time from the first finished frame to the last (the file times tell), so
-that the start of the processes is not in it, and the start is measured on
+one and with two processes, twice each, in turns, and the better run of
+each counts; its throughput is the number of frames over the time from the
+first finished frame to the last (the file times tell), so that the start
+of the processes is not in it, and the start is measured on
 its own, from starting the command to the first frame on disk, and from
 opening the project to the first frame in the window.
 
@@ -1328,11 +1329,16 @@ export: command started to first frame & \playerAt{export_first_frame_s} s \\
 
 On llvmpipe every frame is traced on the CPU, so the window cannot keep up
 with the film's rate at \playerPlaySize{}: it shows what it can and drops
-the rest, exactly as intended, and the film keeps its length. The export
-with two processes is faster than with one only as far as the two cores
-are free: llvmpipe already spreads one draw over its threads, so the second
-process mostly wins the time that one process spends outside the draw,
-converting, compressing and writing its PNGs.
+the rest, exactly as intended, and the film keeps its length. Two export
+processes rendered \playerAt{export_gain_2} times as many frames per second
+as one. llvmpipe already spreads one draw over as many threads as the
+machine has cores, so a second process can only win the time that those
+threads leave a core idle: while one process converts, compresses and
+writes a PNG, and where the threads of one draw wait for each other. On two
+cores that is little; \texttt{--jobs} pays on machines with more cores than
+llvmpipe keeps busy, and most of all across machines, with
+\texttt{--range}. On a shared machine these numbers also vary from run to
+run by tens of percent with the other work on it.
 
 @o qde/player/benchmark.py
 @{"""How fast the player plays and exports the demo film (build/bench/player.csv and
@@ -1367,7 +1373,11 @@ under a virtual X server when there is no display.
 @{def main():
     """Measure playback and export of the demo film; write the table and the
     numbers for the text."""
-    numbers = {f"export_fps_{jobs}": _export(jobs)[0] for jobs in (1, 2)}
+    runs = [(jobs, _export(jobs)[0]) for _ in range(2) for jobs in (1, 2)]
+    numbers = {f"export_fps_{jobs}": max(rate for j, rate in runs if j == jobs)
+               for jobs in (1, 2)}
+    gain = numbers["export_fps_2"] / numbers["export_fps_1"]
+    numbers["export_gain_2"] = round(gain, 2)
     numbers["export_first_frame_s"] = _export(1, frames=1)[1]
     server = None
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
