@@ -41,17 +41,26 @@ debian-packages:
 	$(PYTHON) -m pip install -q --disable-pip-version-check -r requirements.txt
 	touch $@
 
+# Stock nuweb writes an @o file only into a folder that exists: the folders are made first, so
+# that make NUWEB=nuweb tangle (or pdf) works for a reader who has nuweb 1.60 installed.
+OUTPUT_FOLDERS = $(sort $(dir $(addprefix $(BUILD)/,$(shell sed -n 's/^@o \([^ ]*\).*/\1/p' src.w chapters/*.w))))
+
 tangle:
+	@mkdir -p $(OUTPUT_FOLDERS)
 	@$(NUWEB) -t -p $(BUILD) src.w
 
-# Tangled Python must compile and must hold no indentation-only lines.
+# Tangled Python must compile and must hold no indentation-only lines; no fragment name may be
+# defined twice, since nuweb would silently join the two definitions.
 check-tangle: tangle
 	@$(PYTHON) -m compileall -q $(BUILD)/qde >/dev/null
 	@if grep -rn -E '^[[:space:]]+$$' --include='*.py' $(BUILD); then \
 	  echo "check-tangle: indentation-only lines in tangled Python (a fragment ends in a newline)"; exit 1; fi
+	@twice=$$(grep -h '^@[dD] ' src.w chapters/*.w | sed 's/^@[dD] //' | sort | uniq -d); \
+	if [ -n "$$twice" ]; then echo "check-tangle: fragments defined twice: $$twice"; exit 1; fi
 
 # What the thesis shows: the demo picture and the measurements of the benchmarks it quotes.
-THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/bench/render.csv \
+THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor.png \
+	$(BUILD)/bench/render.csv \
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
 	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png
 
@@ -70,7 +79,8 @@ pdf: setup tangle $(THESIS_INPUTS)
 # nuweb tool's tests. The harness starts an X server for the window tests where there is none.
 test: setup check-tangle
 	PYTHONPATH=$(BUILD):tests $(PYTHON) -m pytest -q -p harness tests $(BUILD)/tests
-	NUWEB='$(NUWEB)' sh $(SHARED)/nuweb-conformance/run.sh
+	@if [ -f $(SHARED)/nuweb-conformance/run.sh ]; then NUWEB='$(NUWEB)' sh $(SHARED)/nuweb-conformance/run.sh; \
+	else echo "test: no nuweb conformance corpus at $(SHARED)/nuweb-conformance (a checkout on its own): skipped"; fi
 
 RENDER_DEMO := PYTHONPATH=$(BUILD) $(PYTHON) -m qde.render $(BUILD)/qde/projects/demo.json --size 640x360 \
 	-o $(BUILD)/demo.png
@@ -96,9 +106,13 @@ $(BUILD)/demo.png: $(PACKAGE_FILES)
 $(BUILD)/editor.png: $(PACKAGE_FILES)
 	$(EDITOR) --screenshot $@
 
+# The animation editor's chapter shows the window with the demo film, a node with keys selected.
+$(BUILD)/animation-editor.png: $(PACKAGE_FILES)
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.editor.animation_figure $@
+
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
-BENCHMARKS := qde.bench.compile qde.bench.render qde.bench.speed_error qde.bench.hard_cases \
-	qde.editor.benchmark qde.player.benchmark
+BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.speed_error \
+	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark
 
 bench: setup tangle
 	@mkdir -p $(BUILD)/bench

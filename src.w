@@ -24,6 +24,7 @@
 @i chapters/render-view.w
 @i chapters/curves.w
 @i chapters/timeline.w
+@i chapters/animation-editor.w
 @i chapters/player.w
 
 % One bibliography for the whole thesis; each part of the story brings its own entries.
@@ -34,6 +35,7 @@
 \InputIfFileExists{chapters/bib-speed.tex}{}{}
 \InputIfFileExists{chapters/bib-hard.tex}{}{}
 \InputIfFileExists{chapters/bib-editor.tex}{}{}
+\InputIfFileExists{chapters/bib-animation-editor.tex}{}{}
 \InputIfFileExists{chapters/bib-curves.tex}{}{}
 \InputIfFileExists{chapters/bib-player.tex}{}{}
 \end{thebibliography}
@@ -55,6 +57,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-render-view.w
 @i chapters/appendix-curves.w
 @i chapters/appendix-timeline.w
+@i chapters/appendix-animation-editor.w
 @i chapters/appendix-player.w
 
 \chapter{Indices}

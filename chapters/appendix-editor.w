@@ -8,6 +8,7 @@ import Qt only through \texttt{qde.editor.qt} (section~\ref{sec:qt-door}).
 
 @d Imports of the main window module
 @{import functools
+import time
 from pathlib import Path
 
 import OpenGL
@@ -17,23 +18,22 @@ import qde
 from qde.app import Document, Recovery, commands
 from qde.compiler import compile_scene
 from qde.editor.graph_view import GraphView
-from qde.editor.parameters import ParameterView
+from qde.editor.key_buttons import KeyedParameterView
+from qde.editor.key_views import CurveView, DopeSheet
 from qde.editor.qt import QT_BINDING, QActionGroup, Qt, QtCore, QtGui, QtWidgets
 from qde.editor.render_view import RenderView
 from qde.editor.scene_tree import SceneTree
-from qde.editor.timeline import Timeline
+from qde.editor.timeline import TimelinePanel
+from qde.editor.timing import time_in_scene
 from qde.model import GraphError, ProjectError
-from qde.render import VIEW_KINDS, Renderer, ShaderError@}
-
-@d Imports of the time line module
-@{from qde.editor.qt import QShortcut, Qt, QtCore, QtGui, QtWidgets, Signal@}
+from qde.render import VIEW_KINDS, Renderer, ShaderError
+from qde.storage.files import write_file@}
 
 @d Imports of the editor command
 @{import argparse
 import os
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 # qde.render chooses PyOpenGL's platform before OpenGL is imported
@@ -41,7 +41,8 @@ import qde.render  # noqa: F401
 from qde.app import Recovery
 from qde.editor.display import VirtualDisplay
 from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
-from qde.editor.window import MainWindow@}
+from qde.editor.window import MainWindow
+from qde.storage.files import FileWriteError@}
 
 @d Imports of the display module
 @{import os
@@ -49,8 +50,7 @@ import shutil
 import subprocess@}
 
 @d Imports of the editor benchmark
-@{import csv
-import math
+@{import math
 import os
 import statistics
 import sys
@@ -67,4 +67,5 @@ from qde.app import Recovery, commands
 from qde.bench.machine import processor
 from qde.editor.display import VirtualDisplay
 from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
-from qde.editor.window import MainWindow@}
+from qde.editor.window import MainWindow
+from qde.storage.files import write_csv, write_file@}
