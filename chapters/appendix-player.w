@@ -36,8 +36,8 @@ from qde.player.timing import PlayerError@}
 
 @d Imports of the export module
 @{import dataclasses
+import io
 import multiprocessing
-import os
 import signal
 import struct
 import sys
@@ -54,7 +54,8 @@ from qde.model import load_project
 from qde.player.film import FilmRenderer
 from qde.player.timing import (Interrupted, PlayerError, frame_count, frame_span,
                                frame_time, parse_fps)
-from qde.player.video import VideoWriter, find_ffmpeg@}
+from qde.player.video import VideoWriter, find_ffmpeg
+from qde.storage.files import write_file@}
 
 @d Imports of the player window
 @{import math
@@ -78,7 +79,7 @@ from qde.player.timing import (Interrupted, PlayerError, frame_count, parse_fps,
                                parse_range, parse_size)@}
 
 @d Imports of the contact sheet
-@{import os
+@{import io
 import sys
 import tempfile
 from fractions import Fraction
@@ -87,13 +88,13 @@ from pathlib import Path
 from PIL import Image, ImageDraw, ImageFont
 
 import qde
-from qde.player.export import ExportJob, export, frame_path
 from qde.model import load_project
-from qde.player.timing import frame_time@}
+from qde.player.export import ExportJob, export, frame_path
+from qde.player.timing import frame_time
+from qde.storage.files import write_file@}
 
 @d Imports of the player benchmark
-@{import csv
-import os
+@{import os
 import statistics
 import subprocess
 import sys
@@ -111,4 +112,5 @@ from qde.editor.display import VirtualDisplay
 from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
 from qde.model import load_project
 from qde.player.timing import parse_fps
-from qde.player.window import PlayerWindow@}
+from qde.player.window import PlayerWindow
+from qde.storage.files import write_csv, write_file@}

@@ -324,12 +324,16 @@ def delete(self):
 An export can take hours, and it can end at any moment: the user presses
 Ctrl+C, the machine is shut down, the disk fills up. A PNG written straight
 to its final name would then exist half-written, look like a frame, and be
-skipped by the next run. So every file is written under a temporary name in
-the same folder and renamed when it is complete; \texttt{os.replace} is
-atomic on POSIX file systems~\cite{posix-rename}, so a frame's name either
-does not exist or names the whole frame. A PNG is
-\texttt{frame\_000060.png.partial} while it is written, and the video is
-\texttt{FILE.mp4.partial} until ffmpeg has finished it.
+skipped by the next run. So every frame is written as every file of QDE is,
+by \texttt{write\_file} (Section~\ref{sec:atomic-writes}): under a temporary
+name in the same folder, flushed to the disk, and renamed when it is
+complete; \texttt{os.replace} is atomic on POSIX file
+systems~\cite{posix-rename}, so a frame's name either does not exist or
+names the whole frame. The temporary name,
+\texttt{.frame\_000060.png.\emph{pid}.\dots.tmp}, holds the number of the
+process that writes it, so that one left by a killed export is removed by
+the next write of the same frame. The video is written by ffmpeg itself, to
+\texttt{FILE.mp4.partial}, and renamed when ffmpeg has finished it.
 
 A rerun with the same settings then needs to render only the frames that are
 not there. A frame counts as there when its file starts with the PNG
@@ -349,10 +353,10 @@ def frame_path(folder, index):
 
 
 def write_png(pixels, path):
-    """Write 8-bit RGB pixels to `path` as a PNG, under a temporary name till done."""
-    partial = path.with_name(path.name + ".partial")
-    Image.fromarray(pixels, "RGB").save(partial, format="PNG")
-    os.replace(partial, path)
+    """Write 8-bit RGB pixels to `path` as a PNG, atomically."""
+    encoded = io.BytesIO()
+    Image.fromarray(pixels, "RGB").save(encoded, format="PNG")
+    write_file(path, encoded.getvalue())
 
 
 def has_frame(path, size):
@@ -645,7 +649,8 @@ order and named at the end.
 
 Whatever stops the export early, the pool is stopped, the unfinished video
 removed, and the temporary files of the frames that were still being
-written are deleted; finished frames stay. Ctrl+C becomes
+written are deleted (their writers have ended with the pool); finished
+frames stay. Ctrl+C becomes
 \texttt{Interrupted}, which the command reports in one line with exit
 status 130, the shell's code for a program ended by SIGINT ($128 + 2$).
 
@@ -659,8 +664,8 @@ status 130, the shell's code for a program ended by SIGINT ($128 + 2$).
         writer.abort()
     if job.frames is not None:
         for index in missing:
-            partial = frame_path(job.frames, index)
-            partial.with_name(partial.name + ".partial").unlink(missing_ok=True)
+            for partial in Path(job.frames).glob(f".frame_{index:06d}.png.*.tmp"):
+                partial.unlink(missing_ok=True)
     if isinstance(error, KeyboardInterrupt):
         raise Interrupted(_what_is_kept(job, span)) from None
     if isinstance(error, Exception) and not isinstance(error, PlayerError):
@@ -1263,9 +1268,9 @@ def main(argv=None):
         export(ExportJob(DEMO, SIZE, fps, frames=Path(folder)))
         sheet = _tiled(Path(folder), timeline, fps)
     output.parent.mkdir(parents=True, exist_ok=True)
-    partial = output.with_name(output.name + ".partial")
-    sheet.save(partial, format="PNG")
-    os.replace(partial, output)
+    encoded = io.BytesIO()
+    sheet.save(encoded, format="PNG")
+    write_file(output, encoded.getvalue())
     return 0
 
 
@@ -1461,13 +1466,8 @@ the frames it showed and dropped gives the numbers.
              "\\newcommand{\\playerAt}[1]{\\csname player:#1\\endcsname}"]
     lines += [f"\\expandafter\\def\\csname player:{name}\\endcsname{{{value}}}"
               for name, value in numbers.items()]
-    tex = OUTPUT.with_name("player_numbers.tex")
-    tex.with_name(tex.name + ".partial").write_text("\n".join(lines) + "\n")
-    os.replace(tex.with_name(tex.name + ".partial"), tex)
-    with open(OUTPUT.with_name(OUTPUT.name + ".partial"), "w", newline="") as file:
-        csv.writer(file).writerows([("measure", "value"), ("machine", machine),
-                                    *numbers.items()])
-    os.replace(OUTPUT.with_name(OUTPUT.name + ".partial"), OUTPUT)
+    write_file(OUTPUT.with_name("player_numbers.tex"), "\n".join(lines) + "\n")
+    write_csv(OUTPUT, [("measure", "value"), ("machine", machine), *numbers.items()])
     print(f"wrote {OUTPUT}")
 
 
@@ -1736,7 +1736,8 @@ roughly.
 
 An export at 40 frames per second (90 frames) is stopped by SIGINT while
 it runs with two processes, and another by SIGKILL with one; both are run
-again to the end. The frames that were there must not be rendered again
+again to the end. The frames that were there must not be rendered again,
+no temporary file may be left once the run is complete,
 (their files keep their modification times), and the finished folder must
 hold the film: frame $5j$ at 40 frames per second is at $t = j/8$, the
 time of the whole export's frame $j$, and the two must be the same picture,
@@ -1763,10 +1764,11 @@ def test_an_interrupted_export_keeps_its_frames_and_a_rerun_finishes_it(
     if stop == signal.SIGINT:
         assert status == 130
         assert errors.splitlines()[-1].startswith("qde.player: interrupted; ")
-        assert not list(tmp_path.glob("*.partial"))
+        assert not list(tmp_path.glob(".*.tmp"))
     status, errors = run_player(film, "--frames", tmp_path, "--size", "64x36",
                                 "--fps", 40)
     assert status == 0, errors
+    assert not list(tmp_path.glob(".*.tmp"))
     frames, expected = frames_of(tmp_path), frames_of(whole[0])
     assert len(frames) == 90
     assert all(kept[name] == (tmp_path / name).stat().st_mtime_ns for name in kept)
