@@ -324,12 +324,16 @@ def delete(self):
 An export can take hours, and it can end at any moment: the user presses
 Ctrl+C, the machine is shut down, the disk fills up. A PNG written straight
 to its final name would then exist half-written, look like a frame, and be
-skipped by the next run. So every file is written under a temporary name in
-the same folder and renamed when it is complete; \texttt{os.replace} is
-atomic on POSIX file systems~\cite{posix-rename}, so a frame's name either
-does not exist or names the whole frame. A PNG is
-\texttt{frame\_000060.png.partial} while it is written, and the video is
-\texttt{FILE.mp4.partial} until ffmpeg has finished it.
+skipped by the next run. So every frame is written as every file of QDE is,
+by \texttt{write\_file} (Section~\ref{sec:atomic-writes}): under a temporary
+name in the same folder, flushed to the disk, and renamed when it is
+complete; \texttt{os.replace} is atomic on POSIX file
+systems~\cite{posix-rename}, so a frame's name either does not exist or
+names the whole frame. The temporary name,
+\texttt{.frame\_000060.png.\emph{pid}.\dots.tmp}, holds the number of the
+process that writes it, so that one left by a killed export is removed by
+the next write of the same frame. The video is written by ffmpeg itself, to
+\texttt{FILE.mp4.partial}, and renamed when ffmpeg has finished it.
 
 A rerun with the same settings then needs to render only the frames that are
 not there. A frame counts as there when its file starts with the PNG
@@ -349,10 +353,10 @@ def frame_path(folder, index):
 
 
 def write_png(pixels, path):
-    """Write 8-bit RGB pixels to `path` as a PNG, under a temporary name till done."""
-    partial = path.with_name(path.name + ".partial")
-    Image.fromarray(pixels, "RGB").save(partial, format="PNG")
-    os.replace(partial, path)
+    """Write 8-bit RGB pixels to `path` as a PNG, atomically."""
+    encoded = io.BytesIO()
+    Image.fromarray(pixels, "RGB").save(encoded, format="PNG")
+    write_file(path, encoded.getvalue())
 
 
 def has_frame(path, size):
@@ -645,7 +649,8 @@ order and named at the end.
 
 Whatever stops the export early, the pool is stopped, the unfinished video
 removed, and the temporary files of the frames that were still being
-written are deleted; finished frames stay. Ctrl+C becomes
+written are deleted (their writers have ended with the pool); finished
+frames stay. Ctrl+C becomes
 \texttt{Interrupted}, which the command reports in one line with exit
 status 130, the shell's code for a program ended by SIGINT ($128 + 2$).
 
@@ -659,8 +664,8 @@ status 130, the shell's code for a program ended by SIGINT ($128 + 2$).
         writer.abort()
     if job.frames is not None:
         for index in missing:
-            partial = frame_path(job.frames, index)
-            partial.with_name(partial.name + ".partial").unlink(missing_ok=True)
+            for partial in Path(job.frames).glob(f".frame_{index:06d}.png.*.tmp"):
+                partial.unlink(missing_ok=True)
     if isinstance(error, KeyboardInterrupt):
         raise Interrupted(_what_is_kept(job, span)) from None
     if isinstance(error, Exception) and not isinstance(error, PlayerError):
@@ -1263,9 +1268,9 @@ def main(argv=None):
         export(ExportJob(DEMO, SIZE, fps, frames=Path(folder)))
         sheet = _tiled(Path(folder), timeline, fps)
     output.parent.mkdir(parents=True, exist_ok=True)
-    partial = output.with_name(output.name + ".partial")
-    sheet.save(partial, format="PNG")
-    os.replace(partial, output)
+    encoded = io.BytesIO()
+    sheet.save(encoded, format="PNG")
+    write_file(output, encoded.getvalue())
     return 0
 
 
@@ -1304,9 +1309,10 @@ demo film on \playerMachine. Playback runs the window at
 is shorter) under the virtual X server, at the film's \playerFilmFps{} frames per second; a frame's rate is
 one over the time since the frame before it. The export renders
 \playerExportFrames{} frames of the film at \playerExportSize{} to PNG with
-one and with two processes; its throughput is the number of frames over the
-time from the first finished frame to the last (the file times tell), so
-that the start of the processes is not in it, and the start is measured on
+one and with two processes, twice each, in turns, and the better run of
+each counts; its throughput is the number of frames over the time from the
+first finished frame to the last (the file times tell), so that the start
+of the processes is not in it, and the start is measured on
 its own, from starting the command to the first frame on disk, and from
 opening the project to the first frame in the window.
 
@@ -1328,11 +1334,16 @@ export: command started to first frame & \playerAt{export_first_frame_s} s \\
 
 On llvmpipe every frame is traced on the CPU, so the window cannot keep up
 with the film's rate at \playerPlaySize{}: it shows what it can and drops
-the rest, exactly as intended, and the film keeps its length. The export
-with two processes is faster than with one only as far as the two cores
-are free: llvmpipe already spreads one draw over its threads, so the second
-process mostly wins the time that one process spends outside the draw,
-converting, compressing and writing its PNGs.
+the rest, exactly as intended, and the film keeps its length. Two export
+processes rendered \playerAt{export_gain_2} times as many frames per second
+as one. llvmpipe already spreads one draw over as many threads as the
+machine has cores, so a second process can only win the time that those
+threads leave a core idle: while one process converts, compresses and
+writes a PNG, and where the threads of one draw wait for each other. On two
+cores that is little; \texttt{--jobs} pays on machines with more cores than
+llvmpipe keeps busy, and most of all across machines, with
+\texttt{--range}. On a shared machine these numbers also vary from run to
+run by tens of percent with the other work on it.
 
 @o qde/player/benchmark.py
 @{"""How fast the player plays and exports the demo film (build/bench/player.csv and
@@ -1367,7 +1378,11 @@ under a virtual X server when there is no display.
 @{def main():
     """Measure playback and export of the demo film; write the table and the
     numbers for the text."""
-    numbers = {f"export_fps_{jobs}": _export(jobs)[0] for jobs in (1, 2)}
+    runs = [(jobs, _export(jobs)[0]) for _ in range(2) for jobs in (1, 2)]
+    numbers = {f"export_fps_{jobs}": max(rate for j, rate in runs if j == jobs)
+               for jobs in (1, 2)}
+    gain = numbers["export_fps_2"] / numbers["export_fps_1"]
+    numbers["export_gain_2"] = round(gain, 2)
     numbers["export_first_frame_s"] = _export(1, frames=1)[1]
     server = None
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
@@ -1451,13 +1466,8 @@ the frames it showed and dropped gives the numbers.
              "\\newcommand{\\playerAt}[1]{\\csname player:#1\\endcsname}"]
     lines += [f"\\expandafter\\def\\csname player:{name}\\endcsname{{{value}}}"
               for name, value in numbers.items()]
-    tex = OUTPUT.with_name("player_numbers.tex")
-    tex.with_name(tex.name + ".partial").write_text("\n".join(lines) + "\n")
-    os.replace(tex.with_name(tex.name + ".partial"), tex)
-    with open(OUTPUT.with_name(OUTPUT.name + ".partial"), "w", newline="") as file:
-        csv.writer(file).writerows([("measure", "value"), ("machine", machine),
-                                    *numbers.items()])
-    os.replace(OUTPUT.with_name(OUTPUT.name + ".partial"), OUTPUT)
+    write_file(OUTPUT.with_name("player_numbers.tex"), "\n".join(lines) + "\n")
+    write_csv(OUTPUT, [("measure", "value"), ("machine", machine), *numbers.items()])
     print(f"wrote {OUTPUT}")
 
 
@@ -1726,7 +1736,8 @@ roughly.
 
 An export at 40 frames per second (90 frames) is stopped by SIGINT while
 it runs with two processes, and another by SIGKILL with one; both are run
-again to the end. The frames that were there must not be rendered again
+again to the end. The frames that were there must not be rendered again,
+no temporary file may be left once the run is complete,
 (their files keep their modification times), and the finished folder must
 hold the film: frame $5j$ at 40 frames per second is at $t = j/8$, the
 time of the whole export's frame $j$, and the two must be the same picture,
@@ -1753,10 +1764,11 @@ def test_an_interrupted_export_keeps_its_frames_and_a_rerun_finishes_it(
     if stop == signal.SIGINT:
         assert status == 130
         assert errors.splitlines()[-1].startswith("qde.player: interrupted; ")
-        assert not list(tmp_path.glob("*.partial"))
+        assert not list(tmp_path.glob(".*.tmp"))
     status, errors = run_player(film, "--frames", tmp_path, "--size", "64x36",
                                 "--fps", 40)
     assert status == 0, errors
+    assert not list(tmp_path.glob(".*.tmp"))
     frames, expected = frames_of(tmp_path), frames_of(whole[0])
     assert len(frames) == 90
     assert all(kept[name] == (tmp_path / name).stat().st_mtime_ns for name in kept)
