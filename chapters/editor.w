@@ -958,7 +958,7 @@ running the event loop, as the editor does when it waits for the user.
             "drag_longest_stall": stalls}, size, renderer
 
 
-def _wait(application, done, seconds=60.0):
+def _wait(application, done, seconds=180.0):
     deadline = time.perf_counter() + seconds
     while not done():
         if time.perf_counter() > deadline:

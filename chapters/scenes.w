@@ -480,6 +480,9 @@ class FileWriteError(OSError):
 @<Write a file atomically@>
 
 
+@<Find the mode of the target and refuse a target that is not a file@>
+
+
 @<Remove the temporary files of killed writers@>
 
 
@@ -504,21 +507,30 @@ def write_csv(path, rows):
     except OSError as problem:
         raise FileWriteError(f"{path}: cannot be written: {_why(problem)}") from None
     try:
-        with os.fdopen(handle, "wb") as file:
-            file.write(data)
-            file.flush()
-            os.fsync(file.fileno())
-        os.chmod(temporary, mode)
-        os.replace(temporary, target)
-        _sync_folder(target.parent)
+        @<Write the temporary file, flush it and put it in the target's place@>
     except BaseException as problem:
         Path(temporary).unlink(missing_ok=True)
         if isinstance(problem, OSError):
             raise FileWriteError(f"{path}: cannot be written: {_why(problem)}") from None
-        raise
+        raise@| write_file @}
 
+The content reaches the disk before the rename, and the rename reaches it
+before the function returns.
 
-def _mode_of(target):
+@d Write the temporary file, flush it and put it in the target's place
+@{with os.fdopen(handle, "wb") as file:
+    file.write(data)
+    file.flush()
+    os.fsync(file.fileno())
+os.chmod(temporary, mode)
+os.replace(temporary, target)
+_sync_folder(target.parent)@}
+
+A new file gets the permissions that the user's umask gives; an existing
+one keeps its own, and must be a regular file.
+
+@d Find the mode of the target and refuse a target that is not a file
+@{def _mode_of(target):
     try:
         status = target.stat()
     except FileNotFoundError:
@@ -539,7 +551,7 @@ def _sync_folder(folder):
 
 
 def _why(problem):
-    return problem.strerror or str(problem)@| write_file @}
+    return problem.strerror or str(problem)@}
 
 @d Remove the temporary files of killed writers
 @{def _remove_stale(target):
@@ -577,7 +589,13 @@ import pytest
 from qde.storage.files import FileWriteError, write_file
 
 
-def test_the_content_is_on_the_disk_before_the_rename_and_the_rename_after(
+@<Test the order of the writes and the targets that are refused@>
+
+
+@<Test writes that fail half way and writers that were killed@>@}
+
+@d Test the order of the writes and the targets that are refused
+@{def test_the_content_is_on_the_disk_before_the_rename_and_the_rename_after(
         tmp_path, monkeypatch):
     calls, target = [], tmp_path / "work.json"
     real_fsync, real_replace = os.fsync, os.replace
@@ -615,10 +633,10 @@ def test_a_folder_or_a_fifo_is_refused_and_kept(tmp_path, make):
 
 def test_a_device_is_refused():
     with pytest.raises(FileWriteError, match="/dev/full: .*not a regular file"):
-        write_file("/dev/full", b"data")
+        write_file("/dev/full", b"data")@}
 
-
-def test_a_write_stopped_half_way_names_the_path_and_keeps_the_old_file(tmp_path):
+@d Test writes that fail half way and writers that were killed
+@{def test_a_write_stopped_half_way_names_the_path_and_keeps_the_old_file(tmp_path):
     target = tmp_path / "big.bin"
     target.write_bytes(b"old")
     script = ("import resource, sys\n"
