@@ -36,11 +36,12 @@ Project files & Read and write JSON documents safely; the project format itself
 Application & The open document, undoable commands, clipboard and recovery. &
   \texttt{qde.app} \\
 Editor & The application in which scenes are built. & \texttt{qde.editor} \\
-Player & Shows a finished project on its own. & \texttt{qde.player}$^*$ \\
+Time line & Clips of scenes in time, curves of animated parameters. &
+  \texttt{qde.model} \\
+Player & Shows a finished project on its own, or exports it. &
+  \texttt{qde.player} \\
 \bottomrule
 \end{tabular}
-
-{\footnotesize $^*$\,Not written yet.}
 \end{center}
 
 Two things have changed against the original.  The compiler is a component of
@@ -104,7 +105,7 @@ defines it.
 
 Layers, each using only the layers below it:
 
-- user interface: qde.editor, qde.player (to come)
+- user interface: qde.editor, qde.player
 - application: qde.app (documents, commands, undo), qde.bench, and each package's
   __main__ (its command line)
 - domain: qde.model (node definitions, node graph, scenes), qde.compiler

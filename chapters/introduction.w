@@ -29,9 +29,11 @@ sequences them.  The \emph{player} shows the finished work on its own, without
 the editor.  This document builds what both of them stand on: the model of
 scenes and node graphs, the compiler that turns a node graph into a shader,
 and the renderer that runs it, on screen or headless, together with the
-reference renderer and the measurements that check it; and then the editor
-itself, which \texttt{make run} starts on the bundled demo project.  The
-player is still to come.
+reference renderer and the measurements that check it; then the editor
+itself, which \texttt{make run} starts on the bundled demo project; and
+last the time line, the animation curves and the player, which plays a
+film in a window or exports it as frames or a video
+(chapters~\ref{chap:curves} to~\ref{chap:player}).
 
 \section{The problem}
 
