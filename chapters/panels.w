@@ -37,14 +37,7 @@ without rebuilding the whole tree and losing what the user has folded.
 SCENE_MIME_TYPE = "application/x-qde-scene"
 
 
-def dragged_scene(mime, scenes):
-    """The scene of scenes that the data of a drag names, or None."""
-    if not mime.hasFormat(SCENE_MIME_TYPE):
-        return None
-    try:
-        return scenes.find(bytes(mime.data(SCENE_MIME_TYPE)).decode("utf-8"))
-    except (SceneError, UnicodeDecodeError):
-        return None
+@<Read the scene that a drag carries@>
 
 
 @<Find a free name for a new scene@>
@@ -438,6 +431,21 @@ A scene cannot go below itself or below one of its own descendants.  The
 drag says so while the pointer is over such a place, once per place, and
 the drop refuses it; anything else the model might refuse is reported by
 the command.
+
+A dragged scene travels by name, under the tree's own MIME type, so that
+other panels can take it too: the time line makes a clip of a scene
+dropped on its track (chapter~\ref{chap:animation-editor}).  Both read it
+with one function, which gives \texttt{None} for anything else.
+
+@d Read the scene that a drag carries
+@{def dragged_scene(mime, scenes):
+    """The scene of scenes that the data of a drag names, or None."""
+    if not mime.hasFormat(SCENE_MIME_TYPE):
+        return None
+    try:
+        return scenes.find(bytes(mime.data(SCENE_MIME_TYPE)).decode("utf-8"))
+    except (SceneError, UnicodeDecodeError):
+        return None@| dragged_scene @}
 
 @d Refuse a drop that would put a scene below itself
 @{def _dragged(self, event):
