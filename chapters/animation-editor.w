@@ -210,11 +210,8 @@ the beat.
     if unit == "frames":
         return f"frame {round(time * fps)}"
     if unit == "bars" and beat:
-        beats = time / beat
-        whole = math.floor(beats + 1e-9)
-        hundredths = min(99, round((beats - whole) * 100))
-        return (f"bar {whole // beats_per_bar + 1} beat {whole % beats_per_bar + 1}"
-                f".{hundredths:02d}")
+        bar, count, fraction = Tempo(60.0 / beat, beats_per_bar).position(time)
+        return f"bar {bar} beat {count}.{min(99, round(fraction * 100)):02d}"
     return f"{time:.2f} s"@| time_text @}
 
 \section{The playhead}

@@ -9,7 +9,9 @@ standard library; the widgets take Qt from its one door
 @d Imports of the timing module
 @{import collections
 import dataclasses
-import math@}
+import math
+
+from qde.model import Tempo@}
 
 @d Imports of the time line dock
 @{import dataclasses

@@ -125,9 +125,9 @@ class Tempo:
     def position(self, time):
         """(bar, beat, fraction of the beat) at time; bars and beats count from 1."""
         beats = time / self.beat
-        whole = math.floor(beats)
+        whole = math.floor(beats + 1e-9)
         bar, beat = divmod(whole, self.beats_per_bar)
-        return bar + 1, beat + 1, beats - whole
+        return bar + 1, beat + 1, max(0.0, beats - whole)
 
     def snap(self, time, unit="beat"):
         """time rounded to the nearest beat or bar."""
@@ -588,8 +588,9 @@ scene once and binds it at any of its times.  It fixes the origin of the
 map at the camera's position at the scene's time zero: a map that followed
 an animated camera would move every folded frame with it and make all of
 them live, while a fixed origin keeps them constants.  The precision that
-the origin is for is kept as long as the camera stays within a few
-thousand units of where it started, which a scene of a film does.
+the origin is for (section~\ref{sec:origin}) then holds near where the
+camera starts, and fades only as far from there as it would without the
+origin; the demo's cameras move a few units.
 
 A \texttt{Film} is the time line with the animation of each of its scenes.
 At time $t$ it finds the clip, binds the clip's scene at the local time of
@@ -609,7 +610,6 @@ class SceneAnimation:
         self.scene = scene
         self._topology = Topology.of(scene.graph)
         self.origin = self._topology.bind(scene.graph, time=0.0).camera.position
-        self.topology_key = self._topology.key
 
     def at(self, time):
         """The compiled scene at scene time time."""
