@@ -475,8 +475,9 @@ A node may feed several others, and if each of them called the node's
 function, a union that takes one node into both of its inputs would call
 it twice, and twenty such unions stacked on each other would call the
 first node $2^{20}$ times per evaluation of the map.  The GLSL compiler
-inlines every call, so the program would also be $2^{20}$ times as long: a
-twenty-level ``diamond'' took over a minute to compile.  Within one map
+inlines every call, so the program would also be $2^{20}$ times as long:
+the hardening issue reported over a minute of compiling for a twenty-level
+``diamond'' of this kind.  Within one map
 evaluation, though, most nodes are asked for their distance at one point
 only.  A node that calls each of its shape inputs at its own point $p$ and
 uses $p$ for nothing else (section~\ref{sec:origin} calls it a node that

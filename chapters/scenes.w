@@ -859,8 +859,8 @@ scene with that many lights, and measures the median time of three loads of
 each, and of compiling the chain, into \texttt{build/bench/loading.csv}
 with the columns \texttt{case,elements,load\_s,compile\_s,machine}.  With
 the tables that the graph (chapter~\ref{chap:node-graph}) and the scene
-graph keep, loading grows in proportion to the size of the file, where
-before it grew with its square; the CSV file has the times.
+graph keep, each change of a graph costs time in proportion to what it
+touches, not to the whole graph, and the CSV file has the times.
 
 @o qde/bench/loading.py
 @{"""python -m qde.bench.loading: load and compile times of projects of 10^4 elements."""
