@@ -2764,10 +2764,7 @@ if __name__ == "__main__":
 @{def _shoot(path, project):
     use_gl33_core()
     application = QtWidgets.QApplication(sys.argv[:1])
-    folder = tempfile.TemporaryDirectory()
-    settings = QtCore.QSettings(f"{folder.name}/editor.ini",
-                                QtCore.QSettings.Format.IniFormat)
-    window = MainWindow(settings, Recovery(folder.name))
+    window = MainWindow.on_its_own()
     window.show()
     if not window.open_file(project):
         return 1

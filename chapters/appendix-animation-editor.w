@@ -61,15 +61,14 @@ line does (section~\ref{sec:editor-start}).
 @d Imports of the animation figure
 @{import os
 import sys
-import tempfile
 from pathlib import Path
 
 import qde
 # qde.render chooses PyOpenGL's platform before OpenGL is imported
 import qde.render  # noqa: F401
-from qde.app import Recovery, animation
+from qde.app import animation
 from qde.editor.display import VirtualDisplay
-from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
+from qde.editor.qt import QtWidgets, use_gl33_core
 from qde.editor.timing import node_curves
 from qde.editor.window import MainWindow
 from qde.storage.files import FileWriteError@}

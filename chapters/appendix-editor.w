@@ -8,6 +8,7 @@ import Qt only through \texttt{qde.editor.qt} (section~\ref{sec:qt-door}).
 
 @d Imports of the main window module
 @{import functools
+import tempfile
 import time
 from pathlib import Path
 
@@ -33,7 +34,6 @@ from qde.storage.files import write_file@}
 @{import argparse
 import os
 import sys
-import tempfile
 from pathlib import Path
 
 # qde.render chooses PyOpenGL's platform before OpenGL is imported
@@ -63,7 +63,7 @@ import numpy
 import qde
 # qde.render chooses PyOpenGL's platform before OpenGL is imported
 import qde.render  # noqa: F401
-from qde.app import Recovery, commands
+from qde.app import commands
 from qde.bench.machine import processor
 from qde.editor.display import VirtualDisplay
 from qde.editor.qt import QtCore, QtWidgets, use_gl33_core

@@ -170,6 +170,8 @@ class MainWindow(QtWidgets.QMainWindow):
     @<Show the About box with the versions in use@>
 
     @<Save a picture of the window@>
+
+    @<Make a window that leaves nothing behind@>
 @| MainWindow AUTOSAVE_SECONDS RECENT_FILES @}
 
 \subsection{The panels}
@@ -729,19 +731,13 @@ if __name__ == "__main__":
     application.setApplicationName("QDE")
     application.setOrganizationName("QDE")
     if arguments.screenshot is not None:
-        folder = tempfile.TemporaryDirectory()
-        settings = QtCore.QSettings(f"{folder.name}/editor.ini",
-                                    QtCore.QSettings.Format.IniFormat)
-        recovery = Recovery(folder.name)
-    else:
-        settings = QtCore.QSettings()
-        data = QtCore.QStandardPaths.StandardLocation.AppDataLocation
-        recovery = Recovery(Path(QtCore.QStandardPaths.writableLocation(data))
-                            / "recovery")
-    window = MainWindow(settings, recovery)
-    if arguments.screenshot is not None:
+        window = MainWindow.on_its_own()
         window.tell = lambda title, message: print(f"qde.editor: {message}",
                                                    file=sys.stderr)
+    else:
+        data = QtCore.QStandardPaths.StandardLocation.AppDataLocation
+        window = MainWindow(QtCore.QSettings(), Recovery(
+            Path(QtCore.QStandardPaths.writableLocation(data)) / "recovery"))
     window.show()
     opened = arguments.project is None or window.open_file(arguments.project)
     if arguments.screenshot is not None:
@@ -778,6 +774,22 @@ project's one atomic write (section~\ref{sec:atomic-writes}).
     buffer.open(QtCore.QIODevice.OpenModeFlag.WriteOnly)
     self.grab().save(buffer, "PNG")
     write_file(path, bytes(data))@| save_picture @}
+
+The screenshot, the editor's benchmark and the animation editor's picture
+each want a window that neither reads nor changes the user's layout and
+recovery files.  Such a window keeps both in a temporary folder of its own,
+which goes when the window goes.
+
+@d Make a window that leaves nothing behind
+@{@@classmethod
+def on_its_own(cls):
+    """A window with settings and recovery files in a temporary folder of its own."""
+    folder = tempfile.TemporaryDirectory()
+    settings = QtCore.QSettings(f"{folder.name}/editor.ini",
+                                QtCore.QSettings.Format.IniFormat)
+    window = cls(settings, Recovery(folder.name))
+    window._own_folder = folder
+    return window@| on_its_own @}
 
 The virtual X server is started with \texttt{-displayfd}, by which Xvfb
 itself chooses a free display number and tells it through a pipe, so two
@@ -927,10 +939,7 @@ running the event loop, as the editor does when it waits for the user.
 @{def _measure():
     use_gl33_core()
     application = QtWidgets.QApplication(sys.argv[:1])
-    folder = tempfile.TemporaryDirectory()
-    settings = QtCore.QSettings(f"{folder.name}/editor.ini",
-                                QtCore.QSettings.Format.IniFormat)
-    window = MainWindow(settings, Recovery(folder.name))
+    window = MainWindow.on_its_own()
     window.show()
     window.open_file(DEMO)
     view = window.render_view
