@@ -26,6 +26,7 @@
 @i chapters/timeline.w
 @i chapters/animation-editor.w
 @i chapters/player.w
+@i chapters/post-processing.w
 
 % One bibliography for the whole thesis; each part of the story brings its own entries.
 \begin{thebibliography}{99}
@@ -38,6 +39,7 @@
 \InputIfFileExists{chapters/bib-animation-editor.tex}{}{}
 \InputIfFileExists{chapters/bib-curves.tex}{}{}
 \InputIfFileExists{chapters/bib-player.tex}{}{}
+\InputIfFileExists{chapters/bib-post.tex}{}{}
 \end{thebibliography}
 
 \appendix

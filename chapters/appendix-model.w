@@ -7,9 +7,12 @@ use, so that they import from one place.
 @{"""The foundation layer: the observer mechanism and value types that cross layers."""
 
 from qde.foundation.signals import Signal
+from qde.foundation.effects import (EFFECT_TYPES, Bloom, ColourGrade, FilmGrain,
+                                    Vignette)
 from qde.foundation.values import Camera, Light, Material
 
-__all__ = ["Camera", "Light", "Material", "Signal"]@}
+__all__ = ["EFFECT_TYPES", "Bloom", "Camera", "ColourGrade", "FilmGrain", "Light",
+           "Material", "Signal", "Vignette"]@}
 
 @d Imports of the value types
 @{from dataclasses import dataclass@}
@@ -54,7 +57,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from qde.foundation import Camera, Light, Material
+from qde.foundation import EFFECT_TYPES, Camera, Light, Material
 from qde.model.formulas import CONSTANTS, FUNCTIONS, Formula, FormulaError
 from qde.storage.documents import DocumentError, finite_number, read_document, shown@}
 

@@ -19,6 +19,8 @@ from qde.render.camera import CameraFrame, camera_frame  # noqa: E402
 from qde.render.context import (ContextError, HeadlessContext,  # noqa: E402
                                 headless_context)
 from qde.render.frame import Frame  # noqa: E402
+from qde.render.post import PostChain  # noqa: E402
+from qde.render.post_reference import apply_effects_reference  # noqa: E402
 from qde.render.options import (VIEW_KINDS, ShadingOptions, TracingOptions,  # noqa: E402
                                 View)
 from qde.render.program import ShaderError, ShaderProgram, build_program  # noqa: E402
@@ -106,6 +108,7 @@ from qde.render.frame import Frame
 from qde.render.lighting import (MAX_LIGHTS, MAX_MATERIALS, light_radiance, light_vector,
                                  material_table)
 from qde.render.options import VIEW_KINDS, ShadingOptions, TracingOptions, View
+from qde.render.post import PostChain
 from qde.render.program import build_program
 from qde.render.target import FloatTarget@}
 
@@ -158,3 +161,44 @@ from qde.bench.machine import processor
 from qde.storage.files import write_csv, write_file
 from qde.compiler import compile_scene
 from qde.model import load_project@}
+
+@d Imports of the post-processing passes
+@{"""Post-processing: the effect chain as full-screen passes over float targets."""
+
+from pathlib import Path
+
+from OpenGL import GL
+
+from qde.foundation import Bloom, ColourGrade, FilmGrain, Vignette
+from qde.render.post_reference import bloom_sizes
+from qde.render.program import build_program
+from qde.render.target import FloatTarget@}
+
+@d Imports of the post-processing reference
+@{"""The post-processing effects in numpy float64, oracle of the GL passes."""
+
+import numpy as np
+
+from qde.foundation import Bloom, ColourGrade, FilmGrain, Vignette@}
+
+@d Imports of the post-processing tests
+@{"""Tests of the post-processing effects: nodes, passes, reference, chain."""
+
+import json
+from pathlib import Path
+
+from qde.render import (FloatTarget, PostChain, Renderer, View,  # first: EGL
+                        apply_effects_reference, headless_context)
+from qde.render.__main__ import main as render_command
+
+import numpy as np
+import pytest
+from OpenGL import GL
+from PIL import Image
+
+import qde
+from qde.compiler import SceneAnimation, SceneCompiler
+from qde.editor.node_items import PORT_COLOURS
+from qde.foundation import Bloom, ColourGrade, FilmGrain, Vignette
+from qde.model import Curve, Key, load_project, save_project
+from qde.model.definitions import PORT_TYPES, DefinitionError, load_definition@}

@@ -50,6 +50,9 @@ Field & Meaning \\
 \texttt{materials} & The materials by index; index 0 is the default. \\
 \texttt{camera}, \texttt{lights} & The scene's camera (a default one when
   the scene has none) and its lights. \\
+\texttt{effects} & The records of the post-processing effects connected to
+  the output, in the order of their connections
+  (chapter~\ref{chap:post-processing}). \\
 \texttt{source\_map} & Triples (first line, last line, node id) of the
   \texttt{glsl} text, so that a compile error can name its node. \\
 \bottomrule
@@ -83,6 +86,7 @@ class CompiledScene:
     origin: tuple
     live: tuple
     _evaluator: object = field(repr=False)
+    effects: tuple = ()
 
     def evaluate(self, points):
         """The map at points (N, 3): (N, 2) float64 distances and material indices."""
@@ -618,8 +622,8 @@ topology.  Each parameter that has slots is encoded into them; the Lipschitz
 factor of a node is computed from its definition's formula and the node's
 values and written into its slot.  The records come next: the default
 material followed by those of the material nodes in index order, the first
-camera the output reaches (or the default camera) and the lights in the order
-of their connections.  Last, the numpy evaluator is built.  None of this
+camera the output reaches (or the default camera), the lights and the
+post-processing effects, each in the order of their connections.  Last, the numpy evaluator is built.  None of this
 touches the GLSL text, and neither does the origin of the GLSL map, which is
 the camera's position unless the caller names another
 (section~\ref{sec:origin}).
@@ -647,6 +651,7 @@ the camera's position unless the caller names another
     makers = [graph.node(node_id) for node_id in self.records]
     cameras = [_record(n, time) for n in makers if n.definition.record == "camera"]
     lights = [_record(n, time) for n in makers if n.definition.record == "light"]
+    effects = [_record(n, time) for n in makers if n.definition.output == "post"]
     camera = cameras[0] if cameras else Camera()
     origin = numpy.array(camera.position if origin is None else origin, dtype=float)
     @<Write the frame origins of the folded nodes into the parameters@>
@@ -655,7 +660,7 @@ the camera's position unless the caller names another
     return CompiledScene(self.glsl, parameters, self.key, (Material(), *materials),
                          camera, tuple(lights), self.source_map, tuple(origin.tolist()),
                          self.live_slots(graph, moving),
-                         build_evaluator(self, environments))
+                         build_evaluator(self, environments), tuple(effects))
 
 @<Find the parameter slots that an animation changes@>@}
 
@@ -1044,7 +1049,7 @@ def _what_changed(old, new):
     if old.topology_key != new.topology_key:
         return "program"
     def records(compiled):
-        return compiled.materials, compiled.camera, compiled.lights
+        return compiled.materials, compiled.camera, compiled.lights, compiled.effects
     same_values = numpy.array_equal(old.parameters, new.parameters)
     return None if same_values and records(old) == records(new) else "uniforms"@| SceneCompiler @}
 

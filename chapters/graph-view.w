@@ -72,7 +72,8 @@ CATEGORY_COLOURS = {"primitive": "#3f6fa8", "operation": "#3f8a55",
                     "transform": "#7b55a8", "replication": "#2f8c8c",
                     "material": "#b0672e", "scene": "#56606e"}
 OTHER_CATEGORY_COLOUR = "#5a5a5a"
-PORT_COLOURS = {"sdf": "#4fc9a4", "camera": "#e89b3c", "light": "#f0dc5a"}
+PORT_COLOURS = {"sdf": "#4fc9a4", "camera": "#e89b3c", "light": "#f0dc5a",
+                "post": "#c678dd"}
 BODY_COLOUR = "#303133"
 OUTLINE_COLOUR = "#121212"
 SELECTED_COLOUR = "#ffb347"

@@ -107,8 +107,10 @@ Type & Value in a file & Floats \\
 \end{tabular}
 \end{center}
 
-Port types are the three things a node can produce: \texttt{sdf},
-\texttt{camera} and \texttt{light}.  A connection joins an output to a port of
+Port types are the four things a node can produce: \texttt{sdf},
+\texttt{camera}, \texttt{light} and \texttt{post}, a post-processing
+effect (chapter~\ref{chap:post-processing}), whose record types
+\texttt{EFFECT\_TYPES} that chapter defines.  A connection joins an output to a port of
 the same type, so a camera can never be plugged into a union.  A port takes
 one connection, unless it is marked \texttt{"many": true}; the output node's
 lights port is such a port.
@@ -116,8 +118,8 @@ lights port is such a port.
 @d Types of inputs and outputs
 @{PARAMETER_TYPES = {"float": 1, "int": 1, "bool": 1, "enum": 1,
                    "vec2": 2, "vec3": 3, "vec4": 4, "colour": 3}
-PORT_TYPES = ("sdf", "camera", "light")
-RECORD_TYPES = {"material": Material, "camera": Camera, "light": Light}@| PARAMETER_TYPES PORT_TYPES RECORD_TYPES @}
+PORT_TYPES = ("sdf", "camera", "light", "post")
+RECORD_TYPES = {"material": Material, "camera": Camera, "light": Light, **EFFECT_TYPES}@| PARAMETER_TYPES PORT_TYPES RECORD_TYPES @}
 
 An input of a node type is a small frozen value.  A parameter carries its
 default, the value that a new node starts with, and may carry a range
@@ -1049,7 +1051,7 @@ a shape, because that shape is the scene.
 @<Check an input that is a parameter@>@}
 
 A port takes connections and no values.  Which port types a node may have
-depends on its output, as said above; only a port of lights or cameras may
+depends on its output, as said above; only a port of lights, cameras or effects may
 take \texttt{many} connections, since a shape input joins exactly one shape.
 
 @d Check an input that is a port
@@ -1106,18 +1108,20 @@ A record names one of the three record types, and its constants must be
 fields of that type.  To be sure that the node can make its record, the check
 makes one from the defaults: the point light's record is built once, right
 here, and a misspelt constant or an impossible light kind is caught with the
-file's name.  A camera node must make a camera and a light node a light, and
+file's name.  A camera node must make a camera, a light node a light, an
+effect node one of the effects, and
 of the distance functions only a material node makes a record.
 
 @d Check the record and the forms of a definition file
 @{def _check_record(located, output, inputs):
     if located.value is None:
-        if output in ("camera", "light"):
-            located.fail(f"a node whose output is '{output}' makes a {output} record")
+        if output in ("camera", "light", "post"):
+            located.fail(f"a node whose output is '{output}' makes a record")
         return None, {}
     located.only("type", "constants")
     record = located.field("type").choice(*RECORD_TYPES)
-    if record != {"sdf": "material"}.get(output, output):
+    if record not in {"sdf": ("material",), "post": tuple(EFFECT_TYPES)}.get(output,
+                                                                          (output,)):
         located.field("type").fail(f"a node whose output is {output or 'null'} "
                                    f"cannot make a {record}")
     constants = dict(located.field("constants", {}).mapping())

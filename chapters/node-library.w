@@ -998,18 +998,21 @@ and their parameters are the fields of their record
 @}
 
 The output node is where a scene's graph ends: it takes the scene's shape,
-its camera and any number of lights.  Only what it reaches is compiled.
+its camera, any number of lights and a chain of post-processing effects, applied
+in the order of their connections (chapter~\ref{chap:post-processing}).  Only
+what it reaches is compiled.
 
 @o qde/nodes/output.json
 @{{
   "id": "output",
   "name": "Output",
   "category": "scene",
-  "description": "The end of the scene's graph: its shape, camera and lights.",
+  "description": "The end of the scene's graph: its shape, camera, lights and effects.",
   "inputs": [
     {"name": "shape", "type": "sdf"},
     {"name": "camera", "type": "camera"},
-    {"name": "lights", "type": "light", "many": true}
+    {"name": "lights", "type": "light", "many": true},
+    {"name": "post", "type": "post", "many": true}
   ],
   "output": null
 }

@@ -212,6 +212,7 @@ class ProgressiveRenderer:
         self._divisor = 4
         self._preview = FloatTarget(2)
         self._full = FloatTarget(2)
+        self._processed = FloatTarget(1)
         self._request = None
         self.width = self.height = self.rows_done = 0
         self.preview_size = (0, 0)
@@ -223,6 +224,8 @@ class ProgressiveRenderer:
 
     @<Present the best image in the bound framebuffer@>
 
+    @<Present the best image through the effect chain@>
+
     @<Look at the state of a refinement@>
 
     @<Choose the divisor of the preview@>
@@ -230,9 +233,10 @@ class ProgressiveRenderer:
     @<Time a draw to the end of its work@>
 
     def delete(self):
-        """Free the two targets."""
+        """Free the three targets."""
         self._preview.delete()
-        self._full.delete()@| ProgressiveRenderer MAX_PREVIEW_DIVISOR @}
+        self._full.delete()
+        self._processed.delete()@| ProgressiveRenderer MAX_PREVIEW_DIVISOR @}
 
 Both targets have the two attachments of \texttt{Renderer.render},
 colour and raw data, although the full-size image needs only its colour.
@@ -309,7 +313,8 @@ pixel.  Without it the next call would pay for this one.
 @{def _timed(self, width, height):
     tracing, shading, view, scene_time = self._request
     began = self._clock()
-    self.renderer.draw(width, height, tracing, shading, view, scene_time)
+    self.renderer.trace(width, height, tracing, shading, view, scene_time,
+                        linear=bool(self.renderer.effects(view)))
     GL.glFinish()
     return self._clock() - began@}
 
@@ -328,6 +333,9 @@ last \texttt{start}) gets the same picture scaled.
     if self._request is None:
         return
     GL.glDisable(GL.GL_SCISSOR_TEST)
+    if self.renderer.effects(self._request[2]):
+        self._present_processed(framebuffer, width, height)
+        return
     done, full_height = self.rows_done, self.height
     if done < full_height:
         self._preview.bind(*self.preview_size)
@@ -345,6 +353,28 @@ def _blit(self, framebuffer, source, destination, filtering):
     GL.glReadBuffer(GL.GL_COLOR_ATTACHMENT0)
     GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
     GL.glBlitFramebuffer(*source, *destination, GL.GL_COLOR_BUFFER_BIT, filtering)@| present @}
+
+A scene with post-processing effects (chapter~\ref{chap:post-processing})
+is traced in linear colour, preview and bands alike, and the chain runs when
+the image is presented. A bloom or a vignette is a property of the whole
+picture, so the view does not patch refined rows into a processed preview:
+it shows the preview through the chain until the full image is done, and
+then the full image through the chain, into a third target that is blitted
+like the others. (At the preview's size the blur of a bloom, which counts in
+texels, reaches a little further than it will.)
+
+@d Present the best image through the effect chain
+@{def _present_processed(self, framebuffer, width, height):
+    shading, scene_time = self._request[1], self._request[3]
+    source, size, filtering = self._preview, self.preview_size, GL.GL_LINEAR
+    if self.finished:
+        source, size, filtering = self._full, (self.width, self.height), GL.GL_NEAREST
+    self._processed.bind(*size)
+    self.renderer.post_process(source.texture(0), *size, shading.gamma, scene_time)
+    self._processed.bind(*size)
+    self._blit(framebuffer, (0, 0, *size), (0, 0, width, height), filtering)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer)
+    GL.glViewport(0, 0, width, height)@}
 
 The rest is for the widget's status bar and for the tests: whether the
 image is finished, and the two images read back.

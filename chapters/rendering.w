@@ -206,6 +206,10 @@ class FloatTarget:
 
     @<Read one attachment of the target back into numpy@>
 
+    def texture(self, attachment=0):
+        """The GL texture of attachment `attachment`, for passes that read it."""
+        return self._textures[attachment]
+
     def delete(self):
         """Free the framebuffer and its textures."""
         GL.glDeleteTextures(self._textures)
@@ -853,7 +857,10 @@ uniform int render_material_count;
 uniform vec3 render_material_colour[RENDER_MAX_MATERIALS];
 uniform vec2 render_material_highlight[RENDER_MAX_MATERIALS];@}
 
-The shading options follow \texttt{ShadingOptions}; the last three
+The shading options follow \texttt{ShadingOptions};
+\texttt{render\_linear} asks for the linear colour instead of the
+display encoding, for the post-processing passes of
+chapter~\ref{chap:post-processing}; the last three
 uniforms choose what the frame shows: the shaded scene or one of the
 diagnostic views (steps, a slice with contour lines, normals, shadows).
 
@@ -866,6 +873,7 @@ uniform float render_fog_density;
 uniform vec3 render_sky_horizon;
 uniform vec3 render_sky_zenith;
 uniform float render_gamma;
+uniform int render_linear;
 
 uniform int render_view;
 uniform vec4 render_slice_plane;
@@ -1304,7 +1312,8 @@ the atmosphere off altogether, fade included ($T = 1$): the scene then
 ends at $t_{\max}$ as traced, which is what tests that isolate the
 shading ask for.
 All of this happens in linear RGB; the stored colour is
-$\operatorname{clamp}(c', 0, 1)^{1/\gamma}$, the display encoding.
+$\operatorname{clamp}(c', 0, 1)^{1/\gamma}$, the display encoding, or, when
+post-processing follows, $c'$ itself, unclamped.
 
 @d The sky, fog and gamma
 @{vec3 render_sky(vec3 direction)
@@ -1324,6 +1333,9 @@ vec3 render_fog(vec3 colour, vec3 direction, float t)
 
 vec3 render_encode(vec3 linear)
 {
+    if (render_linear == 1) {
+        return linear;
+    }
     return pow(clamp(linear, 0.0, 1.0), vec3(1.0 / render_gamma));
 }@}
 
@@ -1464,12 +1476,17 @@ class Renderer:
         self._scene = None
         self._vertex_array = GL.glGenVertexArrays(1)
         self._target = None
+        self._post = self._output = None
 
     @<Show a compiled scene, recompiling only when its topology changed@>
 
     @<Draw a frame into the bound framebuffer@>
 
     @<Render a frame off screen and read it back@>
+
+    @<Trace the scene into the bound framebuffer@>
+
+    @<Run the effect chain of the scene into the bound framebuffer@>
 
     @<Release the renderer's GL objects@>
 
@@ -1586,44 +1603,107 @@ def with_constant_parameters(compiled):
 
 A frame is one draw call of three vertices, after the uniforms of the frame
 have been uploaded. The caller chooses the framebuffer and the viewport; a
-Qt view, for example, has bound its own.
+Qt view, for example, has bound its own. A scene with post-processing
+effects (chapter~\ref{chap:post-processing}) takes a detour: the tracer
+writes the linear colour into the renderer's own float target, and the
+effect chain draws the finished picture into the caller's framebuffer. The
+effects belong to the shaded picture only; a debug view, and a draw with
+\texttt{post=False}, show the image without them.
 
 @d Draw a frame into the bound framebuffer
 @{def draw(self, width, height, tracing=TracingOptions(), shading=ShadingOptions(),
-         view=View(), time=0.0):
-    """Draw the current scene as a width x height image into the bound framebuffer."""
+         view=View(), time=0.0, post=True):
+    """Draw the current scene as a width x height image into the bound framebuffer,
+    through its effect chain unless post is False or the view is a debug view."""
     if self._program is None:
         raise RuntimeError("Renderer.draw: no scene; call set_scene first")
+    effects = self.effects(view, post)
+    if not effects:
+        self.trace(width, height, tracing, shading, view, time)
+        return
+    destination = GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING)
+    viewport = GL.glGetIntegerv(GL.GL_VIEWPORT)
+    self._own_target().bind(width, height)
+    self.trace(width, height, tracing, shading, view, time, linear=True)
+    GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, int(destination))
+    GL.glViewport(*(int(v) for v in viewport))
+    self.post_process(self._target.texture(0), width, height, shading.gamma, time)
+
+def effects(self, view=View(), post=True):
+    """The effects that a draw of view applies: the scene's chain, or none for a
+    debug view, with post False, or before any scene."""
+    if self._scene is None or not post or view.kind != "shaded":
+        return ()
+    return self._scene.effects
+
+def _own_target(self):
+    if self._target is None:
+        self._target = FloatTarget(2)
+    return self._target@}
+
+Tracing itself is the one draw call, after the uniforms of the frame have
+been uploaded; with \texttt{linear} the shader leaves out the display
+encoding.
+
+@d Trace the scene into the bound framebuffer
+@{def trace(self, width, height, tracing=TracingOptions(), shading=ShadingOptions(),
+          view=View(), time=0.0, linear=False):
+    """Trace the current scene into the bound framebuffer, without effects; with
+    linear, the shaded colour is linear and unclamped rather than display encoded."""
+    if self._program is None:
+        raise RuntimeError("Renderer.trace: no scene; call set_scene first")
     self._program.use()
     uniforms = frame_uniforms(self._scene, width, height, tracing, shading, view, time)
-    for name, kind, value in uniforms:
+    for name, kind, value in uniforms + [("render_linear", "int", int(linear))]:
         self._program.set(name, kind, value)
     GL.glBindVertexArray(self._vertex_array)
     GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)@}
 
+The chain of effects is run by a \texttt{PostChain}
+(section~\ref{sec:post-chain}), made when a scene first needs one.
+
+@d Run the effect chain of the scene into the bound framebuffer
+@{def post_process(self, texture, width, height, gamma, time):
+    """Apply the current scene's effects to the linear colour in `texture` and draw
+    the display-encoded result into the bound framebuffer."""
+    if self._post is None:
+        self._post = PostChain()
+    self._post.apply(texture, width, height, self._scene.effects, gamma, time)@}
+
 Off screen, the renderer draws into a float target with two attachments,
 colour and raw data, and reads both back into a \texttt{Frame}
-(Section~\ref{sec:frames}). The target stays bound afterwards; a window
+(Section~\ref{sec:frames}). With effects, the chain draws the colour into
+a second target of one attachment, and the raw data come from the first.
+The target stays bound afterwards; a window
 that goes on drawing binds its own framebuffer again, as a Qt view does
 before each paint.
 
 @d Render a frame off screen and read it back
 @{def render(self, width, height, tracing=TracingOptions(), shading=ShadingOptions(),
-           view=View(), time=0.0):
-    """Render the current scene off screen; returns a Frame (colour and raw data)."""
-    if self._target is None:
-        self._target = FloatTarget(2)
-    self._target.bind(width, height)
-    self.draw(width, height, tracing, shading, view, time)
-    return Frame(self._target.read(0), self._target.read(1))@}
+           view=View(), time=0.0, post=True):
+    """Render the current scene off screen; returns a Frame (colour and raw data),
+    the colour through the scene's effects unless post is False."""
+    if self._program is None:
+        raise RuntimeError("Renderer.render: no scene; call set_scene first")
+    effects = self.effects(view, post)
+    self._own_target().bind(width, height)
+    self.trace(width, height, tracing, shading, view, time, linear=bool(effects))
+    if not effects:
+        return Frame(self._target.read(0), self._target.read(1))
+    if self._output is None:
+        self._output = FloatTarget(1)
+    self._output.bind(width, height)
+    self.post_process(self._target.texture(0), width, height, shading.gamma, time)
+    return Frame(self._output.read(0), self._target.read(1))@}
 
 @d Release the renderer's GL objects
 @{def delete(self):
-    """Free the program, the target and the vertex array."""
+    """Free the program, the targets, the effect chain and the vertex array."""
     if self._program is not None:
         self._program.delete()
-    if self._target is not None:
-        self._target.delete()
+    for owned in (self._target, self._output, self._post):
+        if owned is not None:
+            owned.delete()
     GL.glDeleteVertexArrays(1, [self._vertex_array])@}
 
 \subsection{The uniforms of a frame}
