@@ -190,6 +190,7 @@ from pathlib import Path
 from qde.render import (FloatTarget, PostChain, Renderer, View,  # first: EGL
                         apply_effects_reference, headless_context)
 from qde.render.__main__ import main as render_command
+from qde.render.progressive import ProgressiveRenderer
 
 import numpy as np
 import pytest

@@ -70,7 +70,7 @@ ERROR_WIDTH = 220.0
 
 CATEGORY_COLOURS = {"primitive": "#3f6fa8", "operation": "#3f8a55",
                     "transform": "#7b55a8", "replication": "#2f8c8c",
-                    "material": "#b0672e", "scene": "#56606e"}
+                    "material": "#b0672e", "scene": "#56606e", "post": "#8e4a6e"}
 OTHER_CATEGORY_COLOUR = "#5a5a5a"
 PORT_COLOURS = {"sdf": "#4fc9a4", "camera": "#e89b3c", "light": "#f0dc5a",
                 "post": "#c678dd"}
@@ -1223,7 +1223,7 @@ the user clicks elsewhere.  It knows nothing of documents; it emits
 @<Imports of the node search module@>
 
 CATEGORY_ORDER = ("primitive", "operation", "transform", "replication", "material",
-                  "scene")
+                  "scene", "post")
 TYPE_ROLE = Qt.ItemDataRole.UserRole
 MOST_ROWS = 16
 

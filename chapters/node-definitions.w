@@ -1116,7 +1116,8 @@ of the distance functions only a material node makes a record.
 @{def _check_record(located, output, inputs):
     if located.value is None:
         if output in ("camera", "light", "post"):
-            located.fail(f"a node whose output is '{output}' makes a record")
+            made = "an effect" if output == "post" else f"a {output}"
+            located.fail(f"a node whose output is '{output}' makes {made} record")
         return None, {}
     located.only("type", "constants")
     record = located.field("type").choice(*RECORD_TYPES)

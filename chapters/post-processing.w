@@ -848,7 +848,7 @@ def test_an_effect_node_without_its_record_is_refused_naming_the_file(tmp_path):
     path = tmp_path / "glow.json"
     path.write_text(json.dumps({"id": "glow", "name": "Glow", "category": "post",
                                 "description": "", "inputs": [], "output": "post"}))
-    with pytest.raises(DefinitionError, match="glow.json.*makes a record"):
+    with pytest.raises(DefinitionError, match="glow.json.*makes an effect record"):
         load_definition(path)@}
 
 @d Test the passes against the reference
@@ -979,4 +979,25 @@ def test_the_command_line_writes_the_picture_through_the_chain(tmp_path):
     finally:
         renderer.delete()
     assert np.abs(graded - expected).max() <= 0.5 / 255.0 + 1e-6
-    assert agreement(graded, plain) < 0.9@}
+    assert agreement(graded, plain) < 0.9
+
+
+def test_the_render_view_presents_its_finished_image_through_the_chain():
+    headless_context()
+    compiled = SceneAnimation(demo_with(("bloom", {}), ("vignette", {"intensity": 1.0}))
+                              .scenes.root).at(0.0)
+    renderer, window = Renderer(), FloatTarget(1)
+    progressive = ProgressiveRenderer(renderer, budget=0.02)
+    try:
+        renderer.set_scene(compiled)
+        expected = renderer.render(96, 54).colour
+        progressive.start(96, 54)
+        while not progressive.refine():
+            pass
+        window.bind(96, 54)
+        progressive.present(int(GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING)), 96, 54)
+        assert np.abs(window.read(0) - expected).max() < 1e-6
+    finally:
+        progressive.delete()
+        renderer.delete()
+        window.delete()@}

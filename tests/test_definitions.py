@@ -17,6 +17,7 @@ BUILTIN_IDS = {
     "translate", "rotate", "scale", "non_uniform_scale", "twisted_box",
     "infinite_repetition", "limited_repetition", "polar_repetition", "mirror",
     "material", "camera", "point_light", "directional_light", "output",
+    "bloom", "colour_grade", "vignette", "film_grain",
 }
 
 
@@ -82,7 +83,7 @@ BAD_FILES = [
     (change(["colour"], "red"), "ball.json: unknown field 'colour'"),
     (change(["id"], "Ball"), "ball.json: id: expected a lower-case identifier"),
     (change(["id"], "sphere2"), "ball.json: id: 'sphere2' differs from the file name"),
-    (change(["output"], "mesh"), "ball.json: output: expected one of null, 'sdf', 'camera', 'light', got 'mesh'"),
+    (change(["output"], "mesh"), "ball.json: output: expected one of null, 'sdf', 'camera', 'light', 'post', got 'mesh'"),
     (change(["inputs", 0, "type"], "flaot"), "ball.json: inputs[0].type: expected one of 'float'"),
     (change(["inputs", 0, "defualt"], 1.0), "ball.json: inputs[0]: unknown field 'defualt'"),
     (change(["inputs", 0, "default"], "big"), "ball.json: inputs[0].default: expected a number, got 'big'"),

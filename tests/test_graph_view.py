@@ -80,8 +80,8 @@ def test_items_show_the_graph_with_ports_only(view, document):
     assert translate.output is not None and translate.output.type == "sdf"
     out = view.node_item("out")
     assert out.output is None
-    assert [port.type for port in out.inputs.values()] == ["sdf", "camera", "light"]
-    assert len(set(PORT_COLOURS.values())) == 3
+    assert [port.type for port in out.inputs.values()] == ["sdf", "camera", "light", "post"]
+    assert len(set(PORT_COLOURS.values())) == len(PORT_COLOURS)
 
 
 def test_scene_change_shows_the_other_graph(view, document):

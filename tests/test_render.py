@@ -52,6 +52,7 @@ class HandScene:
                         Material((0.7, 0.7, 0.7), 0.0, 1.0))
     origin: tuple = (0.0, 0.0, 0.0)  # the hand-written map works in world coordinates
     live: tuple = ()  # no slot is animated
+    effects: tuple = ()  # no post-processing
 
     def evaluate(self, points):
         radius, half = (float(v) for v in self.parameters)
