@@ -62,7 +62,8 @@ check-tangle: tangle
 THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor.png \
 	$(BUILD)/bench/render.csv \
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
-	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png
+	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png \
+	$(BUILD)/bench/post.csv $(BUILD)/figures/post.png
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle $(THESIS_INPUTS)
@@ -112,7 +113,7 @@ $(BUILD)/animation-editor.png: $(PACKAGE_FILES)
 
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
 BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.speed_error \
-	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark
+	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark qde.bench.post
 
 bench: setup tangle
 	@mkdir -p $(BUILD)/bench
@@ -135,6 +136,11 @@ $(BUILD)/figures/curves.pdf: $(PACKAGE_FILES)
 
 $(BUILD)/figures/contact.png: $(PACKAGE_FILES)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.contact $@
+
+# The post-processing chapter shows the demo before and after its chain of effects.
+$(BUILD)/figures/post.png: $(PACKAGE_FILES)
+	@mkdir -p $(BUILD)/figures
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.post_figure $@
 
 $(BUILD)/bench/%.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench

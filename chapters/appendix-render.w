@@ -203,3 +203,38 @@ from qde.editor.node_items import PORT_COLOURS
 from qde.foundation import Bloom, ColourGrade, FilmGrain, Vignette
 from qde.model import Curve, Key, load_project, save_project
 from qde.model.definitions import PORT_TYPES, DefinitionError, load_definition@}
+
+@d Imports of the post-processing figure
+@{import dataclasses
+import io
+import sys
+from pathlib import Path
+
+from qde.render import Renderer, headless_context  # first: EGL
+
+import numpy as np
+from PIL import Image
+
+from qde.bench.post import DEMO, DEMO_CHAIN, FIGURE_SIZE
+from qde.compiler import SceneAnimation
+from qde.foundation import EFFECT_TYPES
+from qde.model import load_project
+from qde.storage.files import write_file@}
+
+@d Imports of the post-processing benchmark
+@{import os
+import statistics
+import time
+from pathlib import Path
+
+from qde.render import (FloatTarget, PostChain, Renderer,  # first: EGL
+                        ShadingOptions, headless_context)
+
+from OpenGL import GL
+
+import qde
+from qde.bench.machine import processor
+from qde.compiler import SceneAnimation
+from qde.foundation import EFFECT_TYPES, Bloom, ColourGrade, FilmGrain, Vignette
+from qde.model import load_project
+from qde.storage.files import write_csv, write_file@}

@@ -1,5 +1,6 @@
 \chapter{Post-processing}
 \label{chap:post-processing}
+\input{bench/post_numbers.tex}
 
 The renderer of Chapter~\ref{chap:rendering} computes, for every pixel, the
 light that reaches the camera, and encodes it for the display. Between the
@@ -127,9 +128,12 @@ texels, so that a blur never reads more than $2\lceil 3\cdot 8\rceil + 1 =
     {"name": "exposure", "type": "float", "default": 0.0, "min": -10.0, "max": 10.0},
     {"name": "contrast", "type": "float", "default": 1.0, "min": 0.01, "max": 4.0},
     {"name": "saturation", "type": "float", "default": 1.0, "min": 0.0, "max": 4.0},
-    {"name": "lift", "type": "vec3", "default": [0.0, 0.0, 0.0], "min": -1.0, "max": 1.0},
-    {"name": "gamma", "type": "vec3", "default": [1.0, 1.0, 1.0], "min": 0.01, "max": 10.0},
-    {"name": "gain", "type": "vec3", "default": [1.0, 1.0, 1.0], "min": 0.0, "max": 10.0}
+    {"name": "lift", "type": "vec3", "default": [0.0, 0.0, 0.0],
+     "min": -1.0, "max": 1.0},
+    {"name": "gamma", "type": "vec3", "default": [1.0, 1.0, 1.0],
+     "min": 0.01, "max": 10.0},
+    {"name": "gain", "type": "vec3", "default": [1.0, 1.0, 1.0],
+     "min": 0.0, "max": 10.0}
   ],
   "output": "post",
   "record": {"type": "colour_grade"}
@@ -203,9 +207,16 @@ passes of one shader program. Each effect reads the image the previous one
 wrote and writes into one of two float targets of the full size, which take
 turns; the first reads the tracer's linear colour and the last pass, the
 encoding, writes into the framebuffer that was bound when
-\texttt{apply} was called. Which pass runs is chosen by one integer
-uniform, \texttt{post\_pass}: one program to compile, and one place for the
-GLSL of all effects.
+\texttt{apply} was called. The GLSL of all passes is one text, and which
+pass a fragment runs is chosen by one integer, \texttt{post\_pass}. It is
+declared as a uniform, but each pass is compiled as a program of its own,
+at its first use, with the declaration replaced by a constant: the GLSL
+compiler then drops the branches of the other passes. On llvmpipe that
+matters: the encoding alone took \postAt{encoding_640}\,ms at
+$640\times 360$ with the pass as a constant and
+\postAt{encoding_uniform_640}\,ms with the pass as a uniform (the benchmark
+of Section~\ref{sec:post-cost} times both; \texttt{specialised=False}
+keeps the uniform).
 
 Every pass reads texels with \texttt{texelFetch} at integer positions,
 clamped to the image, and does its own bilinear interpolation where it
@@ -223,10 +234,13 @@ POST_BODY = (Path(__file__).parent / "post.glsl").read_text()
 
 class PostChain:
     """Runs a chain of effects over a linear RGBA32F texture into the bound
-    framebuffer, as passes of one program, ending with the display encoding."""
+    framebuffer as full-screen passes, ending with the display encoding.
+    specialised: a program per pass with the pass number as a constant (False: one
+    program, the number a uniform)."""
 
-    def __init__(self):
-        self._program = build_program("", "", (), POST_BODY)
+    def __init__(self, specialised=True):
+        self.specialised = specialised
+        self._programs = {}
         self._vertex_array = GL.glGenVertexArrays(1)
         self._images = (FloatTarget(1), FloatTarget(1))
         self._levels = []
@@ -240,8 +254,9 @@ class PostChain:
     @<Run the single passes of the grade the vignette and the grain@>
 
     def delete(self):
-        """Free the program, the targets and the vertex array."""
-        self._program.delete()
+        """Free the programs, the targets and the vertex array."""
+        for program in self._programs.values():
+            program.delete()
         for target in (*self._images, *(t for level in self._levels for t in level)):
             target.delete()
         GL.glDeleteVertexArrays(1, [self._vertex_array])@| PostChain POST_BODY @}
@@ -259,9 +274,7 @@ binds a target of its own, and bound again for the encoding.
     (width x height) and draw the encoded picture into the bound framebuffer."""
     destination = int(GL.glGetIntegerv(GL.GL_DRAW_FRAMEBUFFER_BINDING))
     viewport = [int(v) for v in GL.glGetIntegerv(GL.GL_VIEWPORT)]
-    self._program.use()
     GL.glBindVertexArray(self._vertex_array)
-    self._program.set("post_time", "float", time)
     current = texture
     for index, effect in enumerate(effects):
         target = self._images[index % 2]
@@ -269,7 +282,7 @@ binds a target of its own, and bound again for the encoding.
             current = self._bloom(effect, current, target, width, height)
         else:
             target.bind(width, height)
-            self._single(effect, current)
+            self._single(effect, current, time)
             current = target.texture(0)
     GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, destination)
     GL.glViewport(*viewport)
@@ -283,6 +296,12 @@ keyword arguments, each a GLSL type and a value.
 
 @d Draw one pass from one or two textures
 @{def _pass(self, number, source, other=None, **uniforms):
+    key = number if self.specialised else None
+    program = self._programs.get(key)
+    if program is None:
+        text = POST_BODY.replace("uniform int post_pass;", f"const int post_pass = {key};")
+        program = self._programs[key] = build_program(
+            "", "", (), text if self.specialised else POST_BODY)
     for unit, texture in enumerate((source, other)):
         if texture is None:
             continue
@@ -291,11 +310,11 @@ keyword arguments, each a GLSL type and a value.
         for parameter in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
             GL.glTexParameteri(GL.GL_TEXTURE_2D, parameter, GL.GL_NEAREST)
     GL.glActiveTexture(GL.GL_TEXTURE0)
-    self._program.set("post_source", "int", 0)
-    self._program.set("post_other", "int", 1)
-    self._program.set("post_pass", "int", number)
+    program.set("post_source", "int", 0)
+    program.set("post_other", "int", 1)
+    program.set("post_pass", "int", number)
     for name, (kind, value) in uniforms.items():
-        self._program.set(name, kind, value)
+        program.set(name, kind, value)
     GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)@}
 
 The shader starts with its uniforms and the two ways of reading a texture:
@@ -359,8 +378,8 @@ vec3 post_bilinear(sampler2D image, vec2 at)
     return mix(low, high, w.y);
 }@}
 
-The fragment's pass is one branch of a switch on a uniform, which every
-pixel of a draw takes alike. The encoding is the tracer's
+The fragment's pass is one branch of a chain of tests on the pass number,
+which the compiler resolves. The encoding is the tracer's
 (Section~\ref{sec:shading}).
 
 @d Choose the pass of the fragment
@@ -568,12 +587,13 @@ float post_grain(ivec2 at)
 The three single-pass effects differ only in their uniforms.
 
 @d Run the single passes of the grade the vignette and the grain
-@{def _single(self, effect, source):
+@{def _single(self, effect, source, time):
     if isinstance(effect, ColourGrade):
         self._pass(GRADE, source, post_exposure=("float", effect.exposure),
                    post_contrast=("float", effect.contrast),
                    post_saturation=("float", effect.saturation),
-                   post_lift=("vec3", effect.lift), post_grade_gamma=("vec3", effect.gamma),
+                   post_lift=("vec3", effect.lift),
+                   post_grade_gamma=("vec3", effect.gamma),
                    post_gain=("vec3", effect.gain))
     elif isinstance(effect, Vignette):
         self._pass(VIGNETTE, source, post_intensity=("float", effect.intensity),
@@ -581,7 +601,8 @@ The three single-pass effects differ only in their uniforms.
                    post_softness=("float", effect.softness))
     elif isinstance(effect, FilmGrain):
         self._pass(GRAIN, source, post_intensity=("float", effect.intensity),
-                   post_seed=("int", effect.seed), post_rate=("float", effect.rate))
+                   post_seed=("int", effect.seed), post_rate=("float", effect.rate),
+                   post_time=("float", time))
     else:
         raise ValueError(f"post-processing: unknown effect {effect!r}")@}
 
@@ -771,11 +792,11 @@ def demo_with(*effects):
     return project
 
 
-def gl_chain(image, effects, gamma=2.2, time=0.0):
+def gl_chain(image, effects, gamma=2.2, time=0.0, specialised=True):
     """The GL chain's encoded picture of a linear image (H, W, 4), row 0 at the top."""
     headless_context()
     height, width = image.shape[:2]
-    source, output, chain = FloatTarget(1), FloatTarget(1), PostChain()
+    source, output, chain = FloatTarget(1), FloatTarget(1), PostChain(specialised)
     try:
         source.bind(width, height)
         GL.glBindTexture(GL.GL_TEXTURE_2D, source.texture(0))
@@ -874,10 +895,16 @@ def test_each_effect_and_chain_matches_the_reference(name):
     assert agreement(picture, reference) >= 0.995
 
 
+def test_one_program_for_every_pass_draws_the_same_picture():
+    image = hdr_image()
+    one_program = gl_chain(image, CHAINS["all"], time=0.7, specialised=False)
+    assert np.abs(gl_chain(image, CHAINS["all"], time=0.7) - one_program).max() < 1e-6
+
+
 def test_the_order_of_a_chain_matters():
     image = hdr_image()
-    forward, backward = gl_chain(image, CHAINS["all"]), gl_chain(image, CHAINS["all reversed"])
-    assert agreement(forward, backward) < 0.9
+    forward = gl_chain(image, CHAINS["all"])
+    assert agreement(forward, gl_chain(image, CHAINS["all reversed"])) < 0.9
 
 
 def test_the_demo_through_a_chain_matches_the_reference():
@@ -900,7 +927,8 @@ def test_the_demo_through_a_chain_matches_the_reference():
 @{def test_a_neutral_chain_gives_the_picture_without_effects():
     headless_context()
     neutral = demo_with(("bloom", {"intensity": 0.0}), ("colour_grade", {}),
-                        ("vignette", {"intensity": 0.0}), ("film_grain", {"intensity": 0.0}))
+                        ("vignette", {"intensity": 0.0}),
+                        ("film_grain", {"intensity": 0.0}))
     renderer = Renderer()
     try:
         renderer.set_scene(SceneAnimation(neutral.scenes.root).at(0.0))
@@ -933,7 +961,8 @@ def test_debug_views_and_post_false_show_no_effects():
     renderer = Renderer()
     try:
         renderer.set_scene(plain)
-        normals, shaded = renderer.render(64, 36, view=View("normals")), renderer.render(64, 36)
+        normals = renderer.render(64, 36, view=View("normals"))
+        shaded = renderer.render(64, 36)
         assert renderer.set_scene(processed) == "uniforms"
         assert np.array_equal(renderer.render(64, 36, view=View("normals")).colour,
                               normals.colour)
@@ -1001,3 +1030,218 @@ def test_the_render_view_presents_its_finished_image_through_the_chain():
         progressive.delete()
         renderer.delete()
         window.delete()@}
+
+\section{Before and after}
+\label{sec:post-figure}
+
+Figure~\ref{fig:post} shows the first scene of the demo as \texttt{make pdf}
+renders it, at $640\times 360$, without and with the chain
+\texttt{DEMO\_CHAIN}: a bloom of the highlights and the bright horizon, a
+warm grade with a little more contrast and saturation, a vignette and a
+light grain, in this order. The figure is drawn by
+\texttt{python -m qde.bench.post\_figure}, which connects the four effect
+nodes to the demo's output as a user would and renders both pictures with
+the renderer of the command line.
+
+\begin{figure}[ht]
+\centering
+\IfFileExists{figures/post.png}{\includegraphics[width=\textwidth]{figures/post.png}}{}
+\caption{The demo without post-processing (left) and through bloom, colour
+grade, vignette and grain (right).}
+\label{fig:post}
+\end{figure}
+
+@o qde/bench/post_figure.py
+@{"""python -m qde.bench.post_figure OUT.png: the demo before and after its effect chain."""
+
+@<Imports of the post-processing figure@>
+
+
+def demo_with_chain(chain):
+    """The demo project with effect nodes for the records of chain on the root's output."""
+    project = load_project(DEMO)
+    graph = project.scenes.root.graph
+    kinds = {kind: identifier for identifier, kind in EFFECT_TYPES.items()}
+    for effect in chain:
+        node = graph.add_node(project.library[kinds[type(effect)]],
+                              dataclasses.asdict(effect))
+        graph.connect(node.id, graph.sink().id, "post")
+    return project
+
+
+def main(argv=None):
+    """Write the before-and-after picture to the path given."""
+    path = Path((argv or sys.argv[1:])[0])
+    headless_context()
+    pictures = []
+    for project in (load_project(DEMO), demo_with_chain(DEMO_CHAIN)):
+        renderer = Renderer(constant_parameters=True)
+        renderer.set_scene(SceneAnimation(project.scenes.root).at(0.0))
+        colour = renderer.render(*FIGURE_SIZE).colour[..., :3]
+        renderer.delete()
+        pictures.append(np.clip(np.rint(colour * 255.0), 0, 255).astype(np.uint8))
+    gap = np.full((FIGURE_SIZE[1], 8, 3), 255, np.uint8)
+    png = io.BytesIO()
+    side_by_side = np.concatenate([pictures[0], gap, pictures[1]], axis=1)
+    Image.fromarray(side_by_side).save(png, "PNG")
+    write_file(path, png.getvalue())
+
+
+if __name__ == "__main__":
+    main()@| demo_with_chain @}
+
+\section{What the effects cost}
+\label{sec:post-cost}
+
+\texttt{python -m qde.bench.post} (in \texttt{make bench}, and run by
+\texttt{make pdf} when its table is older than the code) times the chain on
+\postMachine. The source of every pass is the demo's first scene, traced
+once in linear colour at each size; each effect of \texttt{DEMO\_CHAIN} is
+run alone, the whole chain once, and the encoding alone (an empty chain,
+the pass every chain ends with), each \texttt{PostChain.apply} timed up to
+\texttt{glFinish}, in \postRounds{} rounds in turns, together with one
+trace of the scene for comparison. The table gives medians; an effect's
+cost is its chain's median less the encoding's, and its share is that
+cost over the median trace of the frame. The numbers are
+\texttt{build/bench/post.csv}.
+
+\begin{center}
+\begin{tabular}{lrrrr}
+\toprule
+ & \multicolumn{2}{c}{$640\times 360$} & \multicolumn{2}{c}{$1280\times 720$} \\
+effect & ms & of a frame & ms & of a frame \\
+\midrule
+bloom & \postAt{bloom_640} & \postAt{bloom_share_640}\,\% & \postAt{bloom_1280} & \postAt{bloom_share_1280}\,\% \\
+colour grade & \postAt{colour_grade_640} & \postAt{colour_grade_share_640}\,\% & \postAt{colour_grade_1280} & \postAt{colour_grade_share_1280}\,\% \\
+vignette & \postAt{vignette_640} & \postAt{vignette_share_640}\,\% & \postAt{vignette_1280} & \postAt{vignette_share_1280}\,\% \\
+film grain & \postAt{film_grain_640} & \postAt{film_grain_share_640}\,\% & \postAt{film_grain_1280} & \postAt{film_grain_share_1280}\,\% \\
+all four & \postAt{all_640} & \postAt{all_share_640}\,\% & \postAt{all_1280} & \postAt{all_share_1280}\,\% \\
+\midrule
+encoding alone & \postAt{encoding_640} & & \postAt{encoding_1280} & \\
+\quad with the pass a uniform & \postAt{encoding_uniform_640} & & \postAt{encoding_uniform_1280} & \\
+tracing the frame & \postAt{frame_640} & & \postAt{frame_1280} & \\
+\bottomrule
+\end{tabular}
+\end{center}
+
+The bloom is the effect that costs: \postAt{bloom_640}\,ms at
+$640\times 360$, \postAt{bloom_share_640}\,\% of the time the frame takes
+to trace, against a few per cent for each of the others, which are one
+pass of a few instructions per pixel. The bloom draws $4L = 20$ passes:
+three on each level, one up from each level but the coarsest, and the
+full-size one that adds the glow. Apart from that last one, most of the
+pixels they draw lie in the first level, a quarter of the picture, whose
+two blurs read $2\lceil 3\sigma\rceil + 1$ texels a pixel each. Over the whole chain
+the four effects add \postAt{all_share_640}\,\% to a frame at
+$640\times 360$ and \postAt{all_share_1280}\,\% at $1280\times 720$:
+on llvmpipe, where tracing is slow, post-processing is cheap beside it.
+Where a chain costs too much, the bloom is the effect to make smaller
+first: fewer levels, or a smaller radius.
+
+@o qde/bench/post.py
+@{"""python -m qde.bench.post: ms per frame of each post-processing effect at 640x360
+and 1280x720 (build/bench/post.csv and post_numbers.tex)."""
+
+@<Imports of the post-processing benchmark@>
+
+DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
+OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "post.csv"
+SIZES, ROUNDS, FIGURE_SIZE = ((640, 360), (1280, 720)), 9, (640, 360)
+@<The chain of the demo's figure@>
+
+
+@<Time the effects in turns at one size@>
+
+
+@<Measure the effects and write the table@>
+
+
+if __name__ == "__main__":
+    main()@| DEMO_CHAIN FIGURE_SIZE @}
+
+@d The chain of the demo's figure
+@{DEMO_CHAIN = (Bloom(threshold=0.75, intensity=1.2, radius=2.5),
+              ColourGrade(exposure=0.1, contrast=1.15, saturation=1.25,
+                          lift=(0.01, 0.0, -0.01), gamma=(1.0, 1.0, 1.0),
+                          gain=(1.06, 1.0, 0.9)),
+              Vignette(intensity=0.55, radius=0.45, softness=0.6),
+              FilmGrain(intensity=0.05, seed=1, rate=24.0))@}
+
+Within a round every configuration is timed once, and the trace of the
+frame once (into the source again, which it leaves as it was), so that a
+slower stretch of the shared machine falls on all of them alike. The first
+round only warms up: llvmpipe translates a program for each layout of
+framebuffer at its first draw into it.
+
+@d Time the effects in turns at one size
+@{def _time_at(renderer, chains, size, configurations):
+    """{name: [seconds of each round]} for the configurations and the frame's trace."""
+    source, output = FloatTarget(2), FloatTarget(1)
+    gamma = ShadingOptions().gamma
+    source.bind(*size)
+    renderer.trace(*size, linear=True)
+    times = {name: [] for name in (*configurations, "frame")}
+    for round in range(ROUNDS + 1):
+        for name, effects in configurations.items():
+            output.bind(*size)
+            GL.glFinish()
+            began = time.perf_counter()
+            chain = chains.get(name, chains[""])
+            chain.apply(source.texture(0), *size, effects, gamma, 0.0)
+            GL.glFinish()
+            times[name].append(time.perf_counter() - began)
+        source.bind(*size)
+        began = time.perf_counter()
+        renderer.trace(*size, linear=True)
+        GL.glFinish()
+        times["frame"].append(time.perf_counter() - began)
+    source.delete()
+    output.delete()
+    return {name: values[1:] for name, values in times.items()}@}
+
+@d Measure the effects and write the table
+@{def main():
+    """Time each effect of DEMO_CHAIN, the chain and the encoding at both sizes."""
+    headless_context()
+    renderer = Renderer(constant_parameters=True)
+    renderer.set_scene(SceneAnimation(load_project(DEMO).scenes.root).at(0.0))
+    chains = {"": PostChain(), "encoding_uniform": PostChain(specialised=False)}
+    names = {kind: name for name, kind in EFFECT_TYPES.items()}
+    configurations = {"encoding": (), **{names[type(e)]: (e,) for e in DEMO_CHAIN},
+                      "all": DEMO_CHAIN, "encoding_uniform": ()}
+    rows, numbers = [("width", "height", "chain", "median_ms", "effect_ms",
+                      "percent_of_frame")], {}
+    for size in SIZES:
+        medians = {name: 1000.0 * statistics.median(values) for name, values
+                   in _time_at(renderer, chains, size, configurations).items()}
+        for name, median in medians.items():
+            cost = median - medians["encoding"] if name in EFFECT_TYPES or name == "all" \
+                else median
+            share = 100.0 * cost / medians["frame"]
+            rows.append((*size, name, f"{median:.2f}", f"{cost:.2f}", f"{share:.2f}"))
+            numbers[f"{name}_{size[0]}"] = f"{cost:.1f}"
+            numbers[f"{name}_share_{size[0]}"] = f"{share:.1f}"
+    renderer_name = GL.glGetString(GL.GL_RENDERER).decode()
+    machine = f"{processor()}, {os.cpu_count()} cores, {renderer_name}"
+    _write(rows, numbers, machine)
+    for row in rows:
+        print(*row, sep="\t")
+
+
+@<Write the numbers of the post-processing benchmark@>@}
+
+The numbers for the text are \TeX{} definitions, looked up by name as the
+player's are (Section~\ref{sec:player-speed}).
+
+@d Write the numbers of the post-processing benchmark
+@{def _write(rows, numbers, machine):
+    special = {c: "\\" + c for c in "&%$#_{}"}
+    lines = [f"\\newcommand{{\\postMachine}}"
+             f"{{{''.join(special.get(c, c) for c in machine)}}}",
+             f"\\newcommand{{\\postRounds}}{{{ROUNDS}}}",
+             "\\newcommand{\\postAt}[1]{\\csname post:#1\\endcsname}"]
+    lines += [f"\\expandafter\\def\\csname post:{name}\\endcsname{{{value}}}"
+              for name, value in numbers.items()]
+    write_file(OUTPUT.with_name("post_numbers.tex"), "\n".join(lines) + "\n")
+    write_csv(OUTPUT, [*rows, ("machine", machine)])
+    print(f"wrote {OUTPUT}")@}
