@@ -165,21 +165,25 @@ from qde.model import load_project@}
 @d Imports of the post-processing passes
 @{"""Post-processing: the effect chain as full-screen passes over float targets."""
 
+import os
 from pathlib import Path
 
+import numpy as np
 from OpenGL import GL
 
 from qde.foundation import Bloom, ColourGrade, FilmGrain, Vignette
 from qde.render.post_reference import bloom_sizes
 from qde.render.program import build_program
-from qde.render.target import FloatTarget@}
+from qde.render.target import FloatTarget
+from qde.storage.cube import CubeError, read_cube@}
 
 @d Imports of the post-processing reference
 @{"""The post-processing effects in numpy float64, oracle of the GL passes."""
 
 import numpy as np
 
-from qde.foundation import Bloom, ColourGrade, FilmGrain, Vignette@}
+from qde.foundation import Bloom, ColourGrade, FilmGrain, Vignette
+from qde.storage.cube import read_cube@}
 
 @d Imports of the post-processing tests
 @{"""Tests of the post-processing effects: nodes, passes, reference, chain."""
@@ -202,7 +206,8 @@ from qde.compiler import SceneAnimation, SceneCompiler
 from qde.editor.node_items import PORT_COLOURS
 from qde.foundation import Bloom, ColourGrade, FilmGrain, Vignette
 from qde.model import Curve, Key, load_project, save_project
-from qde.model.definitions import PORT_TYPES, DefinitionError, load_definition@}
+from qde.model.definitions import PORT_TYPES, DefinitionError, load_definition
+from qde.storage.cube import CubeError, read_cube@}
 
 @d Imports of the post-processing figure
 @{import dataclasses

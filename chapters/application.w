@@ -1255,6 +1255,8 @@ that the session also tries what the model must refuse.
         return draw(st.booleans())
     if parameter.type == "enum":
         return draw(st.sampled_from(parameter.options + ("nonsense",)))
+    if parameter.type == "file":
+        return draw(st.sampled_from(("", "look.cube", "two\nlines", 3)))
     if parameter.type == "int":
         return draw(st.integers(-2, 12))
     number = st.floats(-3.0, 3.0, allow_nan=False)

@@ -103,6 +103,7 @@ Type & Value in a file & Floats \\
 \texttt{enum} & one of the input's \texttt{options} (a name) & 1 (its index) \\
 \texttt{vec2}, \texttt{vec3}, \texttt{vec4} & a list of 2, 3, 4 numbers & 2, 3, 4 \\
 \texttt{colour} & a list of 3 numbers, linear, 0 to 1 & 3 \\
+\texttt{file} & a path, \texttt{""} for none & 0 \\
 \bottomrule
 \end{tabular}
 \end{center}
@@ -117,7 +118,7 @@ lights port is such a port.
 
 @d Types of inputs and outputs
 @{PARAMETER_TYPES = {"float": 1, "int": 1, "bool": 1, "enum": 1,
-                   "vec2": 2, "vec3": 3, "vec4": 4, "colour": 3}
+                   "vec2": 2, "vec3": 3, "vec4": 4, "colour": 3, "file": 0}
 PORT_TYPES = ("sdf", "camera", "light", "post")
 RECORD_TYPES = {"material": Material, "camera": Camera, "light": Light, **EFFECT_TYPES}@| PARAMETER_TYPES PORT_TYPES RECORD_TYPES @}
 
@@ -170,6 +171,10 @@ place and puts it in front, so the same check serves
 @d Check a value for a parameter
 @{def check(self, value):
     """The value in normal form, or ValueError saying what was expected and came."""
+    if self.type == "file":
+        if not isinstance(value, str) or any(c in value for c in "\n\r\0"):
+            raise ValueError(f"expected a path of one line, got {shown(value)}")
+        return value
     if self.type == "bool":
         if not isinstance(value, bool):
             raise ValueError(f"expected true or false, got {shown(value)}")
@@ -205,6 +210,10 @@ A number is read by \texttt{finite\_number} of the storage layer
 (section~\ref{sec:documents}), which every number of a document passes.
 A whole number must also be one that the shader's floats hold exactly,
 $|n| \le 2^{24}$, since the shader reads it from a float.
+A \texttt{file} parameter names a file that the renderer reads, such as the
+3D LUT of the colour grade (chapter~\ref{chap:post-processing}); it is a
+path of one line, the empty text meaning none, and holds no floats, so it
+belongs to record nodes only, and it cannot be animated.
 
 
 In the shader every parameter is a run of floats in one uniform array.  A
@@ -215,6 +224,8 @@ form reads them back as \texttt{bool} and \texttt{int}
 @d Encode a parameter value as floats
 @{def encode(self, value):
     """The floats that hold a checked value of this parameter in the shader."""
+    if self.type == "file":
+        return ()
     if self.type == "enum":
         return (float(self.options.index(value)),)
     if self.size == 1:
@@ -1038,6 +1049,8 @@ a shape, because that shape is the scene.
         names.add(name)
         kind = item.field("type").choice(*PARAMETER_TYPES, *PORT_TYPES)
         entry = Input(name, kind, description=item.field("description", "").lines())
+        if kind == "file" and output == "sdf":
+            item.field("type").fail("a distance function has no file parameter")
         inputs.append(_check_port(item, entry, output) if entry.is_port
                       else _check_parameter(item, entry))
     if output is None and sum(entry.type == "sdf" for entry in inputs) > 1:
@@ -1076,7 +1089,7 @@ parameter's own \texttt{check}, once the range and the options are known.
 @{def _check_parameter(item, entry):
     if item.field("many", None).value is not None:
         item.field("many").fail("only a port takes connections")
-    numeric = entry.type not in ("bool", "enum")
+    numeric = entry.type not in ("bool", "enum", "file")
     bounds = {}
     for key, attribute in (("min", "minimum"), ("max", "maximum")):
         if item.field(key, None).value is not None:

@@ -782,7 +782,7 @@ Type & Editor \\
 PARAMETER_EDITORS = {"float": NumberEditor, "int": WholeNumberEditor,
                      "bool": SwitchEditor, "enum": ChoiceEditor,
                      "vec2": VectorEditor, "vec3": VectorEditor, "vec4": VectorEditor,
-                     "colour": ColourEditor}
+                     "colour": ColourEditor, "file": FileEditor}
 
 
 def make_editor(parameter, gesture):
@@ -1099,11 +1099,13 @@ a modal dialog.
         swatch.fill(self._encoded(value))
         self.button.setIcon(QtGui.QIcon(swatch))@| ColourEditor choose_colour @}
 
-\subsection{Switches and choices}
+\subsection{Switches, choices and files}
 
 A boolean is a check box, an enumeration a list of its options in the
 definition's order.  The model keeps an option by its name, so the editor
-reports the name and finds a name's place when shown one.
+reports the name and finds a name's place when shown one.  A file, such as
+the LUT of a colour grade, is a line of text whose path is reported when
+the user leaves the line or presses Enter, and only if it changed.
 
 @d Build the editors of switches and choices
 @{class SwitchEditor(ParameterEditor):
@@ -1132,7 +1134,27 @@ class ChoiceEditor(ParameterEditor):
         self._add(self.box)
 
     def _show(self, value):
-        self.box.setCurrentIndex(self.parameter.options.index(value))@| SwitchEditor ChoiceEditor @}
+        self.box.setCurrentIndex(self.parameter.options.index(value))
+
+
+class FileEditor(ParameterEditor):
+    """A line for the path of a file parameter; empty: no file."""
+
+    def __init__(self, parameter, gesture):
+        super().__init__(parameter, gesture)
+        self.line = QtWidgets.QLineEdit()
+        self.line.setPlaceholderText("no file")
+        self.line.editingFinished.connect(self._finished)
+        self._add(self.line, 1)
+        self._shown = ""
+
+    def _show(self, value):
+        self._shown = value
+        self.line.setText(value)
+
+    def _finished(self):
+        if self.line.text().strip() != self._shown:
+            self._report(self.line.text().strip())@| SwitchEditor ChoiceEditor FileEditor @}
 
 \subsection{Labels and tool tips}
 

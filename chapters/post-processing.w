@@ -65,14 +65,15 @@ class Bloom:
 @@dataclass(frozen=True)
 class ColourGrade:
     """Exposure (stops), contrast and saturation, then lift, gamma and gain per
-    channel."""
+    channel, then the 3D LUT of the .cube file lut (empty: none)."""
 
     exposure: float = 0.0
     contrast: float = 1.0
     saturation: float = 1.0
     lift: tuple = (0.0, 0.0, 0.0)
     gamma: tuple = (1.0, 1.0, 1.0)
-    gain: tuple = (1.0, 1.0, 1.0)@| Bloom ColourGrade @}
+    gain: tuple = (1.0, 1.0, 1.0)
+    lut: str = ""@| Bloom ColourGrade @}
 
 @d The vignette and the film grain as values
 @{@@dataclass(frozen=True)
@@ -133,7 +134,9 @@ texels, so that a blur never reads more than $2\lceil 3\cdot 8\rceil + 1 =
     {"name": "gamma", "type": "vec3", "default": [1.0, 1.0, 1.0],
      "min": 0.01, "max": 10.0},
     {"name": "gain", "type": "vec3", "default": [1.0, 1.0, 1.0],
-     "min": 0.0, "max": 10.0}
+     "min": 0.0, "max": 10.0},
+    {"name": "lut", "type": "file", "default": "",
+     "description": "A 3D LUT, a .cube file, applied last; empty: none."}
   ],
   "output": "post",
   "record": {"type": "colour_grade"}
@@ -171,6 +174,112 @@ texels, so that a blur never reads more than $2\lceil 3\cdot 8\rceil + 1 =
   "record": {"type": "film_grain"}
 }
 @}
+
+\subsection{A look from a \texttt{.cube} file}
+\label{sec:cube}
+
+Colourists keep a look as a 3D lookup table, and the \texttt{.cube} format
+of Adobe's \emph{Cube LUT Specification}~\cite{adobe-cube} is the one every
+grading tool reads and writes. It is text: keywords first,
+\texttt{LUT\_3D\_SIZE}~$N$ (2 to 256), optionally \texttt{TITLE},
+\texttt{DOMAIN\_MIN} and \texttt{DOMAIN\_MAX} (the input range, $[0,1]$ by
+default), then $N^3$ lines of three numbers, the output colour at the
+lattice points, red changing fastest, then green, then blue. Lines that
+start with \texttt{\#} and empty lines are comments. The colour grade has a
+\texttt{file} parameter \texttt{lut}: when it names a file, the table is
+applied after lift, gamma and gain. Such a file is made for display-encoded
+colour, so the grade encodes with the renderer's $\gamma$, looks the colour
+up by trilinear interpolation between the eight lattice points around it
+(clamped to the domain), and decodes the result again; what comes out of a
+LUT is no brighter than white, which is why it is applied last. A relative
+path is read from the current folder.
+
+A bad file is refused with one line that names the file and the line, as
+every bad input of QDE is, before anything is drawn: a 1D table, an
+unknown keyword, a keyword after the data, a line that is not three
+numbers, a size out of range, the wrong number of lines. The reader is a
+service of the storage layer; the renderer calls it.
+
+@o qde/storage/cube.py
+@{"""Read 3D LUTs from .cube files (Adobe Cube LUT Specification 1.0)."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+
+class CubeError(ValueError):
+    """A .cube file that cannot be read; the message names the file and the line."""
+
+
+@<Read a 3D LUT from a cube file@>
+
+
+@<Read the keyword lines of a cube file@>@| CubeError @}
+
+@d Read a 3D LUT from a cube file
+@{def read_cube(path):
+    """(table (N, N, N, 3) float32 indexed [blue, green, red], domain minimum (3),
+    domain maximum (3)) of the .cube file at path; CubeError names file and line."""
+    try:
+        lines = Path(path).read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as error:
+        raise CubeError(f"{path}: cannot read the LUT: {error}") from None
+    header = {"DOMAIN_MIN": (0.0, 0.0, 0.0), "DOMAIN_MAX": (1.0, 1.0, 1.0)}
+    rows = []
+    for number, line in enumerate(lines, 1):
+        words = line.split()
+        if not words or words[0].startswith("#"):
+            continue
+        place = f"{path}:{number}"
+        if words[0][0].isalpha():
+            if rows:
+                raise CubeError(f"{place}: the keyword {words[0]} after the data")
+            _keyword(place, words, line, header)
+        else:
+            rows.append(_three_numbers(place, words))
+    @<Check the size and the domain of a cube file@>
+    table = np.array(rows, np.float32).reshape(size, size, size, 3)
+    return table, np.array(low, np.float32), np.array(high, np.float32)@| read_cube @}
+
+@d Check the size and the domain of a cube file
+@{size = header.get("LUT_3D_SIZE")
+if size is None:
+    raise CubeError(f"{path}:{len(lines)}: no LUT_3D_SIZE")
+if len(rows) != size ** 3:
+    raise CubeError(f"{path}:{len(lines)}: LUT_3D_SIZE {size} needs {size ** 3} "
+                    f"lines of data, the file has {len(rows)}")
+low, high = header["DOMAIN_MIN"], header["DOMAIN_MAX"]
+if not all(a < b for a, b in zip(low, high)):
+    raise CubeError(f"{path}: DOMAIN_MIN must lie below DOMAIN_MAX in every channel")@}
+
+@d Read the keyword lines of a cube file
+@{def _keyword(place, words, line, header):
+    keyword = words[0]
+    if keyword == "TITLE":
+        return
+    if keyword == "LUT_1D_SIZE":
+        raise CubeError(f"{place}: a 1D LUT; the colour grade reads 3D LUTs only")
+    if keyword == "LUT_3D_SIZE":
+        if len(words) != 2 or not words[1].isdigit() or not 2 <= int(words[1]) <= 256:
+            raise CubeError(f"{place}: expected LUT_3D_SIZE and a whole number from 2 "
+                            f"to 256, got {line.strip()!r}")
+        header[keyword] = int(words[1])
+    elif keyword in ("DOMAIN_MIN", "DOMAIN_MAX"):
+        header[keyword] = _three_numbers(place, words[1:])
+    else:
+        raise CubeError(f"{place}: unknown keyword {keyword!r}")
+
+
+def _three_numbers(place, words):
+    try:
+        numbers = tuple(float(word) for word in words)
+    except ValueError:
+        numbers = ()
+    if len(numbers) != 3 or not all(math.isfinite(n) for n in numbers):
+        raise CubeError(f"{place}: expected three numbers, got {' '.join(words)!r}")
+    return numbers@}
 
 \section{Where in the pipeline}
 \label{sec:post-where}
@@ -244,6 +353,7 @@ class PostChain:
         self._vertex_array = GL.glGenVertexArrays(1)
         self._images = (FloatTarget(1), FloatTarget(1))
         self._levels = []
+        self._luts = {}
 
     @<Apply the effects and encode into the bound framebuffer@>
 
@@ -253,12 +363,16 @@ class PostChain:
 
     @<Run the single passes of the grade the vignette and the grain@>
 
+    @<Read and upload the LUTs of the effects@>
+
     def delete(self):
         """Free the programs, the targets and the vertex array."""
         for program in self._programs.values():
             program.delete()
         for target in (*self._images, *(t for level in self._levels for t in level)):
             target.delete()
+        for _, texture, _, _, _ in self._luts.values():
+            GL.glDeleteTextures([texture])
         GL.glDeleteVertexArrays(1, [self._vertex_array])@| PostChain POST_BODY @}
 
 @d The numbers of the passes
@@ -282,7 +396,7 @@ binds a target of its own, and bound again for the encoding.
             current = self._bloom(effect, current, target, width, height)
         else:
             target.bind(width, height)
-            self._single(effect, current, time)
+            self._single(effect, current, time, gamma)
             current = target.texture(0)
     GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, destination)
     GL.glViewport(*viewport)
@@ -312,6 +426,7 @@ keyword arguments, each a GLSL type and a value.
     GL.glActiveTexture(GL.GL_TEXTURE0)
     program.set("post_source", "int", 0)
     program.set("post_other", "int", 1)
+    program.set("post_lut", "int", 2)
     program.set("post_pass", "int", number)
     for name, (kind, value) in uniforms.items():
         program.set(name, kind, value)
@@ -354,6 +469,10 @@ uniform float post_saturation;
 uniform vec3 post_lift;
 uniform vec3 post_grade_gamma;
 uniform vec3 post_gain;
+uniform sampler3D post_lut;
+uniform int post_lut_size;
+uniform vec3 post_lut_low;
+uniform vec3 post_lut_high;
 uniform float post_intensity;
 uniform float post_vignette_radius;
 uniform float post_softness;
@@ -521,17 +640,46 @@ triple, channel by channel~\cite{asc-cdl}:
 Lift raises the blacks and leaves white where it is, gain scales
 everything, gamma bends the middle. The defaults $e = 0$, $\kappa = s = 1$,
 $l = 0$, $g = \gamma = 1$ change nothing (but negative values, which the
-tracer never writes, to zero).
+tracer never writes, to zero). Last comes the look-up table of
+Section~\ref{sec:cube}, if the grade names one.
 
 @d The colour grade in GLSL
-@{vec3 post_grade(vec3 c)
+@{@<Look a colour up in the LUT@>
+
+vec3 post_grade(vec3 c)
 {
     c *= exp2(post_exposure);
     c = 0.18 * pow(max(c, 0.0) / 0.18, vec3(post_contrast));
     float luminance = dot(c, vec3(0.2126, 0.7152, 0.0722));
     c = luminance + post_saturation * (c - luminance);
     c = post_gain * (c + post_lift * (1.0 - c));
-    return pow(max(c, 0.0), 1.0 / post_grade_gamma);
+    c = pow(max(c, 0.0), 1.0 / post_grade_gamma);
+    return post_lut_size > 0 ? post_look_up(c) : c;
+}@}
+
+The look-up reads the eight lattice points around the colour with
+\texttt{texelFetch} and interpolates them in the order red, green, blue,
+as the reference does.
+
+@d Look a colour up in the LUT
+@{vec3 post_lattice(ivec3 i, int r, int g, int b)
+{
+    return texelFetch(post_lut, i + ivec3(r, g, b), 0).rgb;
+}
+
+vec3 post_look_up(vec3 c)
+{
+    vec3 encoded = pow(clamp(c, 0.0, 1.0), vec3(1.0 / post_gamma));
+    vec3 u = clamp((encoded - post_lut_low) / (post_lut_high - post_lut_low), 0.0, 1.0);
+    vec3 q = u * float(post_lut_size - 1);
+    ivec3 i = min(ivec3(floor(q)), ivec3(post_lut_size - 2));
+    vec3 w = q - vec3(i);
+    vec3 c00 = mix(post_lattice(i, 0, 0, 0), post_lattice(i, 1, 0, 0), w.x);
+    vec3 c10 = mix(post_lattice(i, 0, 1, 0), post_lattice(i, 1, 1, 0), w.x);
+    vec3 c01 = mix(post_lattice(i, 0, 0, 1), post_lattice(i, 1, 0, 1), w.x);
+    vec3 c11 = mix(post_lattice(i, 0, 1, 1), post_lattice(i, 1, 1, 1), w.x);
+    vec3 looked = mix(mix(c00, c10, w.y), mix(c01, c11, w.y), w.z);
+    return pow(max(looked, 0.0), vec3(post_gamma));
 }@}
 
 \subsection{Vignette and grain}
@@ -584,12 +732,14 @@ float post_grain(ivec2 at)
     return max(1.0 + post_intensity * n, 0.0);
 }@}
 
-The three single-pass effects differ only in their uniforms.
+The three single-pass effects differ only in their uniforms; the grade
+also binds its LUT, if it has one, to texture unit 2.
 
 @d Run the single passes of the grade the vignette and the grain
-@{def _single(self, effect, source, time):
+@{def _single(self, effect, source, time, gamma):
     if isinstance(effect, ColourGrade):
-        self._pass(GRADE, source, post_exposure=("float", effect.exposure),
+        self._pass(GRADE, source, **self._lut_uniforms(effect.lut),
+                   post_gamma=("float", gamma), post_exposure=("float", effect.exposure),
                    post_contrast=("float", effect.contrast),
                    post_saturation=("float", effect.saturation),
                    post_lift=("vec3", effect.lift),
@@ -605,6 +755,51 @@ The three single-pass effects differ only in their uniforms.
                    post_time=("float", time))
     else:
         raise ValueError(f"post-processing: unknown effect {effect!r}")@}
+
+A LUT is read when a scene that names it is set
+(\texttt{Renderer.set\_scene} calls \texttt{prepare}), and read again
+there when the file has changed since: its modification time and size are
+the stamp. Drawing uses the table that was read, so that a file that goes
+bad while the view is open is reported at the next edit, not in the
+middle of a paint. The table becomes a 3D texture of RGB floats whose
+$x$, $y$ and $z$ are red, green and blue, which is the order of the file.
+
+@d Read and upload the LUTs of the effects
+@{def prepare(self, effects):
+    """Read the LUT of each colour grade among effects, again if its file changed
+    since; raises CubeError naming the file and the line of a bad one."""
+    for effect in effects:
+        if isinstance(effect, ColourGrade) and effect.lut:
+            self._read_lut(effect.lut)
+
+def _read_lut(self, path):
+    try:
+        status = os.stat(path)
+    except OSError as error:
+        raise CubeError(f"{path}: cannot read the LUT: {error.strerror}") from None
+    stamp, known = (status.st_mtime_ns, status.st_size), self._luts.get(path)
+    if known is not None and known[0] == stamp:
+        return known
+    table, low, high = read_cube(path)
+    texture = known[1] if known is not None else GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_3D, texture)
+    for parameter in (GL.GL_TEXTURE_MIN_FILTER, GL.GL_TEXTURE_MAG_FILTER):
+        GL.glTexParameteri(GL.GL_TEXTURE_3D, parameter, GL.GL_NEAREST)
+    size = table.shape[0]
+    GL.glTexImage3D(GL.GL_TEXTURE_3D, 0, GL.GL_RGB32F, size, size, size, 0, GL.GL_RGB,
+                    GL.GL_FLOAT, np.ascontiguousarray(table))
+    self._luts[path] = (stamp, texture, low, high, size)
+    return self._luts[path]
+
+def _lut_uniforms(self, path):
+    if not path:
+        return {"post_lut_size": ("int", 0)}
+    _, texture, low, high, size = self._luts.get(path) or self._read_lut(path)
+    GL.glActiveTexture(GL.GL_TEXTURE2)
+    GL.glBindTexture(GL.GL_TEXTURE_3D, texture)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    return {"post_lut_size": ("int", size), "post_lut_low": ("vec3", low),
+            "post_lut_high": ("vec3", high)}@| prepare @}
 
 \section{The reference in numpy}
 \label{sec:post-reference}
@@ -631,7 +826,7 @@ def apply_effects_reference(linear, effects, gamma, time):
     row 0 at the top; returns the display-encoded (H, W, 4) float32 picture."""
     image = np.asarray(linear, np.float64)[::-1, :, :3]
     for effect in effects:
-        image = _REFERENCE_EFFECTS[type(effect)](effect, image, time)
+        image = _REFERENCE_EFFECTS[type(effect)](effect, image, time, gamma)
     encoded = np.clip(image, 0.0, 1.0) ** (1.0 / gamma)
     picture = np.ones(image.shape[:2] + (4,), np.float32)
     picture[..., :3] = encoded[::-1]
@@ -690,7 +885,7 @@ def _resize(image, height, width):
     return image@}
 
 @d The bloom in numpy
-@{def _bloom(bloom, image, time):
+@{def _bloom(bloom, image, time, gamma):
     levels, previous = [], np.maximum(image - bloom.threshold, 0.0)
     for _ in bloom_sizes(image.shape[1], image.shape[0]):
         level = _blur(_blur(_halve(previous), bloom.radius, 1), bloom.radius, 0)
@@ -702,16 +897,17 @@ def _resize(image, height, width):
     return image + bloom.intensity / len(levels) * _resize(total, *image.shape[:2])@}
 
 @d The grade the vignette and the grain in numpy
-@{def _grade(grade, image, time):
+@{def _grade(grade, image, time, gamma):
     c = image * 2.0 ** grade.exposure
     c = 0.18 * (np.maximum(c, 0.0) / 0.18) ** grade.contrast
     luminance = (c @@ np.array([0.2126, 0.7152, 0.0722]))[..., None]
     c = luminance + grade.saturation * (c - luminance)
     c = np.asarray(grade.gain) * (c + np.asarray(grade.lift) * (1.0 - c))
-    return np.maximum(c, 0.0) ** (1.0 / np.asarray(grade.gamma))
+    c = np.maximum(c, 0.0) ** (1.0 / np.asarray(grade.gamma))
+    return _look_up(read_cube(grade.lut), c, gamma) if grade.lut else c
 
 
-def _vignette(vignette, image, time):
+def _vignette(vignette, image, time, gamma):
     height, width = image.shape[:2]
     y, x = np.mgrid[0:height, 0:width] + 0.5
     d = np.hypot(x - 0.5 * width, y - 0.5 * height) / (0.5 * np.hypot(width, height))
@@ -719,7 +915,32 @@ def _vignette(vignette, image, time):
     return image * (1.0 - vignette.intensity * t * t * (3.0 - 2.0 * t))[..., None]
 
 
-@<Hash the pixels into grain in numpy@>@}
+@<Hash the pixels into grain in numpy@>
+
+
+@<Look colours up in a LUT in numpy@>@}
+
+@d Look colours up in a LUT in numpy
+@{def _look_up(lut, c, gamma):
+    table, low, high = (np.asarray(part, np.float64) for part in lut)
+    size = table.shape[0]
+    u = np.clip((np.clip(c, 0.0, 1.0) ** (1.0 / gamma) - low) / (high - low), 0.0, 1.0)
+    q = u * (size - 1)
+    i = np.minimum(np.floor(q).astype(int), size - 2)
+    w = q - i
+    red, green, blue = i[..., 0], i[..., 1], i[..., 2]
+
+    def lattice(r, g, b):
+        return table[blue + b, green + g, red + r]
+
+    def mix(a, b, weight):
+        return a + weight[..., None] * (b - a)
+    c00 = mix(lattice(0, 0, 0), lattice(1, 0, 0), w[..., 0])
+    c10 = mix(lattice(0, 1, 0), lattice(1, 1, 0), w[..., 0])
+    c01 = mix(lattice(0, 0, 1), lattice(1, 0, 1), w[..., 0])
+    c11 = mix(lattice(0, 1, 1), lattice(1, 1, 1), w[..., 0])
+    looked = mix(mix(c00, c10, w[..., 1]), mix(c01, c11, w[..., 1]), w[..., 2])
+    return np.maximum(looked, 0.0) ** gamma@}
 
 @d Hash the pixels into grain in numpy
 @{def _hash(x):
@@ -730,7 +951,7 @@ def _vignette(vignette, image, time):
     return x ^ (x >> np.uint32(16))
 
 
-def _grain(grain, image, time):
+def _grain(grain, image, time, gamma):
     height, width = image.shape[:2]
     frame = max(np.floor(np.float32(time) * np.float32(grain.rate)), 0.0)
     inner = _hash(np.array([grain.seed], np.uint32) + _hash(np.array([frame], np.uint32)))
@@ -766,13 +987,25 @@ writes the picture with the chain.
 @<Test that effects are nodes of the graph@>
 
 
+@<Test the definitions of effects and of files@>
+
+
 @<Test the passes against the reference@>
 
 
 @<Test what a chain leaves unchanged@>
 
 
-@<Test the chain in windows and on the command line@>@}
+@<Test the chain in windows and on the command line@>
+
+
+@<Test the LUTs of the colour grade@>
+
+
+@<Test that bad cube files are refused in one line@>
+
+
+@<Test that a bad LUT keeps the last scene@>@}
 
 A scene for the tests is the demo's root scene with effects connected to its
 output; an image is a float texture filled from numpy, and the GL chain is
@@ -858,10 +1091,14 @@ def test_an_effect_value_is_a_uniform_and_can_be_animated():
     scene.graph.set_curve(vignette, "radius", 0,
                           Curve((Key(0.0, 0.2, "linear"), Key(2.0, 1.0, "linear"))))
     assert SceneAnimation(scene).at(1.0).effects[0].radius == pytest.approx(0.6)
-    compiler.close()
+    compiler.close()@}
 
+The definitions of the effects pass the checks of
+Chapter~\ref{chap:node-definitions}, which refuse an effect that makes no
+record and a file parameter on a shape.
 
-def test_the_node_graph_has_a_colour_for_every_port_type():
+@d Test the definitions of effects and of files
+@{def test_the_node_graph_has_a_colour_for_every_port_type():
     assert set(PORT_COLOURS) == set(PORT_TYPES)
 
 
@@ -870,6 +1107,23 @@ def test_an_effect_node_without_its_record_is_refused_naming_the_file(tmp_path):
     path.write_text(json.dumps({"id": "glow", "name": "Glow", "category": "post",
                                 "description": "", "inputs": [], "output": "post"}))
     with pytest.raises(DefinitionError, match="glow.json.*makes an effect record"):
+        load_definition(path)
+
+
+def test_a_file_is_a_path_of_one_line_and_no_parameter_of_a_shape(tmp_path):
+    lut = load_project(DEMO).library["colour_grade"].input("lut")
+    assert lut.check("looks/warm.cube") == "looks/warm.cube" and lut.encode("a") == ()
+    for bad in ("two\nlines", 3, None):
+        with pytest.raises(ValueError, match="a path of one line"):
+            lut.check(bad)
+    path = tmp_path / "ball.json"
+    path.write_text(json.dumps({"id": "ball", "name": "Ball", "category": "primitive",
+                                "description": "", "output": "sdf", "distance": "exact",
+                                "inputs": [{"name": "skin", "type": "file",
+                                            "default": ""}],
+                                "glsl": "return vec2(length(p) - 1.0, 0.0);",
+                                "numpy": "return vec2(length(p) - 1.0, 0.0)"}))
+    with pytest.raises(DefinitionError, match="ball.json: inputs.0..type: a distance"):
         load_definition(path)@}
 
 @d Test the passes against the reference
@@ -1030,6 +1284,76 @@ def test_the_render_view_presents_its_finished_image_through_the_chain():
         progressive.delete()
         renderer.delete()
         window.delete()@}
+
+A LUT for the tests is written from a function of the lattice point; a
+bad file is one line away from a good one.
+
+@d Test the LUTs of the colour grade
+@{def write_cube(path, size, colour, head="TITLE \"test\"\nLUT_3D_SIZE {size}\n"):
+    """Write a .cube file whose entry at lattice point (r, g, b) is colour(r, g, b)."""
+    steps = np.linspace(0.0, 1.0, size)
+    rows = [" ".join(f"{v:.6f}" for v in colour(r, g, b))
+            for b in steps for g in steps for r in steps]
+    path.write_text(head.format(size=size) + "\n".join(rows) + "\n")
+    return str(path)
+
+
+def test_a_lut_matches_the_reference_and_an_identity_lut_changes_nothing(tmp_path):
+    image = hdr_image()
+    look = write_cube(tmp_path / "look.cube", 9, lambda r, g, b: (g * g, r ** 0.5, 1 - b))
+    grade = ColourGrade(exposure=-0.3, saturation=1.2, lut=look)
+    reference = apply_effects_reference(image, (grade,), 2.2, 0.0)
+    assert agreement(reference, apply_effects_reference(image, (), 2.2, 0.0)) < 0.5
+    assert agreement(gl_chain(image, (grade,)), reference) >= 0.995
+    same = write_cube(tmp_path / "same.cube", 2, lambda r, g, b: (r, g, b))
+    plain = gl_chain(image, (ColourGrade(exposure=-0.3),))
+    assert np.abs(gl_chain(image, (ColourGrade(exposure=-0.3, lut=same),))
+                  - plain).max() < 1e-5@}
+
+@d Test that bad cube files are refused in one line
+@{BAD_CUBES = {
+    "LUT_1D_SIZE 4\n": ":1: a 1D LUT",
+    "LUT_3D_SIZE 1\n": ":1: expected LUT_3D_SIZE and a whole number from 2",
+    "LUT_3D_SIZE 2\nGAMMA 2\n": ":2: unknown keyword 'GAMMA'",
+    "LUT_3D_SIZE 2\n0 0 0\nTITLE \"late\"\n": ":3: the keyword TITLE after the data",
+    "LUT_3D_SIZE 2\n0 0 zero\n": ":2: expected three numbers, got '0 0 zero'",
+    "LUT_3D_SIZE 2\n0 0 0\n1 1 1\n": ":3: LUT_3D_SIZE 2 needs 8 lines of data",
+    "# no size\n0 0 0\n": ":2: no LUT_3D_SIZE",
+}
+
+
+@@pytest.mark.parametrize("text", BAD_CUBES)
+def test_a_bad_cube_file_is_refused_naming_file_and_line(tmp_path, text):
+    path = tmp_path / "bad.cube"
+    path.write_text(text)
+    with pytest.raises(CubeError) as refusal:
+        read_cube(path)
+    assert str(refusal.value).startswith(str(path) + BAD_CUBES[text])
+    assert "\n" not in str(refusal.value)@}
+
+A bad LUT in a scene is refused when the scene is set, and the renderer
+keeps the scene it had; the command line says so in one line.
+
+@d Test that a bad LUT keeps the last scene
+@{def test_a_bad_lut_keeps_the_last_scene_and_fails_the_command_in_one_line(
+        tmp_path, capsys):
+    headless_context()
+    bad = tmp_path / "bad.cube"
+    bad.write_text("LUT_3D_SIZE 2\n0 0 0\n")
+    project = demo_with(("colour_grade", {"lut": str(bad)}))
+    renderer = Renderer()
+    try:
+        renderer.set_scene(SceneAnimation(load_project(DEMO).scenes.root).at(0.0))
+        with pytest.raises(CubeError, match="bad.cube:2: LUT_3D_SIZE 2 needs 8"):
+            renderer.set_scene(SceneAnimation(project.scenes.root).at(0.0))
+        assert renderer.effects() == ()
+    finally:
+        renderer.delete()
+    save_project(project, tmp_path / "bad.json")
+    picture = tmp_path / "out.png"
+    assert render_command([str(tmp_path / "bad.json"), "-o", str(picture)]) == 1
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and "bad.cube:2:" in error and not picture.exists()@}
 
 \section{Before and after}
 \label{sec:post-figure}

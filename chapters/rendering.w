@@ -1501,9 +1501,12 @@ The compiler promises that two compiled scenes have equal
 scene with the key of the current one differs only in values (parameters,
 camera, lights, materials), all of which are uniforms; the renderer keeps
 its program and the next frame uploads the new values. Only a new key
-builds a program. If that fails, \texttt{build\_program} has raised a
-\texttt{ShaderError} naming the node (Section~\ref{sec:programs}) before
-anything was replaced, so the renderer still holds the last good program
+builds a program. Files that the scene's effects read, the LUT of a colour
+grade (Section~\ref{sec:cube}), are read first, in either case; a bad one
+raises a \texttt{CubeError} naming the file and the line. If the build
+fails, \texttt{build\_program} has raised a
+\texttt{ShaderError} naming the node (Section~\ref{sec:programs}). Either
+comes before anything was replaced, so the renderer still holds the last good program
 and scene, and keeps drawing them: the editor shows the error next to the
 last good image instead of a black window.
 
@@ -1511,8 +1514,11 @@ last good image instead of a black window.
 @{def set_scene(self, compiled):
     """Draw `compiled` from the next frame on. Returns 'uniforms' when it has the
     topology of the current scene (nothing is compiled), 'program' when a new program
-    was built. Raises ShaderError when the new program does not compile; the last good
-    scene and program then stay in place."""
+    was built. Raises ShaderError when the new program does not compile, CubeError
+    when a LUT of its effects cannot be read; the last good scene and program then
+    stay in place."""
+    if compiled.effects:
+        self._post_chain().prepare(compiled.effects)
     current = self._scene
     if current is not None and self._program_key(compiled) == self._program_key(current):
         self._scene = compiled
@@ -1666,9 +1672,12 @@ The chain of effects is run by a \texttt{PostChain}
 @{def post_process(self, texture, width, height, gamma, time):
     """Apply the current scene's effects to the linear colour in `texture` and draw
     the display-encoded result into the bound framebuffer."""
+    self._post_chain().apply(texture, width, height, self._scene.effects, gamma, time)
+
+def _post_chain(self):
     if self._post is None:
         self._post = PostChain()
-    self._post.apply(texture, width, height, self._scene.effects, gamma, time)@}
+    return self._post@}
 
 Off screen, the renderer draws into a float target with two attachments,
 colour and raw data, and reads both back into a \texttt{Frame}

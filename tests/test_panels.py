@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 
 from qde.app import Document, commands
-from qde.editor.parameter_editors import (PARAMETER_EDITORS, NumberEditor, SwitchEditor, VectorEditor,
+from qde.editor.parameter_editors import (PARAMETER_EDITORS, FileEditor, NumberEditor, SwitchEditor,
+                                          VectorEditor,
                                           WholeNumberEditor, slider_span)
 from qde.editor.parameters import ParameterView
 from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets
@@ -357,6 +358,8 @@ def value_in(editor):
         return tuple(field.value() for field in editor.fields)
     if isinstance(editor, SwitchEditor):
         return editor.box.isChecked()
+    if isinstance(editor, FileEditor):
+        return editor.line.text()
     return editor.box.currentText()
 
 
@@ -534,6 +537,20 @@ def test_switches_choices_whole_numbers_and_colours_edit_through_the_history(qtb
     assert value_in(view.editors["tint"]) == pytest.approx((0.2, 0.4, 0.8))
     document.undo()                          # the node's addition: the node goes, and the view says so
     assert not view.editors and "No node selected" in view.title.text()
+
+
+def test_a_typed_path_is_one_undo_step_and_an_unchanged_one_is_none(qtbot, view, document):
+    grade = document.project.library["colour_grade"]
+    node_id = document.do(commands.AddNode(document.scene, grade)).node_id
+    select(document, node_id)
+    view.editors["lut"].line.setFocus()
+    qtbot.keyClicks(view.editors["lut"].line, "look.cube")
+    qtbot.keyClick(view.editors["lut"].line, Qt.Key.Key_Return)
+    assert node_value(document, node_id, "lut") == "look.cube"
+    view.editors["lut"].line.setFocus()
+    qtbot.keyClick(view.editors["lut"].line, Qt.Key.Key_Return)
+    document.undo()                          # one step back is the empty path again
+    assert value_in(view.editors["lut"]) == "" and node_value(document, node_id, "lut") == ""
 
 
 def test_the_view_follows_values_set_elsewhere_without_commands_of_its_own(view, document):
