@@ -320,7 +320,9 @@ encoding, writes into the framebuffer that was bound when
 pass a fragment runs is chosen by one integer, \texttt{post\_pass}. It is
 declared as a uniform, but each pass is compiled as a program of its own,
 at its first use, with the declaration replaced by a constant: the GLSL
-compiler then drops the branches of the other passes. On llvmpipe that
+compiler then drops the branches of the other passes; the grade is compiled
+twice in this way, with and without the look-up of its LUT
+(\texttt{post\_has\_lut}, Section~\ref{sec:cube}). On llvmpipe that
 matters: the encoding alone took \postAt{encoding_640}\,ms at
 $640\times 360$ with the pass as a constant and
 \postAt{encoding_uniform_640}\,ms with the pass as a uniform (the benchmark
@@ -409,11 +411,14 @@ mipmaps counts as incomplete and reads black. The pass's uniforms come as
 keyword arguments, each a GLSL type and a value.
 
 @d Draw one pass from one or two textures
-@{def _pass(self, number, source, other=None, **uniforms):
-    key = number if self.specialised else None
+@{def _pass(self, number, source, other=None, lut=False, **uniforms):
+    key = (number, lut) if self.specialised else None
     program = self._programs.get(key)
     if program is None:
-        text = POST_BODY.replace("uniform int post_pass;", f"const int post_pass = {key};")
+        text = POST_BODY.replace("uniform int post_pass;",
+                                 f"const int post_pass = {number};")
+        text = text.replace("uniform bool post_has_lut;",
+                            f"const bool post_has_lut = {str(lut).lower()};")
         program = self._programs[key] = build_program(
             "", "", (), text if self.specialised else POST_BODY)
     for unit, texture in enumerate((source, other)):
@@ -428,6 +433,7 @@ keyword arguments, each a GLSL type and a value.
     program.set("post_other", "int", 1)
     program.set("post_lut", "int", 2)
     program.set("post_pass", "int", number)
+    program.set("post_has_lut", "int", int(lut))
     for name, (kind, value) in uniforms.items():
         program.set(name, kind, value)
     GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)@}
@@ -470,6 +476,7 @@ uniform vec3 post_lift;
 uniform vec3 post_grade_gamma;
 uniform vec3 post_gain;
 uniform sampler3D post_lut;
+uniform bool post_has_lut;
 uniform int post_lut_size;
 uniform vec3 post_lut_low;
 uniform vec3 post_lut_high;
@@ -654,7 +661,7 @@ vec3 post_grade(vec3 c)
     c = luminance + post_saturation * (c - luminance);
     c = post_gain * (c + post_lift * (1.0 - c));
     c = pow(max(c, 0.0), 1.0 / post_grade_gamma);
-    return post_lut_size > 0 ? post_look_up(c) : c;
+    return post_has_lut ? post_look_up(c) : c;
 }@}
 
 The look-up reads the eight lattice points around the colour with
@@ -738,7 +745,7 @@ also binds its LUT, if it has one, to texture unit 2.
 @d Run the single passes of the grade the vignette and the grain
 @{def _single(self, effect, source, time, gamma):
     if isinstance(effect, ColourGrade):
-        self._pass(GRADE, source, **self._lut_uniforms(effect.lut),
+        self._pass(GRADE, source, lut=bool(effect.lut), **self._lut_uniforms(effect.lut),
                    post_gamma=("float", gamma), post_exposure=("float", effect.exposure),
                    post_contrast=("float", effect.contrast),
                    post_saturation=("float", effect.saturation),
@@ -793,7 +800,7 @@ def _read_lut(self, path):
 
 def _lut_uniforms(self, path):
     if not path:
-        return {"post_lut_size": ("int", 0)}
+        return {}
     _, texture, low, high, size = self._luts.get(path) or self._read_lut(path)
     GL.glActiveTexture(GL.GL_TEXTURE2)
     GL.glBindTexture(GL.GL_TEXTURE_3D, texture)
@@ -1425,8 +1432,10 @@ run alone, the whole chain once, and the encoding alone (an empty chain,
 the pass every chain ends with), each \texttt{PostChain.apply} timed up to
 \texttt{glFinish}, in \postRounds{} rounds in turns, together with one
 trace of the scene for comparison. The table gives medians; an effect's
-cost is its chain's median less the encoding's, and its share is that
-cost over the median trace of the frame. The numbers are
+cost is the median over the rounds of its chain's time less the
+encoding's in the same round (a difference of neighbours, which a slower
+stretch of the shared machine disturbs less than a difference of medians),
+and its share is that cost over the median trace of the frame. The numbers are
 \texttt{build/bench/post.csv}.
 
 \begin{center}
@@ -1448,10 +1457,10 @@ tracing the frame & \postAt{frame_640} & & \postAt{frame_1280} & \\
 \end{tabular}
 \end{center}
 
-The bloom is the effect that costs: \postAt{bloom_640}\,ms at
+The bloom is the effect that costs most: \postAt{bloom_640}\,ms at
 $640\times 360$, \postAt{bloom_share_640}\,\% of the time the frame takes
-to trace, against a few per cent for each of the others, which are one
-pass of a few instructions per pixel. The bloom draws $4L = 20$ passes:
+to trace; each of the others is one pass of a few instructions per pixel.
+The bloom draws $4L = 20$ passes:
 three on each level, one up from each level but the coarsest, and the
 full-size one that adds the glow. Apart from that last one, most of the
 pixels they draw lie in the first level, a quarter of the picture, whose
@@ -1470,7 +1479,7 @@ and 1280x720 (build/bench/post.csv and post_numbers.tex)."""
 
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "post.csv"
-SIZES, ROUNDS, FIGURE_SIZE = ((640, 360), (1280, 720)), 9, (640, 360)
+SIZES, ROUNDS, FIGURE_SIZE = ((640, 360), (1280, 720)), 15, (640, 360)
 @<The chain of the demo's figure@>
 
 
@@ -1536,12 +1545,15 @@ framebuffer at its first draw into it.
     rows, numbers = [("width", "height", "chain", "median_ms", "effect_ms",
                       "percent_of_frame")], {}
     for size in SIZES:
-        medians = {name: 1000.0 * statistics.median(values) for name, values
-                   in _time_at(renderer, chains, size, configurations).items()}
-        for name, median in medians.items():
-            cost = median - medians["encoding"] if name in EFFECT_TYPES or name == "all" \
-                else median
-            share = 100.0 * cost / medians["frame"]
+        times = _time_at(renderer, chains, size, configurations)
+        frame = 1000.0 * statistics.median(times["frame"])
+        for name, values in times.items():
+            median = 1000.0 * statistics.median(values)
+            cost = median
+            if name in EFFECT_TYPES or name == "all":
+                cost = 1000.0 * statistics.median(
+                    [t - e for t, e in zip(values, times["encoding"])])
+            share = 100.0 * cost / frame
             rows.append((*size, name, f"{median:.2f}", f"{cost:.2f}", f"{share:.2f}"))
             numbers[f"{name}_{size[0]}"] = f"{cost:.1f}"
             numbers[f"{name}_share_{size[0]}"] = f"{share:.1f}"
