@@ -140,7 +140,7 @@ from qde.compiler.compiled import CompiledScene
 from qde.compiler.evaluator import build_evaluator
 from qde.compiler.glsl import EMPTY, generate_glsl, glsl_names, moved_point
 from qde.foundation import Camera, Material
-from qde.model.definitions import NodeDefinition@}
+from qde.model.definitions import Derived, NodeDefinition@}
 
 @d Imports of the GLSL generator
 @{import functools

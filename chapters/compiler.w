@@ -52,6 +52,12 @@ Field & Meaning \\
   the scene has none) and its lights. \\
 \texttt{source\_map} & Triples (first line, last line, node id) of the
   \texttt{glsl} text, so that a compile error can name its node. \\
+\texttt{live} & The slots that an animation changes
+  (section~\ref{sec:live-slots}). \\
+\texttt{warnings} & Pairs (node id, sentence), one for each node that cannot
+  keep its promise for the current values (section~\ref{sec:bounds}). \\
+\texttt{bounds} & The low and high corner of a box that holds the scene's
+  solid, in world space. \\
 \bottomrule
 \end{tabular}
 \end{center}
@@ -83,6 +89,8 @@ class CompiledScene:
     origin: tuple
     live: tuple
     _evaluator: object = field(repr=False)
+    warnings: tuple = ()
+    bounds: tuple = None
 
     def evaluate(self, points):
         """The map at points (N, 3): (N, 2) float64 distances and material indices."""
@@ -150,7 +158,10 @@ again (section~\ref{sec:following}).
 @<Plan which nodes work relative to the origin@>
 
 
-@<Read a node's values for its numpy form@>@}
+@<Read a node's values for its numpy form@>
+
+
+@<Measure a node's box, its derived values and its warnings@>@}
 
 The class \texttt{Topology} holds the first half; its two methods derive it
 from a graph and bind a graph's current values to it.  The functions after
@@ -241,7 +252,8 @@ recursing, so a long chain of nodes cannot exhaust Python's recursion limit.
 Each parameter of a reached distance node that its GLSL form uses gets as
 many consecutive slots of \texttt{qde\_params} as it has floats
 (chapter~\ref{chap:node-definitions}); a node with a Lipschitz factor gets one
-more slot for it.  Parameters that the GLSL form does not mention, such as
+more slot for it, and each derived value that the GLSL form reads
+(section~\ref{sec:bounds}) as many as it has floats.  Parameters that the GLSL form does not mention, such as
 the colour of a material, get none: they reach the renderer through the
 records.  Which names a form mentions is a property of its text and is
 found by the same tokenizer that substitutes them
@@ -252,7 +264,7 @@ found by the same tokenizer that substitutes them
     """Slots from first on for the parameters the GLSL uses, and the next free slot.
 
     The slots map name -> (first slot, input); input is None for the Lipschitz
-    factor."""
+    factor and a Derived for a derived value."""
     used = glsl_names(definition.glsl)
     slots = {}
     for entry in definition.parameters:
@@ -262,6 +274,10 @@ found by the same tokenizer that substitutes them
     if definition.lipschitz is not None:
         slots["lipschitz"] = (first, None)
         first += 1
+    for entry in definition.derived:
+        if entry.name in used:
+            slots[entry.name] = (first, entry)
+            first += entry.size
     return slots, first@}
 
 With the reached nodes and their slots the topology is complete.  Each
@@ -629,15 +645,19 @@ the camera's position unless the caller names another
     """The compiled scene of this topology with the values of graph at scene time
     time; its GLSL map works relative to origin (by default the camera's position)."""
     parameters = numpy.zeros(self.parameter_count, dtype=numpy.float32)
-    environments = {}
+    environments, boxes, warnings = {}, {EMPTY: EMPTY_BOX}, []
     for reached in self.nodes:
         node = graph.node(reached.node_id)
         environment = environments[reached.node_id] = _values(node, time)
+        boxes[reached.function], said = _measure(reached, environment, boxes)
+        warnings += said
         for name, (first, entry) in reached.slots.items():
             if entry is None:
                 factor = reached.definition.lipschitz.evaluate(environment)
                 value = (float(numpy.asarray(factor).reshape(-1)[0]),)
                 environment[name] = numpy.array(value)
+            elif isinstance(entry, Derived):
+                value = tuple(environment[name].tolist())
             else:
                 value = entry.encode(node.value_at(name, time))
             parameters[first:first + len(value)] = value
@@ -655,7 +675,8 @@ the camera's position unless the caller names another
     return CompiledScene(self.glsl, parameters, self.key, (Material(), *materials),
                          camera, tuple(lights), self.source_map, tuple(origin.tolist()),
                          self.live_slots(graph, moving),
-                         build_evaluator(self, environments))
+                         build_evaluator(self, environments), tuple(warnings),
+                         tuple(corner.tolist() for corner in boxes[self.root]))
 
 @<Find the parameter slots that an animation changes@>@}
 
@@ -673,6 +694,45 @@ the formula language expects: a radius has shape $(1)$, an offset $(3)$.
 
 def _record(node, time):
     return node.definition.make_record(node.values_at(time))@}
+
+Boxes are measured in the walk's order, so a node's shape inputs have theirs
+when its own is computed (section~\ref{sec:bounds}).  The same pass computes
+the node's derived values, which go into its environment, where the numpy
+form reads them, and into its slots, where the GLSL form does; and it keeps
+the sentence of every warning whose condition holds, naming the node.
+Boxes are clipped to $\pm10^{20}$, the distance of the empty shape, so that
+no infinity reaches a slot, and a box whose low corner lies above its high
+one on any axis is the empty box.
+
+@d Measure a node's box, its derived values and its warnings
+@{EMPTY_BOX = (numpy.full(3, 1e20), numpy.full(3, -1e20))
+EVERYWHERE = (numpy.full(3, -1e20), numpy.full(3, 1e20))
+
+
+def _measure(reached, environment, boxes):
+    """The box of a reached node and the (node id, sentence) pairs of the warnings that
+    hold for it; its derived values are added to environment. boxes maps the functions
+    of its inputs to theirs."""
+    definition = reached.definition
+    names = dict(environment)
+    for port, function in reached.calls.items():
+        names[f"{port}_low"], names[f"{port}_high"] = boxes[function]
+    for entry in definition.derived:
+        environment[entry.name] = names[entry.name] = _sized(
+            entry.formula.evaluate(names), entry.size)
+    box = EVERYWHERE
+    if definition.bounds is not None:
+        box = tuple(_sized(corner.evaluate(names), 3) for corner in definition.bounds)
+        box = EMPTY_BOX if numpy.any(box[0] > box[1]) else box
+    warnings = [(reached.node_id, f"{definition.name}: {text}")
+                for when, text in definition.warnings
+                if numpy.any(numpy.asarray(when.evaluate(names)) != 0)]
+    return box, warnings
+
+
+def _sized(value, size):
+    value = numpy.asarray(value, dtype=float).reshape(-1)
+    return numpy.clip(numpy.broadcast_to(value, (size,)), -1e20, 1e20)@| EMPTY_BOX EVERYWHERE @}
 
 \section{Evaluating relative to the camera}
 \label{sec:origin}

@@ -203,7 +203,8 @@ for key, title, area in (("scenes", "Scene Graph", side.LeftDockWidgetArea),
 @<Place the docks of the default layout@>
 self.render_view.frame_drawn.connect(self._show_frame_rate)
 self.render_view.compile_failed.connect(self._show_compile_error)
-self.render_view.compile_succeeded.connect(self._clear_compile_errors)@}
+self.render_view.compile_succeeded.connect(self._clear_compile_errors)
+self.render_view.warned.connect(self._show_warnings)@}
 
 @d Place the docks of the default layout
 @{docks, across, down = self.docks, Qt.Orientation.Horizontal, Qt.Orientation.Vertical
@@ -263,7 +264,10 @@ and on the right the frame rate the render view really reaches and the
 resolution of what it shows, marked as a preview while it refines.  A node
 whose shader part fails to compile is marked in the node graph, and the
 message stays in the status bar; the render view keeps the last good
-picture (chapter~\ref{chap:render-view}).
+picture (chapter~\ref{chap:render-view}).  A node that warns, such as a
+repetition whose shape reaches too far for it (section~\ref{sec:bounds}),
+is marked the same way with its sentence, and the first warning stays in
+the status bar until the next message.
 
 @d Make the status bar
 @{self.frame_rate = QtWidgets.QLabel("")
@@ -281,7 +285,14 @@ def _show_compile_error(self, node_id, message):
     self.say(f"Compile error: {first}", seconds=0)
 
 def _clear_compile_errors(self):
-    self.graph_view.clear_errors()@}
+    self.graph_view.clear_errors()
+
+def _show_warnings(self, warnings):
+    self.graph_view.clear_errors()
+    for node_id, sentence in warnings:
+        self.graph_view.mark_error(node_id, sentence)
+    if warnings:
+        self.say(f"Warning: {warnings[0][1]}", seconds=0)@}
 
 \subsection{Menus and shortcuts}
 
@@ -1084,6 +1095,9 @@ tests the window and a whole session.
 @<Test that bad files are reported and nothing is lost@>
 
 
+@<Test that a warning marks its node and stays in the status bar@>
+
+
 @<Test recovery, recent files and the layout across runs@>
 
 
@@ -1370,6 +1384,30 @@ render the same document at the same size; the pictures must be equal.
     exported, rendered = (QtGui.QImage(str(tmp_path / name))
                           for name in ("editor.png", "cli.png"))
     assert exported.size() == QtCore.QSize(96, 54) and exported == rendered@}
+
+A value that a node cannot serve is not an error: the picture is drawn,
+and the node says what it cannot promise.  The user types a spacing into
+the row of beads that makes each bead span ten cells; the node is
+marked with its sentence and the status bar keeps the warning; undo takes
+both away.
+
+@d Test that a warning marks its node and stays in the status bar
+@{def test_a_warning_marks_its_node_and_stays_in_the_status_bar(qtbot, window, project):
+    window.open_file(project)
+    graph = window.graph_view
+    graph.frame_all()
+    click(graph, title_point(graph, "beads"))
+    field = window.parameters.editors["spacing"].fields[0]
+    field.setFocus()
+    field.selectAll()
+    qtbot.keyClicks(field, "0.03")
+    qtbot.keyClick(field, Qt.Key.Key_Return)
+    item = graph.node_item("beads")
+    qtbot.waitUntil(lambda: item.error is not None)
+    assert "its shape reaches beyond four cells" in item.error
+    assert window.statusBar().currentMessage().startswith("Warning: Limited repetition")
+    qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
+    qtbot.waitUntil(lambda: item.error is None)@}
 
 A recovery file left by a crashed editor is offered at the next start and
 restores the edits; whatever the answer, it is asked once.  The recent

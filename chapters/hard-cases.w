@@ -1047,38 +1047,45 @@ def grazing_light_shadow(draw, elevation, shadow_steps,
 \label{sec:hard-repetition}
 
 \paragraph{What it tests.} The limited repetition of
-Section~\ref{sec:repetition} evaluates the shape in the point's own cell
-and in the seven neighbours towards which the point lies, because a shape
-off its cell's centre may be nearer in a neighbouring cell. The test makes
+Section~\ref{sec:repetition} evaluates the shape in as many cells around
+the point's own as the shape's box requires, here the own cell alone, and
+bounds the distance to every copy it leaves out, because a shape off its
+cell's centre may be nearer in a neighbouring cell. The test makes
 $3\times1\times3$ copies of a box of half-size $(0.4, 0.3, 0.5)$ moved by
 $(0.45, 0, -0.3)$ from the centre of cells 2 wide, and looks at them from
 above and aside, so that neighbours hide each other.
 
 \paragraph{Reference.} The brute-force union of the nine boxes, each moved
-to its place by its own translation. The numpy maps must agree on
-$2\cdot10^4$ random points, and for every option set the GL renderer must
-draw both with the same hit mask and the same distances.
+to its place by its own translation. On $2\cdot10^4$ random points the
+repetition's numpy map must never exceed the union's, and must equal it
+within $0.15$ of a box, the gap between the boxes and their cells' walls;
+and for every option set the GL renderer must draw both with the same hit
+mask and the same distances.
 
-\paragraph{What it proved.} The maps agree to $\hardRepetitionMapError$,
-the rounding of double precision; the masks differ on
+\paragraph{What it proved.} The maps agree to $\hardRepetitionMapError$
+where they must, the rounding of double precision; the masks differ on
 \hardRepetitionMaskDifferences{} pixels in all eighteen option sets and
 the distances agree to $\hardRepetitionDistanceError$ relative, the
-rounding of single precision. A repetition that evaluates only the
-point's own cell, as an infinite repetition does, is wrong by up to
-$\hardRepetitionOneCellError$ and changes \hardRepetitionOneCellPixels{}
-pixels of the mask.
+rounding of single precision. A repetition that evaluates the point's
+own cell and forgets the copies it leaves out, as the infinite repetition
+once did, exceeds the distance by up to $\hardRepetitionOneCellError$ and
+changes \hardRepetitionOneCellPixels{} pixels of the mask.
 
-\paragraph{Where it breaks.} The eight cells suffice only for a shape that
-stays within its cell; one that reaches into the next cell can be nearer
-in a cell two away, and a bound that only looks one cell away then
-overestimates.
+\paragraph{Where it breaks.} Nowhere that the box of the shape describes:
+a shape that reaches into the next cells widens the neighbourhood, up to
+four cells on either side, and beyond that the node warns.
 
 \paragraph{The measurement.} The repetition and the nine boxes share the
 box, its offset, the spacing and the view.
 
 @d The repeated box and the nine boxes
 @{SPACING, LIMIT = (2.0, 2.0, 2.0), (1.0, 0.0, 1.0)
-ONE_CELL = (("i < 8", "i < 1"), ("range(8)", "range(1)"))
+FIRST = "min(max(cell + side - r - 1.0, -limit), limit - 2.0 * r - 1.0)"
+FORGET = "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)"
+ONE_CELL = ((FIRST, "cell"), (FORGET + ";", "return best;"), (FORGET, "return best"),
+            *((f"2.0 * r.{axis} + {last}", f"{last} - 1.0")
+              for axis in "xyz" for last in ("1.0", "2.0")))
+GAP = 0.15
 CELL_BOX, CELL_OFFSET = (0.4, 0.3, 0.5), (0.45, 0.0, -0.3)
 EYE, TARGET = (3.5, 4.0, 5.5), (0.0, 0.0, 0.0)
 
@@ -1097,15 +1104,16 @@ def nine_boxes():
     cells = [np.multiply((i, 0, k), SPACING) for i in (-1, 0, 1) for k in (-1, 0, 1)]
     boxes = [scene.node("translate", scene.node("box", half_size=CELL_BOX),
                         offset=tuple(np.add(CELL_OFFSET, cell))) for cell in cells]
-    return compile_scene(scene.finish(scene.union(*boxes), EYE, TARGET, lights=[SUN]))@| repeated nine_boxes ONE_CELL @}
+    return compile_scene(scene.finish(scene.union(*boxes), EYE, TARGET, lights=[SUN]))@| repeated nine_boxes ONE_CELL GAP @}
 
 @d Compare the repetition with the nine boxes
 @{def repetition_map_error(compiled):
-    """The largest difference of a repetition's numpy map from the nine boxes' on 20 000
-    random points."""
+    """The largest error of a repetition's numpy map against the nine boxes' on 20 000
+    random points: above the union anywhere, or off it within GAP of a box."""
     points = np.random.default_rng(3).uniform(-5.0, 5.0, (20_000, 3))
     union = nine_boxes().evaluate(points)[:, 0]
-    return float(np.abs(compiled.evaluate(points)[:, 0] - union).max())
+    error = compiled.evaluate(points)[:, 0] - union
+    return float(max(error.max(), np.abs(error[union < GAP]).max()))
 
 
 def trace_repetition(draw, tracing, compiled=None):
@@ -1119,7 +1127,8 @@ def trace_repetition(draw, tracing, compiled=None):
     differing = int((copies.hit != union.hit).sum())
     return float(copies.hit.mean()), differing, float(relative)@| repetition_map_error trace_repetition @}
 
-The broken repetition looks at one cell instead of eight.
+The broken repetition evaluates its own cell alone, the loops of its window cut to one
+turn each, and forgets the copies it leaves out.
 
 @d Measure the repetition for the text
 @{def measure_repetition(draw, note, folder):

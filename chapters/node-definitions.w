@@ -70,6 +70,14 @@ Field & Meaning \\
 \texttt{lipschitz} & Optional: a formula over the parameters giving the
   factor $L$ by which the node would steepen the distance; its forms divide
   by it (section~\ref{sec:twisted-box}). \\
+\texttt{bounds} & Optional: two formulas over the parameters and the
+  boxes of the shape inputs giving the corners of an axis-aligned box that
+  holds the node's solid (section~\ref{sec:bounds}); without them the node
+  is taken to reach everywhere. \\
+\texttt{derived} & Optional: values that the forms read, computed once per
+  frame on the CPU from the parameters and the boxes of the shape inputs. \\
+\texttt{warnings} & Optional: conditions under which the node cannot keep
+  its promise, each with the sentence that the editor shows. \\
 \texttt{record} & Optional: the node also makes a material, camera or light
   from its parameters (section~\ref{sec:records}). \\
 \texttt{glsl}, \texttt{glsl\_helpers} & The GLSL form: the body of a
@@ -442,7 +450,7 @@ is refused at load time, not when a scene is first drawn.
 
     @<Translate an assignment@>
 
-    @<Translate a loop over a constant range@>
+    @<Translate a loop over a range@>
 
     @<Translate a helper function@>
 
@@ -510,26 +518,31 @@ def check_new_name(self, node, name):
     if name in FUNCTIONS or name in CONSTANTS or name in self.ports | set(self.helpers):
         self.fail(node, f"cannot assign to '{name}', which is a function or a constant")@}
 
-A loop runs a fixed number of times, which is how the limited repetition of
-section~\ref{sec:repetition} visits the eight cells around a point.  Its body
-holds assignments and loops only.
+A loop runs a number of times that is the same for every point: a whole
+number, or an expression over values that do not depend on the point, such
+as a derived value.  This is how the repetitions of
+section~\ref{sec:repetition} visit the cells around a point, as many as
+their shape needs.  A count that turns out not to be one whole number is
+reported when the formula runs.  The body holds assignments and loops only.
 
-@d Translate a loop over a constant range
+@d Translate a loop over a range
 @{def loop(self, node, bound):
     count = node.iter
     if (node.orelse or not isinstance(node.target, ast.Name)
             or not isinstance(count, ast.Call) or not isinstance(count.func, ast.Name)
-            or count.func.id != "range" or count.keywords or len(count.args) != 1
-            or not isinstance(count.args[0], ast.Constant)
-            or type(count.args[0].value) is not int):
+            or count.func.id != "range" or count.keywords or len(count.args) != 1):
         self.fail(node, "a loop reads: for name in range(N), with N a whole number")
-    name, times = node.target.id, count.args[0].value
+    name, times = node.target.id, self.expression(count.args[0], bound)
     self.check_new_name(node, name)
     bound.add(name)
     steps = [self.statement(statement, bound, top=False) for statement in node.body]
+    line = node.lineno
 
     def repeat(environment):
-        for index in range(times):
+        value = numpy.asarray(times(environment), dtype=float).reshape(-1)
+        if value.size != 1 or value[0] != round(value[0]):
+            raise FormulaError(f"line {line}: a loop's count must be one whole number")
+        for index in range(int(value[0])):
             environment[name] = index
             for step in steps:
                 step(environment)
@@ -916,6 +929,9 @@ class NodeDefinition:
     output: str = None
     distance: str = None
     lipschitz: Formula = None
+    bounds: tuple = None
+    derived: tuple = ()
+    warnings: tuple = ()
     record: str = None
     constants: dict = dataclasses.field(default_factory=dict)
     glsl: str = ""
@@ -966,7 +982,8 @@ and both forms, and every other node may have none of them.
 def from_document(cls, document):
     """Check a definition document (a Located value) and build its definition."""
     document.only("id", "name", "category", "description", "inputs", "output",
-                  "distance", "lipschitz", "record", "glsl", "glsl_helpers", "numpy")
+                  "distance", "lipschitz", "bounds", "derived", "warnings", "record",
+                  "glsl", "glsl_helpers", "numpy")
     identifier = document.field("id").check(_identifier)
     output = document.field("output").choice(None, *PORT_TYPES)
     inputs = _check_inputs(document.field("inputs"), output)
@@ -979,7 +996,8 @@ def from_document(cls, document):
     if output == "sdf":
         fields.update(_check_forms(document, inputs, record))
     else:
-        for key in ("distance", "lipschitz", "glsl", "glsl_helpers", "numpy"):
+        for key in ("distance", "lipschitz", "bounds", "derived", "warnings", "glsl",
+                    "glsl_helpers", "numpy"):
             if document.field(key, None).value is not None:
                 document.field(key).fail(f"only a node whose output is 'sdf' "
                                          f"has a {key}")
@@ -1155,7 +1173,9 @@ The Lipschitz factor is an expression over the parameters.
         provided.append("lipschitz")
         lipschitz = _formula(document.field("lipschitz"), inputs=parameters,
                              expression=True)
-    helpers, taken = [], set(parameters) | set(ports)
+    sizes = _check_derived(document, parameters, ports)
+    provided += [entry.name for entry in sizes["derived"]]
+    helpers, taken = [], set(parameters) | set(ports) | set(provided)
     for item in document.field("glsl_helpers", []).items():
         item.only("name", "glsl")
         name = item.field("name").check(_input_name)
@@ -1164,10 +1184,13 @@ The Lipschitz factor is an expression over the parameters.
         taken.add(name)
         helpers.append((name, _glsl(item.field("glsl"))))
     return dict(distance=document.field("distance").choice("exact", "bound"),
-                lipschitz=lipschitz,
+                lipschitz=lipschitz, **sizes,
                 glsl=_glsl(document.field("glsl")), glsl_helpers=tuple(helpers),
                 numpy=_formula(document.field("numpy"), inputs=parameters + provided,
                                ports=ports, assignable=["p"]))
+
+
+@<Check the bounds, derived values and warnings of a definition@>
 
 
 def _glsl(located):
@@ -1182,6 +1205,70 @@ def _formula(located, **names):
         return Formula.parse(located.lines(), **names)
     except FormulaError as error:
         located.fail(str(error))@}
+
+\subsection{Boxes, derived values and warnings}
+\label{sec:bounds}
+
+Some promises of a node hold only for some inputs.  A repetition's distance
+is a bound only if it looks at every copy that can be nearer than the ones it
+evaluates, and which those are depends on how far its shape reaches
+(section~\ref{sec:repetition}).  A definition can therefore say three more
+things, all as expressions of the formula language, evaluated on the CPU
+once per frame and never per point.  Its \texttt{bounds} are the low and the
+high corner of an axis-aligned box that holds the node's solid, written over
+its parameters and the boxes of its shape inputs: a port \texttt{shape}
+contributes \texttt{shape\_low} and \texttt{shape\_high}.  An input with
+nothing connected has the empty box, from $+10^{20}$ to $-10^{20}$, and a node
+without bounds, a plane for instance, the box from $-10^{20}$ to $+10^{20}$:
+boxes are conservative, never too small.  Its \texttt{derived} values are
+computed from the same names and from the derived values before them, get
+slots like the parameters, and are read
+by both forms under their own names; this is how a repetition learns, per
+frame, how many neighbouring cells it must visit.  Its \texttt{warnings}
+are conditions over all of these, each with a sentence: where a condition
+holds for any component, the compiler reports the node with the sentence,
+and the editor shows it.
+
+@d Check the bounds, derived values and warnings of a definition
+@{@@dataclass(frozen=True)
+class Derived:
+    """A value that a node's forms read, computed once per frame on the CPU."""
+
+    name: str
+    type: str
+    formula: Formula
+
+    @@property
+    def size(self):
+        return {"float": 1, "vec3": 3}[self.type]
+
+
+def _check_derived(document, parameters, ports):
+    boxes = [f"{port}_{corner}" for port in ports for corner in ("low", "high")]
+    names = parameters + boxes
+    bounds = None
+    if document.field("bounds", None).value is not None:
+        corners = document.field("bounds").items()
+        if len(corners) != 2:
+            document.field("bounds").fail("expected two formulas, the low and the high "
+                                          "corner")
+        bounds = tuple(_formula(c, inputs=names, expression=True) for c in corners)
+    derived = []
+    for item in document.field("derived", []).items():
+        item.only("name", "type", "formula")
+        name = item.field("name").check(_input_name)
+        if name in names + ports:
+            item.field("name").fail(f"'{name}' already names an input or a value")
+        derived.append(Derived(name, item.field("type").choice("float", "vec3"),
+                               _formula(item.field("formula"), inputs=names,
+                                        expression=True)))
+        names.append(name)
+    warnings = []
+    for item in document.field("warnings", []).items():
+        item.only("when", "text")
+        warnings.append((_formula(item.field("when"), inputs=names, expression=True),
+                         item.field("text").text()))
+    return dict(bounds=bounds, derived=tuple(derived), warnings=tuple(warnings))@| Derived @}
 
 \section{The library}
 

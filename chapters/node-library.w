@@ -55,6 +55,7 @@ the radius, exact:
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": ["-vec3(radius)", "vec3(radius)"],
   "glsl": ["return vec2(length(p) - radius, 0.0);"],
   "numpy": ["return vec2(length(p) - radius, 0.0)"]
 }
@@ -82,6 +83,7 @@ largest component.  Exact \cite{quilez-sdf}:
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": ["-half_size", "half_size"],
   "glsl": [
     "vec3 q = abs(p) - half_size;",
     "return vec2(length(max(q, 0.0)) + min(max(q.x, max(q.y, q.z)), 0.0), 0.0);"
@@ -118,6 +120,7 @@ is exact for every value a user can set:
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": ["-half_size", "half_size"],
   "glsl": [
     "float r = min(radius, min(half_size.x, min(half_size.y, half_size.z)));",
     "vec3 q = abs(p) - half_size + r;",
@@ -154,6 +157,10 @@ exact:
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": [
+    "-vec3(major_radius + minor_radius, minor_radius, major_radius + minor_radius)",
+    "vec3(major_radius + minor_radius, minor_radius, major_radius + minor_radius)"
+  ],
   "glsl": [
     "vec2 q = vec2(length(p.xz) - major_radius, p.y);",
     "return vec2(length(q) - minor_radius, 0.0);"
@@ -185,6 +192,10 @@ exact:
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": [
+    "-vec3(radius, half_height, radius)",
+    "vec3(radius, half_height, radius)"
+  ],
   "glsl": [
     "vec2 d = abs(vec2(length(p.xz), p.y)) - vec2(radius, half_height);",
     "return vec2(min(max(d.x, d.y), 0.0) + length(max(d, 0.0)), 0.0);"
@@ -215,6 +226,10 @@ point's height, clamped to the segment; exact:
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": [
+    "-vec3(radius, half_height + radius, radius)",
+    "vec3(radius, half_height + radius, radius)"
+  ],
   "glsl": [
     "vec3 q = vec3(p.x, p.y - clamp(p.y, -half_height, half_height), p.z);",
     "return vec2(length(q) - radius, 0.0);"
@@ -258,6 +273,10 @@ Exact.
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": [
+    "vec3(-radius, -0.5 * height, -radius)",
+    "vec3(radius, 0.5 * height, radius)"
+  ],
   "glsl": [
     "float h = 0.5 * height;",
     "vec2 q = vec2(length(p.xz), p.y);",
@@ -334,6 +353,7 @@ that a cut shows the material it cuts into.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": ["min(a_low, b_low)", "max(a_high, b_high)"],
   "glsl": [
     "vec2 first = a(p);",
     "vec2 second = b(p);",
@@ -359,6 +379,7 @@ that a cut shows the material it cuts into.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": ["max(a_low, b_low)", "min(a_high, b_high)"],
   "glsl": [
     "vec2 first = a(p);",
     "vec2 second = b(p);",
@@ -384,6 +405,7 @@ that a cut shows the material it cuts into.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": ["a_low", "a_high"],
   "glsl": [
     "vec2 first = a(p);",
     "vec2 second = b(p);",
@@ -431,6 +453,7 @@ in each form and emitted once per shader however many smooth nodes use it.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": ["min(a_low, b_low) - 0.25 * k", "max(a_high, b_high) + 0.25 * k"],
   "glsl_helpers": [
     {"name": "smin", "glsl": [
       "float smin(float x, float y, float k) {",
@@ -470,6 +493,7 @@ in each form and emitted once per shader however many smooth nodes use it.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": ["max(a_low, b_low)", "min(a_high, b_high)"],
   "glsl_helpers": [
     {"name": "smin", "glsl": [
       "float smin(float x, float y, float k) {",
@@ -509,6 +533,7 @@ in each form and emitted once per shader however many smooth nodes use it.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": ["a_low", "a_high"],
   "glsl_helpers": [
     {"name": "smin", "glsl": [
       "float smin(float x, float y, float k) {",
@@ -553,6 +578,7 @@ keep an exact distance exact.
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": ["shape_low + offset", "shape_high + offset"],
   "glsl": ["return shape(p - offset);"],
   "numpy": ["return shape(p - offset)"]
 }
@@ -578,6 +604,10 @@ The angle is given in degrees, which is what people type.
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": [
+    "-vec3(length(max(abs(shape_low), abs(shape_high))))",
+    "vec3(length(max(abs(shape_low), abs(shape_high))))"
+  ],
   "glsl": [
     "vec3 k = normalize(axis);",
     "float c = cos(radians(angle));",
@@ -610,6 +640,7 @@ by $s$; for a uniform scale this is exact:
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": ["shape_low * factor", "shape_high * factor"],
   "glsl": [
     "vec2 h = shape(p / factor);",
     "return vec2(h.x * factor, h.y);"
@@ -646,6 +677,7 @@ chapter demonstrates it by catching exactly that change.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": ["shape_low * factors", "shape_high * factors"],
   "glsl": [
     "vec2 h = shape(p / factors);",
     "return vec2(h.x * min(factors.x, min(factors.y, factors.z)), h.y);"
@@ -711,6 +743,10 @@ fails it.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": [
+    "-vec3(length(half_size.xz), half_size.y, length(half_size.xz))",
+    "vec3(length(half_size.xz), half_size.y, length(half_size.xz))"
+  ],
   "lipschitz": [
     "0.5 * (abs(twist) * length(half_size.xz)",
     "       + sqrt((twist * length(half_size.xz)) ** 2 + 4.0))"
@@ -741,25 +777,67 @@ Replication makes many copies of a shape for the price of one, by folding
 space: every point is mapped into one cell, and the shape is evaluated there
 \cite{quilez-repetition}.  The mirror's fold, $|\mathbf p|$, never moves two
 points further apart, so a mirrored bound is a bound.  The folds of the
-repetitions do not share that property: two points close together on either
-side of a cell's wall land on opposite walls of the cell, and the result can
-exceed the distance to the nearest copy when that copy is one the node does
-not evaluate.  Whether the result is a bound, and then the distance to the
-union of the copies, therefore depends on the shape, and each node says when
-it is.  The definition files mark all four nodes \texttt{"bound"}, which is
-what they are for the shapes named; the \texttt{distance} field has no word
-for a condition.
+repetitions do not share that property: the copy in a point's own cell need
+not be the nearest one, and a node that evaluates only the own copy then
+returns more than the distance to the nearest.  How many copies a
+repetition must look at depends on how far its shape reaches, and that is
+what the shape's box tells (section~\ref{sec:bounds}).  Each repetition
+therefore evaluates the copies in a neighbourhood of the point's cell that
+is as wide as the box requires, and adds one more term, a lower bound on
+the distance to every copy it did not evaluate.  The result is a bound for
+every shape, whatever its box, and, for a shape that stays inside its cell,
+the exact distance wherever that is below half a cell: near every surface.  Its cost is eight evaluations of the
+shape for a shape that stays inside its cell, the usual case, and two for
+a polar repetition.
+
+\subsection{The neighbourhood of a cell}
+
+Let the shape lie in a box that reaches $e_i$ from the cell's centre along
+axis $i$ (for the box $[\mathbf a, \mathbf b]$, $e_i = \max(b_i, -a_i, 0)$),
+and let a point $\mathbf p$ lie in the cell with index $\mathbf c$, at
+$\mathbf q = \mathbf p - \mathbf s\odot\mathbf c$ from its centre, $|q_i| \le
+s_i/2$, on the side $\sigma_i = \operatorname{sign} q_i$ of it.  For a shape
+that stays within its cell, $e_i \le s_i/2$, the nearest copy is in the
+point's cell or in the neighbour on the side $\sigma_i$, along each axis:
+moving a copy from the far side to the near side shortens every component
+of the offset from the point to any point of the copy.  That leaves $2^3 = 8$
+cells \cite{quilez-repetition}, and their minimum is the exact distance to
+the union of all copies.  A shape that reaches further needs a wider
+window: $r_i$ more cells on either side, the cells $d_i$ from $-r_i$ to
+$r_i + 1$ on the side $\sigma_i = +1$ (mirrored on the other side), $2r_i + 2$
+along each axis.  Every copy left out then has, on some axis $i$, $d_i \ge
+r_i + 2$ or $d_i \le -r_i - 1$, and lies at least
+\[ \delta_i = \min\bigl(s_i(r_i + 2) - q_i,\; s_i(r_i + 1) + q_i\bigr) - e_i \]
+away along that axis (for $\sigma_i = +1$); along each other axis $j$ it
+lies at least $g_j = \max(|q_j| - e_j, 0)$ away, since no copy is nearer
+along $j$ than the point's own column.  So it lies at least
+\[ F = \min_i \sqrt{\delta_i^2 + \textstyle\sum_{j\ne i} g_j^2} \]
+from the point, and the result
+$\min\bigl(\min_{\mathbf d} f(\mathbf q - \mathbf s\odot\mathbf d),\, F\bigr)$
+is a bound on the distance to the union of all copies whenever every
+$\delta_i$ is positive, which holds for every $|q_i| \le s_i/2$ exactly when
+$r_i + 1 > e_i/s_i$.  The window's half-width is thus
+\[ r_i = \lfloor e_i/s_i \rfloor, \]
+which is $0$, the eight cells, for a shape that stays within its cell; then
+$\delta_i \ge s_i - e_i \ge s_i/2$, so $F \ge \min_i s_i/2$, and the result is the
+exact distance wherever that is below $F$, near every surface in particular.
+The terms of $F$ are the same on both sides of a cell's wall and each
+depends on one coordinate with slope at most one, so the result is
+continuous and 1-Lipschitz; the $g_j$ keep $F$ growing with the distance
+from the grid, so that a ray passing far from the copies is not slowed
+down.  The half-width is a derived value: the CPU computes it once per
+frame from the spacing and the box of the shape.  Beyond four cells on
+either side, $10^3$ evaluations per point, a repetition stops widening its
+window, leaves the copies further away out (it drops every $\delta_i$ that
+is not positive, so that it never reports a surface where there is none)
+and says so in a warning.
 
 \subsection{Infinite repetition}
 
-Cells of size $\mathbf s$ repeat without end; a point is taken to the centre
-of its own cell:
-\[ f_{\mathbf s}(\mathbf p) = f\bigl(\mathbf p - \mathbf s\odot\operatorname{round}(\mathbf p / \mathbf s)\bigr). \]
-This evaluates the shape once, and is the distance to the union of the copies
-when the nearest copy is always the one in the point's own cell: for a shape
-that lies in its cell and is symmetric about the cell's middle planes, such
-as a centred sphere.  For other shapes, the limited repetition below checks
-the neighbours.
+Cells of size $\mathbf s$ repeat without end; a point's cell is
+$\mathbf c = \operatorname{round}(\mathbf p/\mathbf s)$.  A shape without a
+box, such as a plane, reaches everywhere; it gets the widest neighbourhood
+and the warning.
 
 @o qde/nodes/infinite_repetition.json
 @{{
@@ -773,32 +851,79 @@ the neighbours.
   ],
   "output": "sdf",
   "distance": "bound",
-  "glsl": ["return shape(p - spacing * round(p / spacing));"],
-  "numpy": ["return shape(p - spacing * round(p / spacing))"]
+  "derived": [
+    {"name": "extent", "type": "vec3",
+     "formula": "max(max(shape_high, -shape_low), 0.0)"},
+    {"name": "reach", "type": "vec3",
+     "formula": "floor(extent / spacing)"}
+  ],
+  "warnings": [
+    {"when": "step(4.5, reach)",
+     "text": "its shape reaches beyond four cells; copies further away are left out"}
+  ],
+  "glsl": [
+    "vec3 cell = round(p / spacing);",
+    "vec3 q = p - spacing * cell;",
+    "vec3 side = step(0.0, q);",
+    "vec3 r = min(reach, 4.0);",
+    "vec3 first = side - r - 1.0;",
+    "vec2 best = vec2(1e20, 0.0);",
+    "for (float i = 0.0; i <= 2.0 * r.x + 1.0; i += 1.0) {",
+    "    for (float j = 0.0; j <= 2.0 * r.y + 1.0; j += 1.0) {",
+    "        for (float k = 0.0; k <= 2.0 * r.z + 1.0; k += 1.0) {",
+    "            vec2 h = shape(q - spacing * (first + vec3(i, j, k)));",
+    "            if (h.x < best.x) best = h;",
+    "        }",
+    "    }",
+    "}",
+    "vec3 above = spacing * (r + 1.0 + side) - q;",
+    "vec3 far = min(above, spacing * (r + 2.0 - side) + q) - extent;",
+    "far = mix(far, vec3(1e18), step(far, vec3(0.0)));",
+    "vec3 g = max(abs(q) - extent, 0.0);",
+    "vec3 f = far * far + dot(g, g) - g * g;",
+    "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y);"
+  ],
+  "numpy": [
+    "cell = round(p / spacing)",
+    "q = p - spacing * cell",
+    "side = step(0.0, q)",
+    "r = min(reach, 4.0)",
+    "first = side - r - 1.0",
+    "best = vec2(1e20, 0.0)",
+    "for i in range(2.0 * r.x + 2.0):",
+    "    for j in range(2.0 * r.y + 2.0):",
+    "        for k in range(2.0 * r.z + 2.0):",
+    "            h = shape(q - spacing * (first + vec3(i, j, k)))",
+    "            best = h if h.x < best.x else best",
+    "above = spacing * (r + 1.0 + side) - q",
+    "far = min(above, spacing * (r + 2.0 - side) + q) - extent",
+    "far = mix(far, vec3(1e18), step(far, 0.0))",
+    "g = max(abs(q) - extent, 0.0)",
+    "f = far * far + dot(g, g) - g * g",
+    "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)"
+  ]
 }
 @}
 
 \subsection{Limited repetition}
 
 A limited repetition makes $2l_i + 1$ copies along each axis $i$, the cell
-index being clamped to $[-l_i, l_i]$.  Evaluating only the point's own cell
-is wrong for a shape that sits off its cell's centre: the nearest copy may
-then be in the next cell.  For a shape that stays within its cell, the
-nearest copy is in the point's cell or in the neighbour on the side towards
-which the point lies from the cell's centre, along each axis; moving a copy
-from the far side to the near side shortens every component of the offset.
-That leaves $2^3 = 8$ cells to try \cite{quilez-repetition}.  With $\mathbf c
-= \operatorname{clamp}(\operatorname{round}(\mathbf p/\mathbf s), -\mathbf l,
-\mathbf l)$ and $\mathbf o = \operatorname{sign}(\mathbf p - \mathbf s\odot
-\mathbf c)$,
-\[ f(\mathbf p) = \min_{\boldsymbol\delta\in\{0,1\}^3}
-   f\Bigl(\mathbf p - \mathbf s\odot\operatorname{clamp}\bigl(\mathbf c + \boldsymbol\delta\odot\mathbf o,
-   -\mathbf l, \mathbf l\bigr)\Bigr), \]
-which is the distance to the union of the copies for every shape that stays
-within its cell; a test compares it, for a box far off its cell's centre,
-with the union of all the copies made one by one.
-The price is eight evaluations of the shape; the loop is the reason the
-formula language has one.
+index being clamped to $[-l_i, l_i]$; a point outside the grid belongs to
+the nearest cell at its edge, and $|q_i|$ may then exceed $s_i/2$.  Two
+things change in the neighbourhood.  The window is moved into the grid:
+it starts where it would, but no earlier than the first cell and no later
+than $2r_i + 1$ cells before the last, so that it always holds $2r_i + 2$
+cells of the grid, or all of them, and a window that spans the whole grid,
+$r_i \ge 2l_i$, needs to be no wider.  At the edge the window is then the
+same on both sides of a cell's centre, which keeps the result continuous
+there.  And $\delta_i$ counts, on each side, only copies that
+exist: the side after the window only if its next cell is at most $l_i$,
+the side before it only if its cell before is at least $-l_i$.  On the side
+of a point outside the grid there is then no copy left out, and on the
+other side $q_i$ only adds to the distance, so $\delta_i$ stays positive.  A test
+compares the repetition, for a box far off its cell's centre and for
+shapes that reach into the neighbouring cells, with the union of all the
+copies made one by one.
 
 @o qde/nodes/limited_repetition.json
 @{{
@@ -816,26 +941,65 @@ formula language has one.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": ["shape_low - spacing * limit", "shape_high + spacing * limit"],
+  "derived": [
+    {"name": "extent", "type": "vec3",
+     "formula": "max(max(shape_high, -shape_low), 0.0)"},
+    {"name": "reach", "type": "vec3",
+     "formula": "min(floor(extent / spacing), 2.0 * limit)"}
+  ],
+  "warnings": [
+    {"when": "step(4.5, reach)",
+     "text": "its shape reaches beyond four cells; copies further away are left out"}
+  ],
   "glsl": [
     "vec3 cell = clamp(round(p / spacing), -limit, limit);",
-    "vec3 side = sign(p - spacing * cell);",
+    "vec3 q = p - spacing * cell;",
+    "vec3 side = step(0.0, q);",
+    "vec3 r = min(reach, 4.0);",
+    "vec3 first = min(max(cell + side - r - 1.0, -limit), limit - 2.0 * r - 1.0);",
     "vec2 best = vec2(1e20, 0.0);",
-    "for (int i = 0; i < 8; i++) {",
-    "    vec3 corner = vec3(i % 2, (i / 2) % 2, i / 4);",
-    "    vec2 h = shape(p - spacing * clamp(cell + corner * side, -limit, limit));",
-    "    if (h.x < best.x) best = h;",
+    "for (float i = 0.0; i <= 2.0 * r.x + 1.0; i += 1.0) {",
+    "    for (float j = 0.0; j <= 2.0 * r.y + 1.0; j += 1.0) {",
+    "        for (float k = 0.0; k <= 2.0 * r.z + 1.0; k += 1.0) {",
+    "            vec3 c = clamp(first + vec3(i, j, k), -limit, limit);",
+    "            vec2 h = shape(p - spacing * c);",
+    "            if (h.x < best.x) best = h;",
+    "        }",
+    "    }",
     "}",
-    "return best;"
+    "vec3 after = step(limit + 0.5, first + 2.0 * r + 2.0);",
+    "vec3 before = step(limit + 0.5, 1.0 - first);",
+    "vec3 above = spacing * (first + 2.0 * r + 2.0 - cell) - q - extent;",
+    "vec3 below = spacing * (cell - first + 1.0) + q - extent;",
+    "vec3 far = min(mix(above, vec3(1e18), after), mix(below, vec3(1e18), before));",
+    "far = mix(far, vec3(1e18), step(far, vec3(0.0)));",
+    "vec3 g = max(abs(q) - extent, 0.0);",
+    "vec3 f = far * far + dot(g, g) - g * g;",
+    "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y);"
   ],
   "numpy": [
     "cell = clamp(round(p / spacing), -limit, limit)",
-    "side = sign(p - spacing * cell)",
+    "q = p - spacing * cell",
+    "side = step(0.0, q)",
+    "r = min(reach, 4.0)",
+    "first = min(max(cell + side - r - 1.0, -limit), limit - 2.0 * r - 1.0)",
     "best = vec2(1e20, 0.0)",
-    "for i in range(8):",
-    "    corner = vec3(i % 2, (i // 2) % 2, i // 4)",
-    "    h = shape(p - spacing * clamp(cell + corner * side, -limit, limit))",
-    "    best = h if h.x < best.x else best",
-    "return best"
+    "for i in range(2.0 * r.x + 2.0):",
+    "    for j in range(2.0 * r.y + 2.0):",
+    "        for k in range(2.0 * r.z + 2.0):",
+    "            c = clamp(first + vec3(i, j, k), -limit, limit)",
+    "            h = shape(p - spacing * c)",
+    "            best = h if h.x < best.x else best",
+    "after = step(limit + 0.5, first + 2.0 * r + 2.0)",
+    "before = step(limit + 0.5, 1.0 - first)",
+    "above = spacing * (first + 2.0 * r + 2.0 - cell) - q - extent",
+    "below = spacing * (cell - first + 1.0) + q - extent",
+    "far = min(mix(above, vec3(1e18), after), mix(below, vec3(1e18), before))",
+    "far = mix(far, vec3(1e18), step(far, 0.0))",
+    "g = max(abs(q) - extent, 0.0)",
+    "f = far * far + dot(g, g) - g * g",
+    "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)"
   ]
 }
 @}
@@ -844,12 +1008,29 @@ formula language has one.
 
 Polar repetition makes $n$ copies around the $y$ axis, in sectors of angle
 $\alpha = 2\pi/n$.  The point's angle is folded into the sector around the
-positive $x$ axis, keeping its distance $r$ from the axis and its height:
+positive $x$ axis, keeping its distance $\rho$ from the axis and its height:
 \[ \varphi = \operatorname{mod}\bigl(\operatorname{atan2}(p_z, p_x) + \alpha/2,\; \alpha\bigr) - \alpha/2,
-   \qquad f_n(\mathbf p) = f\bigl(r\cos\varphi,\; p_y,\; r\sin\varphi\bigr). \]
-A shape placed on the positive $x$ axis, within its sector and symmetric
-about the sector's middle, appears $n$ times; the result is then the
-distance to the union of the copies.
+   \qquad f_n(\mathbf p) = f\bigl(\rho\cos\varphi,\; p_y,\; \rho\sin\varphi\bigr). \]
+A shape placed on the positive $x$ axis appears $n$ times.  The argument of
+the grid carries over to angles.  A shape whose box lies at $x \ge a_x > 0$
+spans the angles $|\theta| \le \sigma = \operatorname{atan2}(\max(|a_z|,
+|b_z|), a_x)$; a box that reaches the axis spans every angle, $\sigma =
+\pi$.  A shape within its sector, $\sigma \le \alpha/2$, is nearest in the
+point's own sector or in the neighbour on the side of $\varphi$: of the
+equally spaced copies of any of its points, those two bracket the point's
+angle, and the distance grows with the angle between.  A shape that spans
+more needs $w$ more sectors on either side, $2w + 2$ in all; every copy
+left out then lies at least
+\[ \gamma = \min\bigl((w + 2)\alpha - |\varphi|,\; (w + 1)\alpha + |\varphi|\bigr) - \sigma \]
+away in angle, hence at least $\rho\sin\min(\gamma, \pi/2)$ away across the
+axis; every copy also lies at least $a_x$ from the axis, so at least $a_x -
+\rho$ from the point, which keeps the bound away from zero near the axis;
+and it lies within the heights of the box, which the bound adds as the
+grids add the $g_j$.  $\gamma$ is positive for every $|\varphi| \le \alpha/2$
+exactly when $w = \lfloor \sigma/\alpha\rfloor$; a shape that reaches the
+axis needs all $n$ sectors, which $w = \lceil n/2\rceil - 1$ covers, and
+then nothing is left out.  Past 32 sectors on either side the node warns,
+as the grids do.
 
 @o qde/nodes/polar_repetition.json
 @{{
@@ -863,20 +1044,235 @@ distance to the union of the copies.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": [
+    [
+      "vec3(-1.0, 0.0, -1.0) * length(max(abs(shape_low.xz),",
+      "    abs(shape_high.xz))) + vec3(0.0, shape_low.y, 0.0)"
+    ],
+    [
+      "vec3(1.0, 0.0, 1.0) * length(max(abs(shape_low.xz),",
+      "    abs(shape_high.xz))) + vec3(0.0, shape_high.y, 0.0)"
+    ]
+  ],
+  "derived": [
+    {"name": "spread", "type": "float", "formula": [
+      "(0.0 if shape_low.x > shape_high.x else",
+      "    atan(max(abs(shape_low.z), abs(shape_high.z)), shape_low.x)",
+      "    if shape_low.x > 0.0 else pi)"]},
+    {"name": "reach", "type": "float", "formula": [
+      "min(floor(spread * float(count) / 6.283185307179586),",
+      "    ceil(0.5 * float(count)) - 1.0)"]},
+    {"name": "inner", "type": "float", "formula": "shape_low.x"},
+    {"name": "bottom", "type": "float", "formula": "shape_low.y"},
+    {"name": "top", "type": "float", "formula": "shape_high.y"}
+  ],
+  "warnings": [
+    {"when": "step(32.5, reach)",
+     "text": "its shape spans more than 32 sectors; further copies are left out"}
+  ],
   "glsl": [
     "float sector = 6.283185307179586 / float(count);",
     "float angle = mod(atan(p.z, p.x) + 0.5 * sector, sector) - 0.5 * sector;",
     "float r = length(p.xz);",
-    "return shape(vec3(r * cos(angle), p.y, r * sin(angle)));"
+    "float side = step(0.0, angle);",
+    "float w = min(reach, 32.0);",
+    "vec2 best = vec2(1e20, 0.0);",
+    "for (float k = side - w - 1.0; k <= side + w; k += 1.0) {",
+    "    float a = angle - k * sector;",
+    "    vec2 h = shape(vec3(r * cos(a), p.y, r * sin(a)));",
+    "    if (h.x < best.x) best = h;",
+    "}",
+    "float ahead = (w + 1.0 + side) * sector - angle;",
+    "float gap = min(ahead, (w + 2.0 - side) * sector + angle) - spread;",
+    "float far = max(r * sin(clamp(gap, 0.0, 1.5707963267948966)), inner - r);",
+    "far = 2.0 * w + 2.0 < float(count) && far > 0.0 ? far : 1e18;",
+    "float above = max(max(bottom - p.y, p.y - top), 0.0);",
+    "return vec2(min(best.x, sqrt(far * far + above * above)), best.y);"
   ],
   "numpy": [
     "sector = 6.283185307179586 / float(count)",
     "angle = mod(atan(p.z, p.x) + 0.5 * sector, sector) - 0.5 * sector",
     "r = length(p.xz)",
-    "return shape(vec3(r * cos(angle), p.y, r * sin(angle)))"
+    "side = step(0.0, angle)",
+    "w = min(reach, 32.0)",
+    "best = vec2(1e20, 0.0)",
+    "for i in range(2.0 * w + 2.0):",
+    "    a = angle - (side - w - 1.0 + i) * sector",
+    "    h = shape(vec3(r * cos(a), p.y, r * sin(a)))",
+    "    best = h if h.x < best.x else best",
+    "ahead = (w + 1.0 + side) * sector - angle",
+    "gap = min(ahead, (w + 2.0 - side) * sector + angle) - spread",
+    "far = max(r * sin(clamp(gap, 0.0, 1.5707963267948966)), inner - r)",
+    "far = far if 2.0 * w + 2.0 < float(count) and far > 0.0 else 1e18",
+    "above = max(max(bottom - p.y, p.y - top), 0.0)",
+    "return vec2(min(best.x, sqrt(far * far + above * above)), best.y)"
   ]
 }
 @}
+
+\subsection{How the repetitions are tested}
+
+The tests hold each repetition against the truth: the union of all its
+copies, each placed by hand, whose distance is the minimum of exact box
+distances.  They use boxes inside their cells and off their centres, boxes
+that reach one and two cells into their neighbours, and shapes that leave
+their sector or cross the axis; the map must never exceed the union,
+must equal it near the surfaces (and within half a cell of a shape that stays
+inside its cell), and the GLSL map
+must give what the numpy map gives.  A second group holds every node's box
+against its solid: no point where a node's map is negative may lie outside
+its box.
+
+@o tests/test_replication.py
+@{"""The repetitions against the union of their copies placed by hand; every node's box
+against its solid; the warnings of a repetition whose shape reaches too far."""
+
+from qde.render.sampling import sample_map  # first: EGL
+
+import itertools
+
+import numpy as np
+import pytest
+
+from qde.compiler import compile_scene
+from qde.model import NodeLibrary, SceneGraph
+
+LIBRARY = NodeLibrary.load()
+
+
+@<Build a scene of one repeated box@>
+
+
+@<Test the grids against the union of their copies@>
+
+
+@<Test the polar repetition against the union of its copies@>
+
+
+@<Test that every node's box holds its solid@>@}
+
+A scene of one repeated box is a box, moved by a translation, under the
+repetition; the truth is the minimum over the copies of the exact distance
+to a box.
+
+@d Build a scene of one repeated box
+@{def repeated_box(kind, half_size, offset, **values):
+    scene = SceneGraph().root
+    graph = scene.graph
+    box = graph.add_node(LIBRARY["box"], {"half_size": half_size}).id
+    moved = graph.add_node(LIBRARY["translate"], {"offset": offset}).id
+    copies = graph.add_node(LIBRARY[kind], values).id
+    graph.connect(box, moved, "shape")
+    graph.connect(moved, copies, "shape")
+    graph.connect(copies, graph.add_node(LIBRARY["output"]).id, "shape")
+    return compile_scene(scene)
+
+
+def box_distance(points, centre, half_size):
+    q = np.abs(points - centre) - half_size
+    return np.linalg.norm(np.maximum(q, 0.0), axis=1) + np.minimum(q.max(axis=1), 0.0)
+
+
+def assert_bound(compiled, points, truth, exact):
+    """The map never exceeds the truth, equals it where the truth is below exact, and
+    the GLSL map agrees."""
+    got = compiled.evaluate(points)[:, 0]
+    assert np.all(got <= truth + 1e-9)
+    near = truth < exact
+    assert near.sum() > 30 and np.allclose(got[near], truth[near], atol=1e-9)
+    assert np.allclose(sample_map(compiled, points)[:, 0], got, atol=2e-5)
+    assert compiled.warnings == ()@}
+
+The grids are checked with the copies of a $5\times3\times5$ grid (the
+infinite one within the sampled cube, whose points are never nearer to a
+copy outside it), for a box off its cell's centre, one reaching into the
+next cell, and one across three cells.
+
+@d Test the grids against the union of their copies
+@{GRIDS = [  # half size, offset, spacing, where exact: half a cell, or near the surface
+    ((0.4, 0.3, 0.5), (0.45, 0.0, -0.3), (2.0, 2.0, 2.0), 1.0),
+    ((0.3, 0.3, 0.3), (0.9, 0.0, 0.2), (1.0, 1.0, 1.0), 0.05),
+    ((1.4, 0.2, 0.2), (0.0, 0.0, 0.0), (1.0, 1.0, 1.0), 0.05),
+]
+
+
+@@pytest.mark.parametrize("half_size, offset, spacing, exact", GRIDS)
+@@pytest.mark.parametrize("kind", ["limited_repetition", "infinite_repetition"])
+def test_a_grid_is_a_bound_on_the_union_of_its_copies(kind, half_size, offset,
+                                                      spacing, exact):
+    limit = (2.0, 1.0, 2.0) if kind == "limited_repetition" else (6.0, 6.0, 6.0)
+    values = {"spacing": spacing, **({"limit": limit} if limit[0] == 2.0 else {})}
+    compiled = repeated_box(kind, half_size, offset, **values)
+    extent = 0.5 * np.multiply(spacing, 3.0) if limit[0] > 2.0 else 6.0
+    points = np.random.default_rng(7).uniform(-extent, extent, (4000, 3))
+    cells = itertools.product(*(range(-int(l), int(l) + 1) for l in limit))
+    truth = np.min([box_distance(points, np.add(offset, np.multiply(cell, spacing)),
+                                 half_size) for cell in cells], axis=0)
+    assert_bound(compiled, points, truth, exact)@}
+
+The polar repetition is checked with an asymmetric box inside its sector, a
+box that leaves it, and one that crosses the axis, which needs every copy.
+
+@d Test the polar repetition against the union of its copies
+@{POLAR = [  # half size, offset, count, where exact
+    ((0.3, 0.3, 0.2), (1.5, 0.0, 0.3), 6, 0.3),
+    ((0.3, 0.3, 1.2), (1.5, 0.0, 0.0), 8, 0.05),
+    ((0.6, 0.3, 0.2), (0.3, 0.0, 0.0), 5, 1e9),
+]
+
+
+def turned(points, angle):
+    """points turned by angle about the y axis, as the copy at angle sees them."""
+    c, s = np.cos(angle), np.sin(angle)
+    x, y, z = points.T
+    return np.stack([c * x + s * z, y, c * z - s * x], axis=1)
+
+
+@@pytest.mark.parametrize("half_size, offset, count, exact", POLAR)
+def test_a_polar_repetition_is_a_bound_on_the_union_of_its_copies(half_size, offset,
+                                                                  count, exact):
+    compiled = repeated_box("polar_repetition", half_size, offset, count=count)
+    points = np.random.default_rng(8).uniform(-3.0, 3.0, (4000, 3))
+    truth = np.min([box_distance(turned(points, -2.0 * np.pi * k / count), offset,
+                                 half_size) for k in range(count)], axis=0)
+    assert_bound(compiled, points, truth, exact)
+
+
+def test_a_repetition_warns_when_its_shape_reaches_too_far():
+    compiled = repeated_box("limited_repetition", (6.0, 0.2, 0.2), (0.0, 0.0, 0.0),
+                            spacing=(1.0, 1.0, 1.0), limit=(8.0, 1.0, 1.0))
+    (node_id, sentence), = compiled.warnings
+    assert node_id == "n3" and sentence.startswith(
+        "Limited repetition: its shape reaches beyond four cells")
+    points = np.random.default_rng(9).uniform(-9.0, 9.0, (4000, 3))
+    assert np.all(compiled.evaluate(points)[:, 0] > -7.0)@}
+
+Each node's box is checked with its shape inputs fed by an off-centre box:
+wherever its map is negative, the point must lie in the box that the
+compiler measured for the scene, which a compiled scene keeps.
+
+@d Test that every node's box holds its solid
+@{SOLIDS = sorted(definition.id for definition in LIBRARY
+                if definition.output == "sdf" and definition.bounds is not None)
+
+
+@@pytest.mark.parametrize("kind", SOLIDS)
+def test_the_box_of_every_node_holds_its_solid(kind):
+    scene = SceneGraph().root
+    graph = scene.graph
+    node = graph.add_node(LIBRARY[kind], {}).id
+    for port, offset in zip(LIBRARY[kind].ports, [(0.5, -0.2, 0.1), (0.3, -0.1, 0.0)]):
+        box = graph.add_node(LIBRARY["box"], {"half_size": (0.3, 0.2, 0.4)}).id
+        moved = graph.add_node(LIBRARY["translate"], {"offset": offset}).id
+        graph.connect(box, moved, "shape")
+        graph.connect(moved, node, port.name)
+    graph.connect(node, graph.add_node(LIBRARY["output"]).id, "shape")
+    compiled = compile_scene(scene)
+    points = np.random.default_rng(10).uniform(-2.0, 2.0, (40000, 3))
+    inside = points[compiled.evaluate(points)[:, 0] < 0.0]
+    low, high = np.array(compiled.bounds)
+    assert len(inside) > 20
+    assert np.all((inside >= low - 1e-9) & (inside <= high + 1e-9))@}
 
 \subsection{Mirror}
 
@@ -903,6 +1299,16 @@ the shape and its image.
   ],
   "output": "sdf",
   "distance": "bound",
+  "bounds": [
+    [
+      "mix(shape_low, -max(shape_high, -shape_low),",
+      "    vec3(mirror_x, mirror_y, mirror_z))"
+    ],
+    [
+      "mix(shape_high, max(shape_high, -shape_low),",
+      "    vec3(mirror_x, mirror_y, mirror_z))"
+    ]
+  ],
   "glsl": ["return shape(mix(p, abs(p), vec3(mirror_x, mirror_y, mirror_z)));"],
   "numpy": ["return shape(mix(p, abs(p), vec3(mirror_x, mirror_y, mirror_z)))"]
 }
@@ -935,6 +1341,7 @@ material.
   ],
   "output": "sdf",
   "distance": "exact",
+  "bounds": ["shape_low", "shape_high"],
   "record": {"type": "material"},
   "glsl": ["return vec2(shape(p).x, material);"],
   "numpy": ["return vec2(shape(p).x, material)"]

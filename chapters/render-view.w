@@ -548,6 +548,7 @@ class RenderView(QOpenGLWidget):
     frame_drawn = Signal(float, int, int, bool)
     compile_failed = Signal(str, str)
     compile_succeeded = Signal()
+    warned = Signal(object)
     camera_changed = Signal()
 
     def __init__(self, parent=None, budget=0.02, preview_divisor=None, idle_delay=0.1):
@@ -556,7 +557,7 @@ class RenderView(QOpenGLWidget):
         self.tracing, self.shading = TracingOptions(), ShadingOptions()
         self.renderer = self._progressive = None
         self._compiler = self._pending = self._good = None
-        self._broken_key, self._failing = None, False
+        self._broken_key, self._failing, self._warned = None, False, ()
         self._camera, self._drag = None, None
         self._view, self._time = View(), 0.0
         self._stale, self._reported = True, None
@@ -636,6 +637,9 @@ than a frame.  The timer fires whether or not the view is painted, so a
 compile error still reaches the node graph in the turn after the edit;
 a paint that comes first takes the scene itself.  Before the widget is
 shown there is no context yet, and the scene waits for the first paint.
+A scene taken with a new program, or with other warnings than the last
+one (section~\ref{sec:bounds}), is announced with its warnings, so that
+the window can mark the nodes that give them.
 
 @d Take a compiled scene or keep the last good one
 @{def _offer(self, compiled):
@@ -667,9 +671,13 @@ def _take(self):
         self._fail("", str(error))
         return
     self._broken_key, self._good = None, compiled
-    if need == "program" or self._failing:
+    compiled_anew = need == "program" or self._failing
+    if compiled_anew:
         self._failing = False
         self.compile_succeeded.emit()
+    if compiled_anew or compiled.warnings != self._warned:
+        self._warned = compiled.warnings
+        self.warned.emit(compiled.warnings)
     self._invalidate()
 
 def _fail(self, node_id, message):

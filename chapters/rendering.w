@@ -1951,6 +1951,8 @@ def _parser():
 @{scenes = load_project(arguments.project).scenes
 scene = scenes.root if arguments.scene is None else scenes.find(arguments.scene)
 compiled = SceneAnimation(scene).at(arguments.time)
+for node_id, sentence in compiled.warnings:
+    print(f"qde.render: warning: node '{node_id}': {sentence}", file=sys.stderr)
 tracing = TracingOptions(**{field.name: getattr(arguments, field.name)
                             for field in dataclasses.fields(TracingOptions)})
 headless_context()

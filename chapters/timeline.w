@@ -542,7 +542,9 @@ do.
 Where the renderer compiles values as constants, it must know which of
 them change.  A compiled scene therefore lists its \emph{live} slots: those
 of an animated input, the Lipschitz factor of a node with any animated
-input (it is computed from the node's values), and the slots that hold a
+input (it is computed from the node's values), the derived values of a
+node with an animated input at or below it (they are computed from its
+values and from the boxes of its inputs), and the slots that hold a
 frame origin of the folded nodes (section~\ref{sec:origin}) when a
 translation above them moves, or the origin itself does, which is the
 case when the map follows an animated camera.  The walk follows the same
@@ -554,11 +556,19 @@ that keeps the live slots as uniforms serves the whole film.
 @{def live_slots(self, graph, moving_origin=False):
     """The parameter slots whose values may change with time: those of animated
     inputs and those derived from them (with moving_origin, from the origin too)."""
-    live = set()
+    live, below = set(), {}
     for reached in self.nodes:
         animated = graph.node(reached.node_id).curves
+        below[reached.function] = bool(animated) or any(
+            below.get(function, False) for function in reached.calls.values())
         for name, (first, entry) in reached.slots.items():
-            if (name in animated) if entry else bool(animated):
+            if entry is None:
+                changes = bool(animated)
+            elif isinstance(entry, Derived):
+                changes = below[reached.function]
+            else:
+                changes = name in animated
+            if changes:
                 live.update(range(first, first + (entry.size if entry else 1)))
     frames, moves = {self.sink: moving_origin}, {}
     for fold in self.folds:

@@ -109,8 +109,11 @@ def test_parameters_fill_the_uniform_array_in_their_types():
     scene.feed(polar, scene.add("output"))
     compiled = compile_scene(scene.scene)
     assert compiled.parameters.dtype == np.float32
-    assert compiled.parameters.tolist() == pytest.approx([0.1, 0.2, 0.3, 1.0, 0.0, 1.0, 5.0, *Camera().position])
-    assert "uniform float qde_params[10];" in compiled.glsl
+    # The polar repetition derives its spread (a box that reaches the axis: pi), its
+    # reach (all five sectors: two on either side), the inner edge and heights of its box.
+    assert compiled.parameters.tolist() == pytest.approx(
+        [0.1, 0.2, 0.3, 1.0, 0.0, 1.0, 5.0, np.pi, 2.0, -0.1, -0.2, 0.2, *Camera().position])
+    assert "uniform float qde_params[15];" in compiled.glsl
     assert "vec3(qde_params[0], qde_params[1], qde_params[2])" in compiled.glsl
     assert "(qde_params[5] != 0.0)" in compiled.glsl and "int(qde_params[6])" in compiled.glsl
 

@@ -104,6 +104,13 @@ BAD_FILES = [
     (change(["numpy"], ["radius = 2.0", "return p"]), "ball.json: numpy: line 1: cannot assign to the input 'radius'"),
     (change(["numpy"], ["return vec2(length(p) - radius,"]), "ball.json: numpy: line 1: "),
     (change(["lipschitz"], "length(p)"), "ball.json: lipschitz: line 1: unknown name 'p'"),
+    (change(["bounds"], ["-vec3(radius)"]), "ball.json: bounds: expected two formulas"),
+    (change(["bounds"], ["-vec3(radius)", "p"]), "ball.json: bounds[1]: line 1: unknown name 'p'"),
+    (change(["derived"], [{"name": "radius", "type": "float", "formula": "1.0"}]),
+     "ball.json: derived[0].name: 'radius' already names an input or a value"),
+    (change(["derived"], [{"name": "size", "type": "vec2", "formula": "1.0"}]),
+     "ball.json: derived[0].type: expected one of 'float', 'vec3'"),
+    (change(["warnings"], [{"when": "radius > 1.0"}]), "ball.json: warnings[0]: missing field 'text'"),
 ]
 
 
@@ -197,3 +204,11 @@ def test_the_formula_language_never_calls_exec_or_eval():
     called = {node.func.id for node in ast.walk(ast.parse(source.read_text()))
               if isinstance(node, ast.Call) and isinstance(node.func, ast.Name)}
     assert not called & {"exec", "eval", "compile", "__import__", "getattr"}
+
+
+def test_a_loop_whose_count_is_not_one_whole_number_is_reported_when_it_runs():
+    formula = Formula.parse("total = 0.0\nfor i in range(n):\n    total = total + 1.0\n"
+                            "return total", inputs=["n"])
+    assert formula.evaluate({"n": np.array([3.0])}) == 3.0
+    with pytest.raises(FormulaError, match="line 2: a loop's count must be one whole number"):
+        formula.evaluate({"n": np.array([2.5])})

@@ -237,7 +237,7 @@ def test_the_repetition_traces_as_the_union_of_its_nine_boxes(draw, tracing):
 
 
 def test_one_cell_instead_of_eight_is_caught(draw, tmp_path):
-    """Evaluating the point's own cell only, as an infinite repetition does, is not the union."""
+    """Evaluating the point's own cell and forgetting the other copies is not the union."""
     library = altered_library(tmp_path, "limited_repetition", *ONE_CELL)
     broken = repeated(library, "broken_limited_repetition")
     assert repetition_map_error(broken) > 0.1

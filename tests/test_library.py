@@ -147,7 +147,12 @@ def test_the_limited_repetition_is_the_union_of_its_copies():
     cells = [(i * 1.2, 0.0, k * 1.2) for i in (-1, 0, 1) for k in (-1, 0, 1)]
     shape = compile_scene(node_scene("limited_repetition", values={"limit": (0.0, 0.0, 0.0)}))
     union = np.min([shape.evaluate(points - np.array(cell))[:, 0] for cell in cells], axis=0)
-    assert np.allclose(repeated.evaluate(points)[:, 0], union, atol=1e-12)
+    got = repeated.evaluate(points)[:, 0]
+    # A bound everywhere; exact within the gap between a box and its cell's walls,
+    # min(spacing / 2 - reach) = 0.2, and never below the distance or that gap.
+    assert np.all(got <= union + 1e-12)
+    assert np.allclose(got[union < 0.2], union[union < 0.2], atol=1e-12)
+    assert np.all(got >= np.minimum(union, 0.2) - 1e-12)
 
 
 def test_a_union_takes_the_material_of_the_nearer_surface():

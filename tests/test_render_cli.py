@@ -1,5 +1,6 @@
 """python -m qde.render: headless rendering of a project file to PNG, with errors that name the problem."""
 
+import json
 import os
 import subprocess
 import sys
@@ -69,3 +70,17 @@ def test_abused_arguments_get_one_line_each_and_write_nothing(tmp_path):
     done = run_render(DEMO, "--size", "8x8", "-o", tmp_path / "folder.png")
     assert done.returncode == 1 and "folder.png: cannot be written: it is not a regular file" in done.stderr
     assert sorted(os.listdir(tmp_path)) == ["folder.png"]
+
+
+def test_a_node_that_cannot_keep_its_promise_is_named_in_a_warning(tmp_path):
+    document = json.loads(DEMO.read_text())
+    beads = next(node for scene in document["scenes"] for node in scene["nodes"]
+                 if node["id"] == "beads")
+    beads["inputs"]["spacing"] = [0.03, 1.0, 1.0]
+    project = tmp_path / "far.json"
+    project.write_text(json.dumps(document))
+    done = run_render(project, "--size", "32x18", "-o", tmp_path / "far.png")
+    assert done.returncode == 0, done.stderr
+    assert done.stderr.splitlines() == [
+        "qde.render: warning: node 'beads': Limited repetition: its shape reaches beyond "
+        "four cells; copies further away are left out"]

@@ -222,6 +222,21 @@ def test_a_broken_node_keeps_the_last_picture_and_is_named(qtbot, view, tmp_path
     assert np.array_equal(refined_image(qtbot, view), good)
 
 
+def test_a_repetition_whose_shape_reaches_too_far_is_named_in_a_warning(qtbot, view, project):
+    view.show_scene(project.scenes.root)
+    refined_image(qtbot, view)
+    warnings = []
+    view.warned.connect(warnings.append)
+    graph = project.scenes.root.graph
+    spacing = graph.node("beads").value("spacing")
+    graph.set_value("beads", "spacing", (0.03, 1.0, 1.0))  # beads of radius 0.16
+    qtbot.waitUntil(lambda: bool(warnings))
+    (node_id, sentence), = warnings[-1]
+    assert node_id == "beads" and "reaches beyond four cells" in sentence
+    graph.set_value("beads", "spacing", spacing)
+    qtbot.waitUntil(lambda: warnings[-1] == ())
+
+
 def test_a_camera_without_a_view_direction_is_reported_and_not_drawn(qtbot, view, project):
     view.show_scene(project.scenes.root)
     good = refined_image(qtbot, view)
