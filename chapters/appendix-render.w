@@ -195,6 +195,7 @@ from qde.render import (FloatTarget, PostChain, Renderer, View,  # first: EGL
                         apply_effects_reference, headless_context)
 from qde.render.__main__ import main as render_command
 from qde.render.progressive import ProgressiveRenderer
+from qde.player.film import FilmRenderer
 
 import numpy as np
 import pytest

@@ -981,8 +981,10 @@ up to 3, so that the bloom has light above its threshold, and rows and
 columns that do not halve evenly), then on the demo as the renderer draws
 it. A neutral chain leaves the picture as it was, the grain is reproducible,
 the debug views and \texttt{post=False} show no effects, a window's
-framebuffer gets the same picture as \texttt{render}, and the command line
-writes the picture with the chain.
+framebuffer gets the same picture as \texttt{render}, and the command line,
+the player and the editor's render view show the picture with the chain. A
+LUT matches the reference too, and bad \texttt{.cube} files are refused in
+one line.
 
 @o tests/test_post.py
 @{@<Imports of the post-processing tests@>
@@ -1270,6 +1272,24 @@ def test_the_command_line_writes_the_picture_through_the_chain(tmp_path):
         renderer.delete()
     assert np.abs(graded - expected).max() <= 0.5 / 255.0 + 1e-6
     assert agreement(graded, plain) < 0.9
+
+
+def test_the_player_shows_and_exports_the_film_through_the_chain():
+    headless_context()
+    film = FilmRenderer(demo_with(("vignette", {"intensity": 1.0})))
+    window, plain = FloatTarget(1), Renderer(constant_parameters=True)
+    try:
+        exported = film.pixels(1.0, 64, 36)
+        window.bind(64, 36)
+        film.draw(1.0, 64, 36)
+        shown = np.clip(np.rint(window.read(0)[..., :3] * 255.0), 0, 255)
+        plain.set_scene(film.film.at(1.0)[1])
+        unprocessed = plain.render(64, 36, time=1.0, post=False).colour[..., :3]
+    finally:
+        plain.delete()
+        window.delete()
+    assert np.array_equal(shown, exported)
+    assert exported[0, 0].max() < 0.5 * 255.0 * unprocessed[0, 0].max()
 
 
 def test_the_render_view_presents_its_finished_image_through_the_chain():
