@@ -26,6 +26,7 @@
 @i chapters/timeline.w
 @i chapters/animation-editor.w
 @i chapters/player.w
+@i chapters/shadertoy.w
 
 % One bibliography for the whole thesis; each part of the story brings its own entries.
 \begin{thebibliography}{99}
@@ -38,6 +39,7 @@
 \InputIfFileExists{chapters/bib-animation-editor.tex}{}{}
 \InputIfFileExists{chapters/bib-curves.tex}{}{}
 \InputIfFileExists{chapters/bib-player.tex}{}{}
+\InputIfFileExists{chapters/bib-shadertoy.tex}{}{}
 \end{thebibliography}
 
 \appendix
@@ -59,6 +61,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-timeline.w
 @i chapters/appendix-animation-editor.w
 @i chapters/appendix-player.w
+@i chapters/appendix-shadertoy.w
 
 \chapter{Indices}
 \label{chap:indices}

@@ -124,7 +124,8 @@ the two front ends import \texttt{qde.render} (which chooses EGL) before
 anything from OpenGL.
 
 @d Imports of the rendering command
-@{"""python -m qde.render PROJECT.json --scene NAME --size 640x360 --time 0 -o out.png"""
+@{"""python -m qde.render PROJECT.json --scene NAME --size 640x360 --time 0 -o out.png
+(or --shadertoy out.glsl)"""
 
 import argparse
 import dataclasses
@@ -134,8 +135,10 @@ from pathlib import Path
 
 from qde.render import (VIEW_KINDS, ContextError, Renderer, ShaderError,  # first: EGL
                         TracingOptions, View, headless_context)
+from qde.app.shadertoy import shadertoy_shader
 from qde.compiler import SceneAnimation
-from qde.model import ProjectError, load_project@}
+from qde.model import ProjectError, load_project
+from qde.storage.files import write_file@}
 
 @d Imports of the render benchmark
 @{"""python -m qde.bench.render: frame rates and step counts of the demo scene.

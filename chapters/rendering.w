@@ -1880,6 +1880,11 @@ if __name__ == "__main__":
     sys.exit(main())
 @}
 
+With \texttt{--shadertoy out.glsl} in place of \texttt{-o} it writes the
+scene as a Shadertoy shader instead of rendering it
+(Chapter~\ref{chap:shadertoy}): the tracing options and the view are
+baked in, \texttt{--time} is the scene time at which the shader's
+\texttt{iTime} starts, and \texttt{--size} is Shadertoy's to choose.
 The command exits with 0 when the picture is written, with 1 after one
 line that names what went wrong (the project, the scene, the shader, the
 driver or the output file), and, as every \texttt{argparse} command does,
@@ -1927,6 +1932,13 @@ def _png(text):
     return Path(text)
 
 
+def _glsl(text):
+    if Path(text).suffix.lower() != ".glsl":
+        raise argparse.ArgumentTypeError(f"a Shadertoy shader is a GLSL file: name it "
+                                         f"*.glsl, not {text!r}")
+    return Path(text)
+
+
 def _parser():
     defaults = TracingOptions()
     parser = argparse.ArgumentParser(prog="python -m qde.render",
@@ -1943,16 +1955,24 @@ def _parser():
         kind = _switch if isinstance(default, bool) else type(default)
         option = "--" + field.name.replace("_", "-")
         parser.add_argument(option, type=kind, default=default)
-    parser.add_argument("-o", "--output", type=_png, required=True,
-                        help="the PNG file to write")
+    wanted = parser.add_mutually_exclusive_group(required=True)
+    wanted.add_argument("-o", "--output", type=_png, help="the PNG file to write")
+    wanted.add_argument("--shadertoy", type=_glsl,
+                        help="write the scene as a Shadertoy shader instead, "
+                             "its time starting at --time (chapter 'Shadertoy')")
     return parser@}
 
 @d Render the requested scene to the output file
 @{scenes = load_project(arguments.project).scenes
 scene = scenes.root if arguments.scene is None else scenes.find(arguments.scene)
-compiled = SceneAnimation(scene).at(arguments.time)
 tracing = TracingOptions(**{field.name: getattr(arguments, field.name)
                             for field in dataclasses.fields(TracingOptions)})
+if arguments.shadertoy is not None:
+    write_file(arguments.shadertoy, shadertoy_shader(
+        scene, arguments.project.name, tracing, view=View(kind=arguments.view),
+        start=arguments.time))
+    return 0
+compiled = SceneAnimation(scene).at(arguments.time)
 headless_context()
 renderer = Renderer(constant_parameters=True)
 renderer.set_scene(compiled)

@@ -1,0 +1,43 @@
+\section{The Shadertoy export}
+
+@d Imports of the Shadertoy export
+@{import ast
+import dataclasses
+import math
+import re
+import textwrap
+
+import numpy
+
+from qde.compiler.glsl import substitute
+from qde.compiler.topology import Topology
+from qde.foundation import Camera, Light, Material
+from qde.model.curves import _bezier_handles, _smooth_slopes
+from qde.render.camera import camera_frame
+from qde.render.options import ShadingOptions, TracingOptions, View
+from qde.render.renderer import TRACER_BODY, frame_uniforms, with_constant_parameters@}
+
+@d Imports of the Shadertoy listing
+@{import sys
+from pathlib import Path
+
+import qde
+from qde.app.shadertoy import shadertoy_shader
+from qde.model import load_project
+from qde.storage.files import write_file@}
+
+@d Imports of the tests of the Shadertoy export
+@{import ast
+from pathlib import Path
+
+import numpy
+import pytest
+
+import qde
+from qde.render import Renderer, headless_context  # first: it chooses EGL for OpenGL
+from qde.render.target import FloatTarget
+from OpenGL import GL
+from qde.app.shadertoy import _CurveFunctions, _Formula, shadertoy_shader
+from qde.compiler import SceneAnimation
+from qde.model import load_project
+from qde.render.__main__ import main as render_command@}
