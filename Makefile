@@ -62,7 +62,8 @@ check-tangle: tangle
 THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor.png \
 	$(BUILD)/bench/render.csv \
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
-	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png
+	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png \
+	$(BUILD)/figures/shadertoy.tex
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle $(THESIS_INPUTS)
@@ -135,6 +136,11 @@ $(BUILD)/figures/curves.pdf: $(PACKAGE_FILES)
 
 $(BUILD)/figures/contact.png: $(PACKAGE_FILES)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.contact $@
+
+# The Shadertoy chapter prints the shader that QDE exports of its small sampler scene.
+$(BUILD)/figures/shadertoy.tex: $(PACKAGE_FILES)
+	@mkdir -p $(BUILD)/figures
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.shadertoy_listing $@
 
 $(BUILD)/bench/%.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench

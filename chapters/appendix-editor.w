@@ -17,6 +17,7 @@ from OpenGL import GL
 
 import qde
 from qde.app import Document, Recovery, commands
+from qde.app.shadertoy import shadertoy_shader
 from qde.compiler import compile_scene
 from qde.editor.graph_view import GraphView
 from qde.editor.key_buttons import KeyedParameterView

@@ -15,7 +15,8 @@ from qde.foundation import Camera, Light, Material
 from qde.model.curves import _bezier_handles, _smooth_slopes
 from qde.render.camera import camera_frame
 from qde.render.options import ShadingOptions, TracingOptions, View
-from qde.render.renderer import TRACER_BODY, frame_uniforms, with_constant_parameters@}
+from qde.render.renderer import (TRACER_BODY, frame_uniforms,
+                                 with_constant_parameters)@}
 
 @d Imports of the Shadertoy listing
 @{import sys

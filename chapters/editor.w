@@ -307,6 +307,7 @@ self.recent_menu = menu.addMenu("Open &Recent")
 self._action(menu, "&Save", self.save, keys.Save)
 self._action(menu, "Save &As…", self.save_as, keys.SaveAs)
 self._action(menu, "&Export Image…", self.export_dialog, "Ctrl+E")
+self._action(menu, "Export S&hadertoy…", self.export_shadertoy_dialog)
 menu.addSeparator()
 self._action(menu, "&Quit", self.close, keys.Quit)
 menu = self.menuBar().addMenu("&Edit")
@@ -411,7 +412,9 @@ def open_file(self, path):
 
 @<Save the document, under its own name or another@>
 
-@<Export the scene as a picture@>@| open_file @}
+@<Export the scene as a picture@>
+
+@<Export the scene as a Shadertoy shader@>@| open_file @}
 
 @d Save the document, under its own name or another
 @{def save(self):
@@ -476,6 +479,29 @@ def export_image(self, path, width, height):
         return False
     self.say(f"Exported {path} ({width}×{height})")
     return True@| export_image @}
+
+The scene can also leave QDE as a Shadertoy shader
+(chapter~\ref{chap:shadertoy}); it is the current scene, and the shader's
+\texttt{iTime} starts at the scene time of the playhead.
+
+@d Export the scene as a Shadertoy shader
+@{def export_shadertoy_dialog(self):
+    path = self.ask_path("Export Shadertoy", save=True, kind="GLSL shaders (*.glsl)")
+    if path:
+        self.export_shadertoy(path)
+
+def export_shadertoy(self, path):
+    """Write the current scene as a Shadertoy shader that starts at the playhead."""
+    document = self.document
+    name = document.path.name if document.path else "(unsaved)"
+    try:
+        text = shadertoy_shader(document.scene, name, start=time_in_scene(document))
+        write_file(path, text)
+    except (OSError, ValueError) as error:
+        self.tell("Cannot export the shader", str(error))
+        return False
+    self.say(f"Exported {path} for Shadertoy")
+    return True@| export_shadertoy @}
 
 \subsection{Questions to the user}
 
@@ -1294,7 +1320,10 @@ was.  An exported picture is the one that the command line renders.
 @<Test that a missing file and a failed save are reported@>
 
 
-@<Test that an exported picture is the one the command line renders@>@}
+@<Test that an exported picture is the one the command line renders@>
+
+
+@<Test that an exported shader is the one the command line writes@>@}
 
 Each kind of bad file comes with its text and a part of the message it
 must give.
@@ -1370,6 +1399,25 @@ render the same document at the same size; the pictures must be equal.
     exported, rendered = (QtGui.QImage(str(tmp_path / name))
                           for name in ("editor.png", "cli.png"))
     assert exported.size() == QtCore.QSize(96, 54) and exported == rendered@}
+
+The Shadertoy export of the menu is the command line's too, with the
+shader's time starting at the playhead's scene time; a file that cannot be
+written is told, not raised.
+
+@d Test that an exported shader is the one the command line writes
+@{def test_an_exported_shader_is_the_one_the_command_line_writes(window, project,
+                                                               tmp_path):
+    window.open_file(project)
+    window.document.set_time(2.5)
+    assert window.export_shadertoy(tmp_path / "editor.glsl")
+    environment = dict(os.environ, PYTHONPATH=str(BUILD))
+    subprocess.run([sys.executable, "-m", "qde.render", str(project), "--time", "2.5",
+                    "--shadertoy", str(tmp_path / "cli.glsl")],
+                   env=environment, check=True)
+    exported = (tmp_path / "editor.glsl").read_text()
+    assert exported == (tmp_path / "cli.glsl").read_text()
+    assert not window.export_shadertoy(tmp_path / "missing" / "x.glsl")
+    assert "cannot be written" in window.told[-1]@}
 
 A recovery file left by a crashed editor is offered at the next start and
 restores the edits; whatever the answer, it is asked once.  The recent

@@ -1899,6 +1899,36 @@ those of \texttt{TracingOptions}, so the command line and the library
 cannot disagree about the defaults.
 
 @d Parse the rendering command's arguments
+@{@<Check the values of the rendering command's arguments@>
+
+
+def _parser():
+    defaults = TracingOptions()
+    parser = argparse.ArgumentParser(prog="python -m qde.render",
+                                     description=main.__doc__)
+    parser.add_argument("project", type=Path, help="the project file (JSON)")
+    parser.add_argument("--scene", help="the scene to render (default: the root scene)")
+    parser.add_argument("--size", type=_size, default=(640, 360),
+                        help="WIDTHxHEIGHT (default 640x360)")
+    parser.add_argument("--time", type=_seconds, default=0.0,
+                        help="scene time in seconds: the animation's and the shader's")
+    parser.add_argument("--view", choices=VIEW_KINDS, default="shaded")
+    for field in dataclasses.fields(TracingOptions):
+        default = getattr(defaults, field.name)
+        kind = _switch if isinstance(default, bool) else type(default)
+        option = "--" + field.name.replace("_", "-")
+        parser.add_argument(option, type=kind, default=default)
+    wanted = parser.add_mutually_exclusive_group(required=True)
+    wanted.add_argument("-o", "--output", type=_png, help="the PNG file to write")
+    wanted.add_argument("--shadertoy", type=_glsl,
+                        help="write the scene as a Shadertoy shader instead; "
+                             "its iTime 0 is the scene time --time")
+    return parser@}
+
+Each value is checked as it is read, so that a malformed one is a usage
+error that names it.
+
+@d Check the values of the rendering command's arguments
 @{def _size(text):
     width, _, height = text.partition("x")
     if not (width.isdigit() and height.isdigit() and int(width) > 0 and int(height) > 0):
@@ -1936,31 +1966,7 @@ def _glsl(text):
     if Path(text).suffix.lower() != ".glsl":
         raise argparse.ArgumentTypeError(f"a Shadertoy shader is a GLSL file: name it "
                                          f"*.glsl, not {text!r}")
-    return Path(text)
-
-
-def _parser():
-    defaults = TracingOptions()
-    parser = argparse.ArgumentParser(prog="python -m qde.render",
-                                     description=main.__doc__)
-    parser.add_argument("project", type=Path, help="the project file (JSON)")
-    parser.add_argument("--scene", help="the scene to render (default: the root scene)")
-    parser.add_argument("--size", type=_size, default=(640, 360),
-                        help="WIDTHxHEIGHT (default 640x360)")
-    parser.add_argument("--time", type=_seconds, default=0.0,
-                        help="scene time in seconds: the animation's and the shader's")
-    parser.add_argument("--view", choices=VIEW_KINDS, default="shaded")
-    for field in dataclasses.fields(TracingOptions):
-        default = getattr(defaults, field.name)
-        kind = _switch if isinstance(default, bool) else type(default)
-        option = "--" + field.name.replace("_", "-")
-        parser.add_argument(option, type=kind, default=default)
-    wanted = parser.add_mutually_exclusive_group(required=True)
-    wanted.add_argument("-o", "--output", type=_png, help="the PNG file to write")
-    wanted.add_argument("--shadertoy", type=_glsl,
-                        help="write the scene as a Shadertoy shader instead, "
-                             "its time starting at --time (chapter 'Shadertoy')")
-    return parser@}
+    return Path(text)@}
 
 @d Render the requested scene to the output file
 @{scenes = load_project(arguments.project).scenes

@@ -201,10 +201,10 @@ the curves that it calls.
         " uniform float qde_live[", "\nfloat qde_live[")
     code = _with_es_names(_wrapped(constant_map) + "\n" + tracer)
     setup = values.setup()
+    main_image = _MAIN_IMAGE.replace("START", _literal(start))
     return "\n".join([_header(scene.name, project_name, start),
                       "float render_time;\nvec4 qde_frag_coord;\n",
-                      *values.curves.functions(), code, setup,
-                      _MAIN_IMAGE.replace("START", _literal(start))])@| shadertoy_shader @}
+                      *values.curves.functions(), code, setup, main_image])@| shadertoy_shader @}
 
 The comment at the top says where the file comes from and what it is.
 QDE's project has no licence of its own to pass on, so the comment says
@@ -430,9 +430,10 @@ def material_lines(self):
 
 \subsection{Numbers, vectors and ranges}
 
-A number is written with Python's \texttt{repr} of its double, which always
-has a point or an exponent and so is a float literal in GLSL ES too; a
-value that is not finite cannot be a literal and is refused.  A part is a
+A number is written with nine significant digits, which is what a float32
+needs to come back unchanged from its decimal form, and with a point or an
+exponent, so that it is a float literal in GLSL ES too; a value that is
+not finite cannot be a literal and is refused.  A part is a
 number or a GLSL expression; a vector of parts is a constructor; the range
 of an input becomes \texttt{clamp}, \texttt{max} or \texttt{min}.  Long
 lines (the constant array of the parameters, a setup line) are wrapped at
@@ -443,7 +444,8 @@ spaces, never inside a comment.
     number = float(number)
     if not math.isfinite(number):
         raise ValueError(f"the value {number} is not finite; a shader cannot hold it")
-    return repr(number)
+    text = f"{number:.9g}"
+    return text if "." in text or "e" in text else text + ".0"
 
 
 def _scalar(part):
@@ -456,7 +458,8 @@ def _vector(parts):
 
 
 def _floats(value):
-    return [float(v) for v in value] if isinstance(value, (tuple, list)) else [float(value)]
+    values = value if isinstance(value, (tuple, list)) else [value]
+    return [float(v) for v in values]
 
 
 def _minus(a, b):
@@ -522,8 +525,8 @@ parses it, and written back node by node.
 \section{Curves in GLSL}
 \label{sec:curves-in-glsl}
 
-Each animation curve becomes one function \texttt{float
-qde\_curve$k$(float t)} that computes what \texttt{Curve.value}
+Each animation curve becomes one GLSL function, \texttt{qde\_curve$k$} of
+the time $t$, that computes what \texttt{Curve.value}
 (chapter~\ref{chap:curves}) computes, in the same steps.  First the
 extrapolation brings $t$ into $[t_0, t_n]$, the times of the first and
 the last key: a held side clamps, a cycled side takes
@@ -577,7 +580,8 @@ cannot disagree about them.
 
     def functions(self):
         """The helpers that the curves use, then the curves' functions."""
-        return [text for name, text in _HELPERS if name in self._helpers] + self._texts
+        helpers = [text for name, text in _HELPERS if name in self._helpers]
+        return helpers + self._texts
 
     @<Write the function of one curve@>
 
@@ -619,8 +623,8 @@ cannot disagree about them.
         self.uses("hermite")
         low, high = sorted((start.value, end.value))
         d0, d1 = slopes[index] * span, slopes[index + 1] * span
-        return (f"clamp(qde_hermite({v0}, {v1}, {_literal(d0)}, {_literal(d1)}, {s}), "
-                f"{_literal(low)}, {_literal(high)})")
+        return (f"clamp(qde_hermite({v0}, {v1}, {_literal(d0)}, {_literal(d1)}, "
+                f"{s}), {_literal(low)}, {_literal(high)})")
     self.uses("bezier")
     (dt1, dv1), (dt2, dv2) = _bezier_handles(start, end, span)
     return (f"qde_bezier({v0}, {_literal(start.value + dv1)}, "
@@ -643,8 +647,8 @@ $10^{-7}$, about the spacing of float32 numbers below 1.
         + (3.0 * s2 - 2.0 * s3) * v1 + (s3 - s2) * d1;
 }
 """),
-    ("bezier", """float qde_bezier(float v0, float c0, float c1, float v1, float a, float b,
-                 float x)
+    ("bezier", """float qde_bezier(float v0, float c0, float c1, float v1,
+                 float a, float b, float x)
 {
     float low = 0.0, high = 1.0, u = x;
     for (int i = 0; i < 64; ++i) {
@@ -665,7 +669,8 @@ $10^{-7}$, about the spacing of float32 numbers below 1.
         }
     }
     float r = 1.0 - u;
-    return r * r * r * v0 + 3.0 * r * r * u * c0 + 3.0 * r * u * u * c1 + u * u * u * v1;
+    return r * r * r * v0 + 3.0 * r * r * u * c0 + 3.0 * r * u * u * c1
+        + u * u * u * v1;
 }
 """),
     ("direction", """vec3 qde_direction(vec3 v, vec3 fallback)
@@ -716,9 +721,10 @@ def _tracer_declarations(body, values):
         rows = numpy.asarray(values[name], float).reshape(-1, _WIDTHS[kind]).tolist()
         rows += [[0.0] * _WIDTHS[kind]] * (sizes[size] - len(rows))
         items = ", ".join(_constant(kind, row) for row in rows)
-        return f"const {kind} {name}[{size}] = {kind}[{size}]({items});"
+        return _wrapped(f"const {kind} {name}[{size}] = {kind}[{size}]({items});")
     body = _OUTPUT.sub(r"\1", _UNIFORM.sub(declaration, body))
-    return substitute(body, {"gl_FragCoord": "qde_frag_coord", "main": "qde_render_pixel"})
+    return substitute(body, {"gl_FragCoord": "qde_frag_coord",
+                             "main": "qde_render_pixel"})
 
 
 def _constant(kind, value):
@@ -764,75 +770,14 @@ extrapolations are there, and every kind of derived slot.
 @{{
   "version": 2,
   "timeline": {"fps": 30, "tempo": null, "loop": null,
-               "clips": [{"scene": "Sampler", "start": 0, "duration": 6, "offset": 0}]},
+               "clips": [{"scene": "Sampler", "start": 0, "duration": 6,
+                          "offset": 0}]},
   "scenes": [
     {"name": "Sampler", "parent": null,
      "nodes": [
-       {"id": "ground", "type": "plane", "position": [0, 0],
-        "inputs": {"normal": [0.0, 1.0, 0.0], "offset": 0.0}},
-       {"id": "ground_look", "type": "material", "position": [150, 0],
-        "inputs": {"colour": [0.55, 0.52, 0.48], "specular": 0.05, "shininess": 8.0},
-        "animation": {"colour": [
-          {"keys": [{"time": 0, "value": 0.4, "interpolation": "smooth"},
-                    {"time": 2, "value": 1.3, "interpolation": "smooth"},
-                    {"time": 3, "value": 0.9, "interpolation": "smooth"},
-                    {"time": 5, "value": 0.2}], "after": "cycle"},
-          null, null]}},
-       {"id": "ball", "type": "sphere", "position": [0, 100], "inputs": {"radius": 0.6},
-        "animation": {"radius": [
-          {"keys": [{"time": 0, "value": 0.5, "interpolation": "bezier",
-                     "right": [0.4, 0.3]},
-                    {"time": 2, "value": 0.8, "interpolation": "bezier",
-                     "left": [-1.5, 0.1]},
-                    {"time": 3.5, "value": 0.55, "interpolation": "constant"},
-                    {"time": 4, "value": 0.7}],
-           "before": "cycle", "after": "cycle"}]}},
-       {"id": "ball_place", "type": "translate", "position": [150, 100],
-        "inputs": {"offset": [-0.8, 0.7, 0.0]},
-        "animation": {"offset": [
-          {"keys": [{"time": 0, "value": -1.2, "interpolation": "linear"},
-                    {"time": 3, "value": -0.4, "interpolation": "linear"},
-                    {"time": 6, "value": -1.2}], "after": "cycle"},
-          null, null]}},
-       {"id": "bar", "type": "twisted_box", "position": [0, 200],
-        "inputs": {"half_size": [0.3, 0.7, 0.3], "twist": 1.0},
-        "animation": {"twist": [
-          {"keys": [{"time": 0, "value": 0.0, "interpolation": "linear"},
-                    {"time": 6, "value": 2.4}]}]}},
-       {"id": "bar_place", "type": "translate", "position": [150, 200],
-        "inputs": {"offset": [0.9, 0.7, 0.0]}},
-       {"id": "blend", "type": "smooth_union", "position": [300, 150],
-        "inputs": {"k": 0.25}},
-       {"id": "blend_look", "type": "material", "position": [450, 150],
-        "inputs": {"colour": [0.78, 0.3, 0.16], "specular": 0.45, "shininess": 40.0}},
-       {"id": "join", "type": "union", "position": [600, 100], "inputs": {}},
-       {"id": "camera", "type": "camera", "position": [600, 0],
-        "inputs": {"position": [0.0, 1.8, 4.5], "target": [0.0, 0.6, 0.0],
-                   "up": [0.0, 1.0, 0.0], "fov_degrees": 45.0},
-        "animation": {"position": [
-          {"keys": [{"time": 0, "value": 0.0, "interpolation": "bezier"},
-                    {"time": 6, "value": 1.5}]},
-          null, null],
-                      "fov_degrees": [
-          {"keys": [{"time": 1, "value": 45.0, "interpolation": "linear"},
-                    {"time": 5, "value": 38.0}]}]}},
-       {"id": "lamp", "type": "point_light", "position": [600, 200],
-        "inputs": {"position": [-3.0, 5.0, 3.0], "colour": [1.0, 0.93, 0.82],
-                   "intensity": 1.1},
-        "animation": {"position": [null, null,
-          {"keys": [{"time": 1, "value": 3.0, "interpolation": "smooth"},
-                    {"time": 3, "value": -2.0, "interpolation": "smooth"},
-                    {"time": 6, "value": 3.0}], "before": "cycle"}]}},
-       {"id": "fill", "type": "directional_light", "position": [600, 300],
-        "inputs": {"direction": [-0.8, -0.5, -0.3], "colour": [0.55, 0.65, 1.0],
-                   "intensity": 0.4},
-        "animation": {"direction": [
-          {"keys": [{"time": 0, "value": -0.8, "interpolation": "linear"},
-                    {"time": 4, "value": 0.8}]},
-          {"keys": [{"time": 0, "value": -0.5, "interpolation": "linear"},
-                    {"time": 4, "value": 0.5}]},
-          {"keys": [{"time": 0, "value": -0.3, "interpolation": "linear"},
-                    {"time": 4, "value": 0.3}]}]}},
+       @<Nodes of the sampler's ground and ball@>,
+       @<Nodes of the sampler's twisted bar and their blend@>,
+       @<Nodes of the sampler's camera and lights@>,
        {"id": "out", "type": "output", "position": [800, 100], "inputs": {}}
      ],
      "connections": [
@@ -851,6 +796,80 @@ extrapolations are there, and every kind of derived slot.
      ]}
   ]
 }@}
+
+The ground and the ball carry the smooth and the Bezier keys, the bar the
+linear twist, and the camera and the lights the rest.
+
+@d Nodes of the sampler's ground and ball
+@{{"id": "ground", "type": "plane", "position": [0, 0],
+ "inputs": {"normal": [0.0, 1.0, 0.0], "offset": 0.0}},
+{"id": "ground_look", "type": "material", "position": [150, 0],
+ "inputs": {"colour": [0.55, 0.52, 0.48], "specular": 0.05, "shininess": 8.0},
+ "animation": {"colour": [
+   {"keys": [{"time": 0, "value": 0.4, "interpolation": "smooth"},
+             {"time": 2, "value": 1.3, "interpolation": "smooth"},
+             {"time": 3, "value": 0.9, "interpolation": "smooth"},
+             {"time": 5, "value": 0.2}], "after": "cycle"},
+   null, null]}},
+{"id": "ball", "type": "sphere", "position": [0, 100], "inputs": {"radius": 0.6},
+ "animation": {"radius": [
+   {"keys": [{"time": 0, "value": 0.5, "interpolation": "bezier",
+              "right": [0.4, 0.3]},
+             {"time": 2, "value": 0.8, "interpolation": "bezier",
+              "left": [-1.5, 0.1]},
+             {"time": 3.5, "value": 0.55, "interpolation": "constant"},
+             {"time": 4, "value": 0.7}],
+    "before": "cycle", "after": "cycle"}]}},
+{"id": "ball_place", "type": "translate", "position": [150, 100],
+ "inputs": {"offset": [-0.8, 0.7, 0.0]},
+ "animation": {"offset": [
+   {"keys": [{"time": 0, "value": -1.2, "interpolation": "linear"},
+             {"time": 3, "value": -0.4, "interpolation": "linear"},
+             {"time": 6, "value": -1.2}], "after": "cycle"},
+   null, null]}}@}
+
+@d Nodes of the sampler's twisted bar and their blend
+@{{"id": "bar", "type": "twisted_box", "position": [0, 200],
+ "inputs": {"half_size": [0.3, 0.7, 0.3], "twist": 1.0},
+ "animation": {"twist": [
+   {"keys": [{"time": 0, "value": 0.0, "interpolation": "linear"},
+             {"time": 6, "value": 2.4}]}]}},
+{"id": "bar_place", "type": "translate", "position": [150, 200],
+ "inputs": {"offset": [0.9, 0.7, 0.0]}},
+{"id": "blend", "type": "smooth_union", "position": [300, 150],
+ "inputs": {"k": 0.25}},
+{"id": "blend_look", "type": "material", "position": [450, 150],
+ "inputs": {"colour": [0.78, 0.3, 0.16], "specular": 0.45, "shininess": 40.0}},
+{"id": "join", "type": "union", "position": [600, 100], "inputs": {}}@}
+
+@d Nodes of the sampler's camera and lights
+@{{"id": "camera", "type": "camera", "position": [600, 0],
+ "inputs": {"position": [0.0, 1.8, 4.5], "target": [0.0, 0.6, 0.0],
+            "up": [0.0, 1.0, 0.0], "fov_degrees": 45.0},
+ "animation": {"position": [
+   {"keys": [{"time": 0, "value": 0.0, "interpolation": "bezier"},
+             {"time": 6, "value": 1.5}]},
+   null, null],
+               "fov_degrees": [
+   {"keys": [{"time": 1, "value": 45.0, "interpolation": "linear"},
+             {"time": 5, "value": 38.0}]}]}},
+{"id": "lamp", "type": "point_light", "position": [600, 200],
+ "inputs": {"position": [-3.0, 5.0, 3.0], "colour": [1.0, 0.93, 0.82],
+            "intensity": 1.1},
+ "animation": {"position": [null, null,
+   {"keys": [{"time": 1, "value": 3.0, "interpolation": "smooth"},
+             {"time": 3, "value": -2.0, "interpolation": "smooth"},
+             {"time": 6, "value": 3.0}], "before": "cycle"}]}},
+{"id": "fill", "type": "directional_light", "position": [600, 300],
+ "inputs": {"direction": [-0.8, -0.5, -0.3], "colour": [0.55, 0.65, 1.0],
+            "intensity": 0.4},
+ "animation": {"direction": [
+   {"keys": [{"time": 0, "value": -0.8, "interpolation": "linear"},
+             {"time": 4, "value": 0.8}]},
+   {"keys": [{"time": 0, "value": -0.5, "interpolation": "linear"},
+             {"time": 4, "value": 0.5}]},
+   {"keys": [{"time": 0, "value": -0.3, "interpolation": "linear"},
+             {"time": 4, "value": 0.3}]}]}}@}
 
 \texttt{make pdf} exports the scene at $t_0 = 0$ with
 \texttt{python -m qde.bench.shadertoy\_listing}, which writes the shader to
@@ -903,7 +922,8 @@ $\texttt{iTime} = 0$, so that a shader that ignored \texttt{iTime} would
 fail.
 
 @o tests/test_shadertoy.py
-@{"""The Shadertoy export: compiled as Shadertoy compiles it, drawn as QDE draws it."""
+@{"""The Shadertoy export: compiled as Shadertoy compiles it, drawn as QDE draws
+it."""
 
 @<Imports of the tests of the Shadertoy export@>
 
@@ -928,6 +948,42 @@ instructions~\cite{shadertoy-howto}; the \texttt{main} after the file is
 the one the site appends.
 
 @d Run an exported shader as Shadertoy runs it
+@{@<Declare the inputs of a Shadertoy Image shader and its main@>
+
+
+@<Compile and link a GLSL ES program@>
+
+
+def draw_es(program, width, height, **uniforms):
+    """Draw program over a width x height float target; its colour, row 0 on top."""
+    target, vertices = FloatTarget(1), GL.glGenVertexArrays(1)
+    try:
+        target.bind(width, height)
+        GL.glUseProgram(program)
+        for name, value in uniforms.items():
+            location = GL.glGetUniformLocation(program, name)
+            if numpy.size(value) == 3:
+                GL.glUniform3f(location, *value)
+            else:
+                GL.glUniform1f(location, value)
+        GL.glBindVertexArray(vertices)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+        return target.read(0)
+    finally:
+        target.delete()
+        GL.glDeleteVertexArrays(1, [vertices])
+
+
+def shadertoy_picture(text, time, width=WIDTH, height=HEIGHT):
+    """The picture of an exported shader at iTime time, as Shadertoy draws it."""
+    program = es_program(SHADERTOY_PRELUDE + text + SHADERTOY_MAIN)
+    try:
+        return draw_es(program, width, height, iResolution=(width, height, 1.0),
+                       iTime=time)[..., :3]
+    finally:
+        GL.glDeleteProgram(program)@}
+
+@d Declare the inputs of a Shadertoy Image shader and its main
 @{SHADERTOY_PRELUDE = """#version 300 es
 precision highp float;
 precision highp int;
@@ -956,8 +1012,12 @@ void main()
     colour.w = 1.0;
     shadertoy_colour = colour;
 }
-"""
-ES_VERTEX_SHADER = """#version 300 es
+"""@}
+
+The vertex shader is the renderer's full-screen triangle, in GLSL ES.
+
+@d Compile and link a GLSL ES program
+@{ES_VERTEX_SHADER = """#version 300 es
 void main()
 {
     vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0,
@@ -967,40 +1027,7 @@ void main()
 """
 
 
-@<Compile and link a GLSL ES program@>
-
-
-def draw_es(program, width, height, **uniforms):
-    """Draw program over a width x height float target; the colour, row 0 at the top."""
-    target, vertices = FloatTarget(1), GL.glGenVertexArrays(1)
-    try:
-        target.bind(width, height)
-        GL.glUseProgram(program)
-        for name, value in uniforms.items():
-            location = GL.glGetUniformLocation(program, name)
-            if numpy.size(value) == 3:
-                GL.glUniform3f(location, *value)
-            else:
-                GL.glUniform1f(location, value)
-        GL.glBindVertexArray(vertices)
-        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
-        return target.read(0)
-    finally:
-        target.delete()
-        GL.glDeleteVertexArrays(1, [vertices])
-
-
-def shadertoy_picture(text, time, width=WIDTH, height=HEIGHT):
-    """The picture of an exported shader at iTime time, drawn as Shadertoy draws it."""
-    program = es_program(SHADERTOY_PRELUDE + text + SHADERTOY_MAIN)
-    try:
-        return draw_es(program, width, height, iResolution=(width, height, 1.0),
-                       iTime=time)[..., :3]
-    finally:
-        GL.glDeleteProgram(program)@}
-
-@d Compile and link a GLSL ES program
-@{def es_program(fragment):
+def es_program(fragment):
     """A linked GL program of the GLSL ES vertex shader and fragment; a failure to
     compile fails the test with the driver's log."""
     headless_context()
@@ -1018,7 +1045,8 @@ def shadertoy_picture(text, time, width=WIDTH, height=HEIGHT):
         GL.glAttachShader(program, shader)
         GL.glDeleteShader(shader)
     GL.glLinkProgram(program)
-    assert GL.glGetProgramiv(program, GL.GL_LINK_STATUS), GL.glGetProgramInfoLog(program)
+    linked = GL.glGetProgramiv(program, GL.GL_LINK_STATUS)
+    assert linked, GL.glGetProgramInfoLog(program)
     return program@}
 
 The scenes are the three of the demo and the sampler of
@@ -1046,7 +1074,8 @@ def agreeing(a, b):
 
 @@pytest.mark.parametrize("project, name, times", [
     (DEMO, "Main", (0.0, 1.3, 5.1)), (DEMO, "Operations", (2.2, 9.0)),
-    (DEMO, "Replication", (1.0, 3.7)), (SAMPLER, "Sampler", (-2.5, 0.7, 2.0, 3.5, 4.5, 15.2))])
+    (DEMO, "Replication", (1.0, 3.7)),
+    (SAMPLER, "Sampler", (-2.5, 0.7, 2.0, 3.5, 4.5, 15.2))])
 def test_the_export_draws_what_qde_draws(project, name, times):
     scene = load_project(project).scenes.find(name)
     text = shadertoy_shader(scene, project.name)
@@ -1084,12 +1113,13 @@ def test_every_curve_has_the_values_of_the_model_in_glsl():
     curves = list(every_curve())
     functions = _CurveFunctions()
     calls = [functions.call(curve) for curve in curves]
-    rows = "\n".join(f"    if (row == {j}) value = {call};" for j, call in enumerate(calls))
+    rows = "".join(f"    if (row == {j}) value = {call};\n"
+                   for j, call in enumerate(calls))
     fragment = ("#version 300 es\nprecision highp float;\nout vec4 colour;\n"
-                + "\n".join(functions.functions())
-                + "\nvoid main()\n{\n    float time = floor(gl_FragCoord.x) / 64.0 - 4.0;\n"
+                + "\n".join(functions.functions()) + "\nvoid main()\n{\n"
+                + "    float time = floor(gl_FragCoord.x) / 64.0 - 4.0;\n"
                 + "    int row = int(gl_FragCoord.y);\n    float value = 0.0;\n"
-                + rows + "\n    colour = vec4(value);\n}\n")
+                + rows + "    colour = vec4(value);\n}\n")
     program = es_program(fragment)
     try:
         values = draw_es(program, 1280, len(curves))[::-1, :, 0]
@@ -1110,7 +1140,8 @@ formula that the export cannot write is refused with its node's name.
 @d Test the export's command line and its refusals
 @{def test_the_command_line_writes_the_shader(tmp_path):
     output = tmp_path / "demo.glsl"
-    assert render_command([str(DEMO), "--scene", "Main", "--shadertoy", str(output)]) == 0
+    arguments = [str(DEMO), "--scene", "Main", "--shadertoy", str(output)]
+    assert render_command(arguments) == 0
     text = output.read_text()
     assert text.startswith('// Scene "Main" of the QDE project demo.json')
     scene = load_project(DEMO).scenes.find("Main")
