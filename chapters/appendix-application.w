@@ -7,7 +7,9 @@ uses.
 @{"""The application layer: the open document, undoable commands, clipboard and
 recovery.
 
-No Qt and no OpenGL: everything here is tested without a window."""
+No Qt and no OpenGL: everything here is tested without a window. The one exception,
+qde.app.shadertoy (not imported here), reads the renderer's tracer and uniforms and so
+imports qde.render, but it calls no GL function."""
 
 from qde.app import commands
 from qde.app.clipboard import NODES_MIME_TYPE, copy_nodes, read_nodes

@@ -106,8 +106,8 @@ defines it.
 Layers, each using only the layers below it:
 
 - user interface: qde.editor, qde.player
-- application: qde.app (documents, commands, undo), qde.bench, and each package's
-  __main__ (its command line)
+- application: qde.app (documents, commands, undo, the Shadertoy export), qde.bench,
+  and each package's __main__ (its command line)
 - domain: qde.model (node definitions, node graph, scenes), qde.compiler
 - technical services: qde.render (OpenGL), qde.storage (JSON documents on disk)
 - foundation: qde.foundation (value types, change signals)

@@ -142,7 +142,7 @@ curves pass through the zero vector, the input's static value instead.
 The exporter is a function of the application layer: it uses the compiler
 (topology, binding, live slots), the model (curves) and the renderer
 (the tracer's text and its uniforms), which only a layer above all three
-may do.
+may do.  It calls no GL function; only its tests need a context.
 
 @o qde/app/shadertoy.py
 @{"""A scene of QDE exported as one self-contained Shadertoy "Image" shader."""
@@ -553,8 +553,8 @@ the curves chapter's own function, and the GLSL holds them as constants.
 $v_{i+1} + \Delta v_2$, $v_{i+1}$, whose time is a cubic of the curve
 parameter $u$ too; the value at $s$ needs the $u$ at which the time reaches
 $s$.  The GLSL solves for it as the curves chapter does, with Newton steps
-kept inside a bracket that each step halves at least, in float32, which
-settles within about twenty steps.  The handles, scaled where they overlap
+kept inside a bracket that each step halves at least, in float32, for
+at most 64 steps.  The handles, scaled where they overlap
 in time, are the curves chapter's \texttt{\_bezier\_handles}, so the two
 cannot disagree about them.
 
