@@ -63,7 +63,7 @@ THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor
 	$(BUILD)/bench/render.csv \
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
 	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png \
-	$(BUILD)/figures/shadertoy.tex
+	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle $(THESIS_INPUTS)
@@ -113,7 +113,7 @@ $(BUILD)/animation-editor.png: $(PACKAGE_FILES)
 
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
 BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.speed_error \
-	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark
+	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark qde.bench.shadertoy
 
 bench: setup tangle
 	@mkdir -p $(BUILD)/bench

@@ -36,9 +36,27 @@ import pytest
 
 import qde
 from qde.render import Renderer, headless_context  # first: it chooses EGL for OpenGL
-from qde.render.target import FloatTarget
 from OpenGL import GL
 from qde.app.shadertoy import _CurveFunctions, _Formula, shadertoy_shader
+from qde.bench.shadertoy import es_picture, es_program, shadertoy_picture
 from qde.compiler import SceneAnimation
 from qde.model import load_project
 from qde.render.__main__ import main as render_command@}
+
+@d Imports of the Shadertoy benchmark
+@{import os
+import statistics
+import time as time_module
+from pathlib import Path
+
+import numpy
+
+import qde
+from qde.render import Renderer, ShaderError, headless_context  # first: EGL
+from qde.render.target import FloatTarget
+from OpenGL import GL
+from qde.app.shadertoy import shadertoy_shader
+from qde.bench.machine import processor
+from qde.compiler import SceneAnimation
+from qde.model import load_project
+from qde.storage.files import write_csv, write_file@}

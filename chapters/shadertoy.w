@@ -906,82 +906,92 @@ if __name__ == "__main__":
 
 \input{figures/shadertoy.tex}
 
-\section{Tests}
+\section{Running it as Shadertoy does}
+\label{sec:shadertoy-run}
 
-The tests run an exported file as Shadertoy runs it: behind the site's
-prelude, which declares all of the uniforms of an Image shader and ends in
-a \texttt{main} that calls \texttt{mainImage}, compiled as GLSL ES 3.00 in
-the headless context (Mesa's llvmpipe accepts it in a desktop context),
-with a GLSL ES vertex shader of its own.  They then draw the picture with
-\texttt{iResolution} and \texttt{iTime} set, and compare it with QDE's
-renderer at the same scene time, as the command line renders it: the
-colours must agree within $2/255$ on at least 99\,\% of the pixels.  The
-times include animated ones, and at each time other than 0 the test also
-checks that QDE's picture there differs from the exported picture at
-$\texttt{iTime} = 0$, so that a shader that ignored \texttt{iTime} would
-fail.
+To know that the file works on Shadertoy without a browser, QDE runs it as
+Shadertoy does: behind the site's prelude, which declares all of the
+uniforms of an Image shader and ends in a \texttt{main} that calls
+\texttt{mainImage}, compiled as GLSL ES 3.00 in the headless context
+(Mesa's llvmpipe accepts GLSL ES in a desktop context), with a GLSL ES
+vertex shader of its own, and drawn with \texttt{iResolution} and
+\texttt{iTime} set.  The tests and the benchmark below share the code,
+which lives in the benchmark's module.
 
-@o tests/test_shadertoy.py
-@{"""The Shadertoy export: compiled as Shadertoy compiles it, drawn as QDE draws
-it."""
+@o qde/bench/shadertoy.py
+@{"""python -m qde.bench.shadertoy: the demo's scenes exported and run as Shadertoy
+runs them, against QDE's renderer: agreement and time per frame
+(build/bench/shadertoy.csv, shadertoy_numbers.tex)."""
 
-@<Imports of the tests of the Shadertoy export@>
+@<Imports of the Shadertoy benchmark@>
 
-PROJECTS = Path(qde.__file__).parent / "projects"
-DEMO, SAMPLER = PROJECTS / "demo.json", PROJECTS / "shadertoy.json"
-WIDTH, HEIGHT = 160, 90
+OUTPUT = Path("build") / "bench" / "shadertoy.csv"
+DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
+SIZE, RUNS, TIME = (640, 360), 9, 1.0
+
+
+@<Declare the inputs of a Shadertoy Image shader and its main@>
+
+
+@<Compile and link a GLSL ES program@>
 
 
 @<Run an exported shader as Shadertoy runs it@>
 
 
-@<Test the export against QDE's own renderer@>
+@<Measure an export against QDE's renderer@>
 
 
-@<Test the curves of the export against the curves of the model@>
+@<Run the Shadertoy benchmark@>
 
 
-@<Test the export's command line and its refusals@>@}
+if __name__ == "__main__":
+    main()@}
 
 The prelude follows the list of inputs on Shadertoy's page of
 instructions~\cite{shadertoy-howto}; the \texttt{main} after the file is
 the one the site appends.
 
 @d Run an exported shader as Shadertoy runs it
-@{@<Declare the inputs of a Shadertoy Image shader and its main@>
+@{def draw_es(program, target, width, height, **uniforms):
+    """Draw program over target at width x height; uniforms are floats or vec3s."""
+    target.bind(width, height)
+    GL.glUseProgram(program)
+    for name, value in uniforms.items():
+        location = GL.glGetUniformLocation(program, name)
+        if numpy.size(value) == 3:
+            GL.glUniform3f(location, *value)
+        else:
+            GL.glUniform1f(location, value)
+    vertices = GL.glGenVertexArrays(1)
+    GL.glBindVertexArray(vertices)
+    GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+    GL.glDeleteVertexArrays(1, [vertices])
 
 
-@<Compile and link a GLSL ES program@>
-
-
-def draw_es(program, width, height, **uniforms):
-    """Draw program over a width x height float target; its colour, row 0 on top."""
-    target, vertices = FloatTarget(1), GL.glGenVertexArrays(1)
+def es_picture(program, width, height, **uniforms):
+    """What program draws over a new width x height float target, row 0 on top."""
+    target = FloatTarget(1)
     try:
-        target.bind(width, height)
-        GL.glUseProgram(program)
-        for name, value in uniforms.items():
-            location = GL.glGetUniformLocation(program, name)
-            if numpy.size(value) == 3:
-                GL.glUniform3f(location, *value)
-            else:
-                GL.glUniform1f(location, value)
-        GL.glBindVertexArray(vertices)
-        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+        draw_es(program, target, width, height, **uniforms)
         return target.read(0)
     finally:
         target.delete()
-        GL.glDeleteVertexArrays(1, [vertices])
 
 
-def shadertoy_picture(text, time, width=WIDTH, height=HEIGHT):
+def shadertoy_program(text):
+    """An exported shader behind Shadertoy's prelude and main, compiled and linked."""
+    return es_program(SHADERTOY_PRELUDE + text + SHADERTOY_MAIN)
+
+
+def shadertoy_picture(text, time, width, height):
     """The picture of an exported shader at iTime time, as Shadertoy draws it."""
-    program = es_program(SHADERTOY_PRELUDE + text + SHADERTOY_MAIN)
+    program = shadertoy_program(text)
     try:
-        return draw_es(program, width, height, iResolution=(width, height, 1.0),
-                       iTime=time)[..., :3]
+        return es_picture(program, width, height, iResolution=(width, height, 1.0),
+                          iTime=time)[..., :3]
     finally:
-        GL.glDeleteProgram(program)@}
+        GL.glDeleteProgram(program)@| draw_es es_picture shadertoy_program shadertoy_picture @}
 
 @d Declare the inputs of a Shadertoy Image shader and its main
 @{SHADERTOY_PRELUDE = """#version 300 es
@@ -1028,8 +1038,8 @@ void main()
 
 
 def es_program(fragment):
-    """A linked GL program of the GLSL ES vertex shader and fragment; a failure to
-    compile fails the test with the driver's log."""
+    """A linked GL program of the GLSL ES vertex shader and fragment; ShaderError
+    with the driver's log if it does not compile."""
     headless_context()
     shaders = []
     for kind, text in ((GL.GL_VERTEX_SHADER, ES_VERTEX_SHADER),
@@ -1038,16 +1048,159 @@ def es_program(fragment):
         GL.glShaderSource(shader, text)
         GL.glCompileShader(shader)
         if not GL.glGetShaderiv(shader, GL.GL_COMPILE_STATUS):
-            pytest.fail(f"GLSL ES: {GL.glGetShaderInfoLog(shader).decode()}")
+            log = GL.glGetShaderInfoLog(shader).decode(errors="replace")
+            for made in [*shaders, shader]:
+                GL.glDeleteShader(made)
+            raise ShaderError(f"GLSL ES: {log.strip()}")
         shaders.append(shader)
     program = GL.glCreateProgram()
     for shader in shaders:
         GL.glAttachShader(program, shader)
         GL.glDeleteShader(shader)
     GL.glLinkProgram(program)
-    linked = GL.glGetProgramiv(program, GL.GL_LINK_STATUS)
-    assert linked, GL.glGetProgramInfoLog(program)
-    return program@}
+    if not GL.glGetProgramiv(program, GL.GL_LINK_STATUS):
+        log = GL.glGetProgramInfoLog(program).decode(errors="replace")
+        GL.glDeleteProgram(program)
+        raise ShaderError(f"GLSL ES: {log.strip()}")
+    return program@| es_program @}
+
+The benchmark exports each scene of the demo and measures, at
+640$\times$360 and scene time 1~s (where every scene is animated), two
+things: how well the exported picture agrees with QDE's renderer, as the
+share of pixels within $2/255$ and the largest difference of a colour
+channel, and what a frame costs, for the exported program and for the
+renderer's constant program (section~\ref{sec:constant-parameters}), each
+drawn into its float target and finished with \texttt{glFinish}, with no
+read-back.  Both programs are compiled and have drawn once before the
+clock starts; the two are timed in turn, nine times each, and the
+medians and their ratio are reported.
+
+@d Measure an export against QDE's renderer
+@{def measure(scene, time=TIME, size=SIZE, runs=RUNS):
+    """(share of pixels within 2/255, largest difference in 1/255, median ms per frame
+    of the export, of QDE's renderer) for scene at time."""
+    width, height = size
+    program = shadertoy_program(shadertoy_shader(scene, DEMO.name))
+    renderer = Renderer(constant_parameters=True)
+    one, two = FloatTarget(1), FloatTarget(2)
+    inputs = {"iResolution": (width, height, 1.0), "iTime": time}
+    try:
+        renderer.set_scene(SceneAnimation(scene).at(time))
+        ours = renderer.render(width, height, time=time).colour[..., :3]
+        theirs = es_picture(program, width, height, **inputs)[..., :3]
+        difference = numpy.abs(ours - theirs).max(axis=-1)
+        draws = {"export": lambda: draw_es(program, one, width, height, **inputs),
+                 "qde": lambda: (two.bind(width, height),
+                                 renderer.draw(width, height, time=time))}
+        times = {name: [] for name in draws}
+        for _ in range(runs):
+            for name, draw in draws.items():
+                start = time_module.perf_counter()
+                draw()
+                GL.glFinish()
+                times[name].append(1000.0 * (time_module.perf_counter() - start))
+    finally:
+        renderer.delete()
+        one.delete()
+        two.delete()
+        GL.glDeleteProgram(program)
+    share = float(numpy.mean(difference <= 2.0 / 255.0))
+    return (share, 255.0 * float(difference.max()),
+            statistics.median(times["export"]), statistics.median(times["qde"]))@| measure @}
+
+@d Run the Shadertoy benchmark
+@{def main():
+    headless_context()
+    machine = (f"{processor()}, {os.cpu_count()} cores, "
+               f"{GL.glGetString(GL.GL_RENDERER).decode()}")
+    rows = [(scene.name, *measure(scene)) for scene in load_project(DEMO).scenes]
+    write_csv(OUTPUT, [("scene", "share_within_2", "max_difference_255", "export_ms",
+                        "qde_ms"),
+                       *[(n, f"{a:.5f}", f"{d:.2f}", f"{e:.1f}", f"{q:.1f}")
+                         for n, a, d, e, q in rows]])
+    special = {c: "\\" + c for c in "&%$#_{}"}
+    lines = [f"\\newcommand{{\\shadertoyMachine}}"
+             f"{{{''.join(special.get(c, c) for c in machine)}}}",
+             f"\\newcommand{{\\shadertoySize}}{{{SIZE[0]}$\\times${SIZE[1]}}}",
+             f"\\newcommand{{\\shadertoyComparison}}{{{_comparison(rows)}}}",
+             "\\newcommand{\\shadertoyRows}{"
+             + "".join(f"{n} & {100 * a:.2f} & {d:.1f} & {e:.0f} & {q:.0f} & "
+                       f"{e / q:.2f} \\\\ " for n, a, d, e, q in rows) + "}"]
+    write_file(OUTPUT.with_name("shadertoy_numbers.tex"), "\n".join(lines) + "\n")
+    print(f"Shadertoy export on {machine}, {SIZE[0]}x{SIZE[1]}, medians of {RUNS}; "
+          f"written to {OUTPUT}")
+    print("scene within_2/255 max_diff/255 export_ms qde_ms ratio")
+    for n, a, d, e, q in rows:
+        print(f"{n:12s} {100 * a:9.2f}% {d:8.1f} {e:9.1f} {q:7.1f} {e / q:6.2f}")
+
+
+def _comparison(rows):
+    ratios = [e / q for _, _, _, e, q in rows]
+    if max(ratios) < 1.0:
+        return "less time than the renderer's program on every scene"
+    if min(ratios) > 1.0:
+        return "more time than the renderer's program on every scene"
+    return "about as much time as the renderer's program, less on some scenes"@}
+
+\input{bench/shadertoy_numbers.tex}
+
+\begin{table}[ht]
+\centering
+\begin{tabular}{@@{}lrrrrr@@{}}
+\toprule
+Scene & within $2/255$ (\%) & largest difference ($1/255$) & export (ms) &
+  QDE (ms) & ratio \\
+\midrule
+\shadertoyRows
+\bottomrule
+\end{tabular}
+\caption{The demo's scenes exported and run as Shadertoy runs them, against
+QDE's renderer, at \shadertoySize{} and scene time 1~s: agreement of the
+pictures and median time per frame (\shadertoyMachine).}
+\label{tab:shadertoy}
+\end{table}
+
+Table~\ref{tab:shadertoy} has the numbers of the last run of
+\texttt{make pdf}.  The pictures agree on all but a few pixels; the
+largest difference is that of those few.  In this run the exported program
+took \shadertoyComparison{}, although it places the camera and the lights
+again for every pixel, which is little next to tracing the pixel's rays
+through the map.  It writes one output where
+the renderer writes two (the raw data of the debug views), and its options
+are constants, so the driver's compiler can drop the branches of the other
+views; how much each of these counts was not measured.  On a machine shared
+with other work, as this one is, the times vary from run to run; the
+two programs are timed in turn so that both see the same load.
+
+\section{Tests}
+
+The tests run an exported file as Shadertoy runs it
+(section~\ref{sec:shadertoy-run}) and compare the picture with QDE's
+renderer at the same scene time, as the command line renders it: the
+colours must agree within $2/255$ on at least 99\,\% of the pixels.  The
+times include animated ones, and at each time other than 0 the test also
+checks that QDE's picture there differs from the exported picture at
+$\texttt{iTime} = 0$, so that a shader that ignored \texttt{iTime} would
+fail.
+
+@o tests/test_shadertoy.py
+@{"""The Shadertoy export: compiled as Shadertoy compiles it, drawn as QDE draws
+it."""
+
+@<Imports of the tests of the Shadertoy export@>
+
+PROJECTS = Path(qde.__file__).parent / "projects"
+DEMO, SAMPLER = PROJECTS / "demo.json", PROJECTS / "shadertoy.json"
+WIDTH, HEIGHT = 160, 90
+
+
+@<Test the export against QDE's own renderer@>
+
+
+@<Test the curves of the export against the curves of the model@>
+
+
+@<Test the export's command line and its refusals@>@}
 
 The scenes are the three of the demo and the sampler of
 section~\ref{sec:shadertoy-listing}, at times inside their animations,
@@ -1067,6 +1220,11 @@ $\texttt{iTime} = 0.4$ it must show the scene at $t_0 + 0.4$.
         renderer.delete()
 
 
+def exported_picture(text, time):
+    """The picture of an exported shader at iTime time, as Shadertoy draws it."""
+    return shadertoy_picture(text, time, WIDTH, HEIGHT)
+
+
 def agreeing(a, b):
     """The share of the pixels whose colours agree within 2/255."""
     return float(numpy.mean(numpy.abs(a - b).max(axis=-1) <= 2.0 / 255.0))
@@ -1079,10 +1237,10 @@ def agreeing(a, b):
 def test_the_export_draws_what_qde_draws(project, name, times):
     scene = load_project(project).scenes.find(name)
     text = shadertoy_shader(scene, project.name)
-    still = shadertoy_picture(text, 0.0)
+    still = exported_picture(text, 0.0)
     for time in times:
         expected = qde_picture(scene, time)
-        assert agreeing(shadertoy_picture(text, time), expected) >= 0.99, time
+        assert agreeing(exported_picture(text, time), expected) >= 0.99, time
         if time != 0.0:
             assert agreeing(still, expected) < 0.99, f"{name} does not move at {time}"
 
@@ -1090,7 +1248,7 @@ def test_the_export_draws_what_qde_draws(project, name, times):
 def test_the_export_starts_at_the_given_scene_time():
     scene = load_project(SAMPLER).scenes.find("Sampler")
     text = shadertoy_shader(scene, SAMPLER.name, start=1.5)
-    assert agreeing(shadertoy_picture(text, 0.4), qde_picture(scene, 1.9)) >= 0.99@}
+    assert agreeing(exported_picture(text, 0.4), qde_picture(scene, 1.9)) >= 0.99@}
 
 The pictures could agree while a curve is wrong where no pixel shows it;
 so every curve of the demo and of the sampler is also evaluated on its own,
@@ -1122,7 +1280,7 @@ def test_every_curve_has_the_values_of_the_model_in_glsl():
                 + rows + "    colour = vec4(value);\n}\n")
     program = es_program(fragment)
     try:
-        values = draw_es(program, 1280, len(curves))[::-1, :, 0]
+        values = es_picture(program, 1280, len(curves))[::-1, :, 0]
     finally:
         GL.glDeleteProgram(program)
     times = numpy.arange(1280) / 64.0 - 4.0
