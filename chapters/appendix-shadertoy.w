@@ -38,7 +38,8 @@ import qde
 from qde.render import Renderer, headless_context  # first: it chooses EGL for OpenGL
 from OpenGL import GL
 from qde.app.shadertoy import _CurveFunctions, _Formula, shadertoy_shader
-from qde.bench.shadertoy import es_picture, es_program, shadertoy_picture
+from qde.bench.shadertoy import es_picture, es_program, measure, shadertoy_picture
+from qde.bench.shadertoy_listing import main as listing
 from qde.compiler import SceneAnimation
 from qde.model import load_project
 from qde.render.__main__ import main as render_command@}

@@ -716,6 +716,9 @@ def _tracer_declarations(body, values):
         kind, name, size = found.groups()
         if name in PER_FRAME:
             return f"{kind} {name}{f'[{size}]' if size else ''};"
+        if name not in values:
+            raise ValueError(f"the tracer's uniform {name} is neither set per frame "
+                             "by the export nor given a value by frame_uniforms")
         if size is None:
             return f"const {kind} {name} = {_constant(kind, values[name])};"
         rows = numpy.asarray(values[name], float).reshape(-1, _WIDTHS[kind]).tolist()
@@ -1288,12 +1291,14 @@ def test_every_curve_has_the_values_of_the_model_in_glsl():
         expected = [curve.value(float(time)) for time in times]
         numpy.testing.assert_allclose(row, expected, rtol=1e-5, atol=2e-5)@}
 
-The command line writes the file through \texttt{write\_file}; its text
-is the one \texttt{shadertoy\_shader} makes.  A scene that does not exist
-and a file that cannot be written end in one line and exit status~1 with
+The command line writes the file through \texttt{write\_file}; its text is
+the one \texttt{shadertoy\_shader} makes.  A scene that does not exist and
+a file that cannot be written end in one line and exit status~1 with
 nothing written; an output that is not a \texttt{.glsl} file, or an export
-and a picture asked for at once, are usage errors (status~2).  A Lipschitz
-formula that the export cannot write is refused with its node's name.
+and a picture asked for at once, are usage errors (status~2).  The
+benchmark's measurement and the listing of the thesis are run once, small.
+A Lipschitz formula that the export cannot write is refused with its
+node's name.
 
 @d Test the export's command line and its refusals
 @{def test_the_command_line_writes_the_shader(tmp_path):
@@ -1328,6 +1333,18 @@ def test_a_malformed_export_is_a_usage_error(arguments):
     with pytest.raises(SystemExit) as stopped:
         render_command([str(DEMO), *arguments])
     assert stopped.value.code == 2
+
+
+def test_the_benchmark_and_the_listing_export_what_they_say(tmp_path):
+    scene = load_project(DEMO).scenes.find("Operations")
+    share, largest, export_ms, qde_ms = measure(scene, size=(48, 27), runs=1)
+    assert share >= 0.99 and export_ms > 0.0 and qde_ms > 0.0
+    assert listing([str(tmp_path / "listing.tex")]) == 0
+    text = (tmp_path / "listing.glsl").read_text()
+    sampler = load_project(SAMPLER).scenes.find("Sampler")
+    assert text == shadertoy_shader(sampler, "shadertoy.json")
+    tex = (tmp_path / "listing.tex").read_text()
+    assert tex.startswith("{\\footnotesize\n\\begin{verbatim}\n" + text)
 
 
 def test_a_lipschitz_formula_beyond_the_export_is_refused_by_its_node():
