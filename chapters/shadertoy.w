@@ -1184,7 +1184,15 @@ colours must agree within $2/255$ on at least 99\,\% of the pixels.  The
 times include animated ones, and at each time other than 0 the test also
 checks that QDE's picture there differs from the exported picture at
 $\texttt{iTime} = 0$, so that a shader that ignored \texttt{iTime} would
-fail.
+fail.  Each of the following deliberately broken exports was run once
+against these tests, and each failed them: \texttt{iTime} left out of the
+scene's time, a cycle that adds the first key's time instead of
+subtracting it, the Lipschitz factor of an animated node held at 1, an
+integer input rounded down instead of to the nearest, the Hermite
+polynomial with its two slopes swapped, a Bezier solver that stops at a
+step of $10^{-2}$, a direction without its static fallback, the pixel
+angle taken from the width instead of the height, and frames that add
+where they should subtract.
 
 @o tests/test_shadertoy.py
 @{"""The Shadertoy export: compiled as Shadertoy compiles it, drawn as QDE draws
