@@ -1880,7 +1880,14 @@ if __name__ == "__main__":
     sys.exit(main())
 @}
 
-The command exits with 0 when the picture is written, with 1 after one
+With \texttt{--shadertoy out.glsl} in place of \texttt{-o} it writes the
+scene as a Shadertoy shader instead of rendering it
+(Chapter~\ref{chap:shadertoy}): the tracing options and the view are
+baked in, \texttt{--time} is the scene time at which the shader's
+\texttt{iTime} starts, and \texttt{--size} is Shadertoy's to choose.
+A node that cannot keep its promise for the values at that time
+(section~\ref{sec:bounds}) is named in one line of standard error each,
+and the picture is still written.  The command exits with 0 when the picture is written, with 1 after one
 line that names what went wrong (the project, the scene, the shader, the
 driver or the output file), and, as every \texttt{argparse} command does,
 with 2 after a usage message when an argument is malformed.  A switch is
@@ -1894,6 +1901,36 @@ those of \texttt{TracingOptions}, so the command line and the library
 cannot disagree about the defaults.
 
 @d Parse the rendering command's arguments
+@{@<Check the values of the rendering command's arguments@>
+
+
+def _parser():
+    defaults = TracingOptions()
+    parser = argparse.ArgumentParser(prog="python -m qde.render",
+                                     description=main.__doc__)
+    parser.add_argument("project", type=Path, help="the project file (JSON)")
+    parser.add_argument("--scene", help="the scene to render (default: the root scene)")
+    parser.add_argument("--size", type=_size, default=(640, 360),
+                        help="WIDTHxHEIGHT (default 640x360)")
+    parser.add_argument("--time", type=_seconds, default=0.0,
+                        help="scene time in seconds: the animation's and the shader's")
+    parser.add_argument("--view", choices=VIEW_KINDS, default="shaded")
+    for field in dataclasses.fields(TracingOptions):
+        default = getattr(defaults, field.name)
+        kind = _switch if isinstance(default, bool) else type(default)
+        option = "--" + field.name.replace("_", "-")
+        parser.add_argument(option, type=kind, default=default)
+    wanted = parser.add_mutually_exclusive_group(required=True)
+    wanted.add_argument("-o", "--output", type=_png, help="the PNG file to write")
+    wanted.add_argument("--shadertoy", type=_glsl,
+                        help="write the scene as a Shadertoy shader instead; "
+                             "its iTime 0 is the scene time --time")
+    return parser@}
+
+Each value is checked as it is read, so that a malformed one is a usage
+error that names it.
+
+@d Check the values of the rendering command's arguments
 @{def _size(text):
     width, _, height = text.partition("x")
     if not (width.isdigit() and height.isdigit() and int(width) > 0 and int(height) > 0):
@@ -1927,25 +1964,11 @@ def _png(text):
     return Path(text)
 
 
-def _parser():
-    defaults = TracingOptions()
-    parser = argparse.ArgumentParser(prog="python -m qde.render",
-                                     description=main.__doc__)
-    parser.add_argument("project", type=Path, help="the project file (JSON)")
-    parser.add_argument("--scene", help="the scene to render (default: the root scene)")
-    parser.add_argument("--size", type=_size, default=(640, 360),
-                        help="WIDTHxHEIGHT (default 640x360)")
-    parser.add_argument("--time", type=_seconds, default=0.0,
-                        help="scene time in seconds: the animation's and the shader's")
-    parser.add_argument("--view", choices=VIEW_KINDS, default="shaded")
-    for field in dataclasses.fields(TracingOptions):
-        default = getattr(defaults, field.name)
-        kind = _switch if isinstance(default, bool) else type(default)
-        option = "--" + field.name.replace("_", "-")
-        parser.add_argument(option, type=kind, default=default)
-    parser.add_argument("-o", "--output", type=_png, required=True,
-                        help="the PNG file to write")
-    return parser@}
+def _glsl(text):
+    if Path(text).suffix.lower() != ".glsl":
+        raise argparse.ArgumentTypeError(f"a Shadertoy shader is a GLSL file: name it "
+                                         f"*.glsl, not {text!r}")
+    return Path(text)@}
 
 @d Render the requested scene to the output file
 @{scenes = load_project(arguments.project).scenes
@@ -1955,6 +1978,11 @@ for node_id, sentence in compiled.warnings:
     print(f"qde.render: warning: node '{node_id}': {sentence}", file=sys.stderr)
 tracing = TracingOptions(**{field.name: getattr(arguments, field.name)
                             for field in dataclasses.fields(TracingOptions)})
+if arguments.shadertoy is not None:
+    write_file(arguments.shadertoy, shadertoy_shader(
+        scene, arguments.project.name, tracing, view=View(kind=arguments.view),
+        start=arguments.time))
+    return 0
 headless_context()
 renderer = Renderer(constant_parameters=True)
 renderer.set_scene(compiled)
