@@ -861,49 +861,60 @@ and the warning.
     {"when": "step(4.5, reach)",
      "text": "its shape reaches beyond four cells; copies further away are left out"}
   ],
-  "glsl": [
-    "vec3 cell = round(p / spacing);",
-    "vec3 q = p - spacing * cell;",
-    "vec3 side = step(0.0, q);",
-    "vec3 r = min(reach, 4.0);",
-    "vec3 first = side - r - 1.0;",
-    "vec2 best = vec2(1e20, 0.0);",
-    "for (float i = 0.0; i <= 2.0 * r.x + 1.0; i += 1.0) {",
-    "    for (float j = 0.0; j <= 2.0 * r.y + 1.0; j += 1.0) {",
-    "        for (float k = 0.0; k <= 2.0 * r.z + 1.0; k += 1.0) {",
-    "            vec2 h = shape(q - spacing * (first + vec3(i, j, k)));",
-    "            if (h.x < best.x) best = h;",
-    "        }",
-    "    }",
-    "}",
-    "vec3 above = spacing * (r + 1.0 + side) - q;",
-    "vec3 far = min(above, spacing * (r + 2.0 - side) + q) - extent;",
-    "far = mix(far, vec3(1e18), step(far, vec3(0.0)));",
-    "vec3 g = max(abs(q) - extent, 0.0);",
-    "vec3 f = far * far + dot(g, g) - g * g;",
-    "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y);"
-  ],
-  "numpy": [
-    "cell = round(p / spacing)",
-    "q = p - spacing * cell",
-    "side = step(0.0, q)",
-    "r = min(reach, 4.0)",
-    "first = side - r - 1.0",
-    "best = vec2(1e20, 0.0)",
-    "for i in range(2.0 * r.x + 2.0):",
-    "    for j in range(2.0 * r.y + 2.0):",
-    "        for k in range(2.0 * r.z + 2.0):",
-    "            h = shape(q - spacing * (first + vec3(i, j, k)))",
-    "            best = h if h.x < best.x else best",
-    "above = spacing * (r + 1.0 + side) - q",
-    "far = min(above, spacing * (r + 2.0 - side) + q) - extent",
-    "far = mix(far, vec3(1e18), step(far, 0.0))",
-    "g = max(abs(q) - extent, 0.0)",
-    "f = far * far + dot(g, g) - g * g",
-    "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)"
-  ]
+  @<Repeat a shape without end in GLSL@>,
+  @<Repeat a shape without end in numpy@>
 }
 @}
+
+The GLSL form visits the window of cells around the point's own, then adds
+the bound on the copies left out:
+
+@d Repeat a shape without end in GLSL
+@{"glsl": [
+  "vec3 cell = round(p / spacing);",
+  "vec3 q = p - spacing * cell;",
+  "vec3 side = step(0.0, q);",
+  "vec3 r = min(reach, 4.0);",
+  "vec3 first = side - r - 1.0;",
+  "vec2 best = vec2(1e20, 0.0);",
+  "for (float i = 0.0; i <= 2.0 * r.x + 1.0; i += 1.0) {",
+  "    for (float j = 0.0; j <= 2.0 * r.y + 1.0; j += 1.0) {",
+  "        for (float k = 0.0; k <= 2.0 * r.z + 1.0; k += 1.0) {",
+  "            vec2 h = shape(q - spacing * (first + vec3(i, j, k)));",
+  "            if (h.x < best.x) best = h;",
+  "        }",
+  "    }",
+  "}",
+  "vec3 above = spacing * (r + 1.0 + side) - q;",
+  "vec3 far = min(above, spacing * (r + 2.0 - side) + q) - extent;",
+  "far = mix(far, vec3(1e18), step(far, vec3(0.0)));",
+  "vec3 g = max(abs(q) - extent, 0.0);",
+  "vec3 f = far * far + dot(g, g) - g * g;",
+  "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y);"
+]@}
+
+The numpy form does the same, in the same steps:
+
+@d Repeat a shape without end in numpy
+@{"numpy": [
+  "cell = round(p / spacing)",
+  "q = p - spacing * cell",
+  "side = step(0.0, q)",
+  "r = min(reach, 4.0)",
+  "first = side - r - 1.0",
+  "best = vec2(1e20, 0.0)",
+  "for i in range(2.0 * r.x + 2.0):",
+  "    for j in range(2.0 * r.y + 2.0):",
+  "        for k in range(2.0 * r.z + 2.0):",
+  "            h = shape(q - spacing * (first + vec3(i, j, k)))",
+  "            best = h if h.x < best.x else best",
+  "above = spacing * (r + 1.0 + side) - q",
+  "far = min(above, spacing * (r + 2.0 - side) + q) - extent",
+  "far = mix(far, vec3(1e18), step(far, 0.0))",
+  "g = max(abs(q) - extent, 0.0)",
+  "f = far * far + dot(g, g) - g * g",
+  "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)"
+]@}
 
 \subsection{Limited repetition}
 
@@ -952,57 +963,68 @@ copies made one by one.
     {"when": "step(4.5, reach)",
      "text": "its shape reaches beyond four cells; copies further away are left out"}
   ],
-  "glsl": [
-    "vec3 cell = clamp(round(p / spacing), -limit, limit);",
-    "vec3 q = p - spacing * cell;",
-    "vec3 side = step(0.0, q);",
-    "vec3 r = min(reach, 4.0);",
-    "vec3 first = min(max(cell + side - r - 1.0, -limit), limit - 2.0 * r - 1.0);",
-    "vec2 best = vec2(1e20, 0.0);",
-    "for (float i = 0.0; i <= 2.0 * r.x + 1.0; i += 1.0) {",
-    "    for (float j = 0.0; j <= 2.0 * r.y + 1.0; j += 1.0) {",
-    "        for (float k = 0.0; k <= 2.0 * r.z + 1.0; k += 1.0) {",
-    "            vec3 c = clamp(first + vec3(i, j, k), -limit, limit);",
-    "            vec2 h = shape(p - spacing * c);",
-    "            if (h.x < best.x) best = h;",
-    "        }",
-    "    }",
-    "}",
-    "vec3 after = step(limit + 0.5, first + 2.0 * r + 2.0);",
-    "vec3 before = step(limit + 0.5, 1.0 - first);",
-    "vec3 above = spacing * (first + 2.0 * r + 2.0 - cell) - q - extent;",
-    "vec3 below = spacing * (cell - first + 1.0) + q - extent;",
-    "vec3 far = min(mix(above, vec3(1e18), after), mix(below, vec3(1e18), before));",
-    "far = mix(far, vec3(1e18), step(far, vec3(0.0)));",
-    "vec3 g = max(abs(q) - extent, 0.0);",
-    "vec3 f = far * far + dot(g, g) - g * g;",
-    "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y);"
-  ],
-  "numpy": [
-    "cell = clamp(round(p / spacing), -limit, limit)",
-    "q = p - spacing * cell",
-    "side = step(0.0, q)",
-    "r = min(reach, 4.0)",
-    "first = min(max(cell + side - r - 1.0, -limit), limit - 2.0 * r - 1.0)",
-    "best = vec2(1e20, 0.0)",
-    "for i in range(2.0 * r.x + 2.0):",
-    "    for j in range(2.0 * r.y + 2.0):",
-    "        for k in range(2.0 * r.z + 2.0):",
-    "            c = clamp(first + vec3(i, j, k), -limit, limit)",
-    "            h = shape(p - spacing * c)",
-    "            best = h if h.x < best.x else best",
-    "after = step(limit + 0.5, first + 2.0 * r + 2.0)",
-    "before = step(limit + 0.5, 1.0 - first)",
-    "above = spacing * (first + 2.0 * r + 2.0 - cell) - q - extent",
-    "below = spacing * (cell - first + 1.0) + q - extent",
-    "far = min(mix(above, vec3(1e18), after), mix(below, vec3(1e18), before))",
-    "far = mix(far, vec3(1e18), step(far, 0.0))",
-    "g = max(abs(q) - extent, 0.0)",
-    "f = far * far + dot(g, g) - g * g",
-    "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)"
-  ]
+  @<Repeat a shape in a limited grid in GLSL@>,
+  @<Repeat a shape in a limited grid in numpy@>
 }
 @}
+
+The GLSL form moves the window into the grid, visits it, and bounds the
+copies that exist beyond it:
+
+@d Repeat a shape in a limited grid in GLSL
+@{"glsl": [
+  "vec3 cell = clamp(round(p / spacing), -limit, limit);",
+  "vec3 q = p - spacing * cell;",
+  "vec3 side = step(0.0, q);",
+  "vec3 r = min(reach, 4.0);",
+  "vec3 first = min(max(cell + side - r - 1.0, -limit), limit - 2.0 * r - 1.0);",
+  "vec2 best = vec2(1e20, 0.0);",
+  "for (float i = 0.0; i <= 2.0 * r.x + 1.0; i += 1.0) {",
+  "    for (float j = 0.0; j <= 2.0 * r.y + 1.0; j += 1.0) {",
+  "        for (float k = 0.0; k <= 2.0 * r.z + 1.0; k += 1.0) {",
+  "            vec3 c = clamp(first + vec3(i, j, k), -limit, limit);",
+  "            vec2 h = shape(p - spacing * c);",
+  "            if (h.x < best.x) best = h;",
+  "        }",
+  "    }",
+  "}",
+  "vec3 after = step(limit + 0.5, first + 2.0 * r + 2.0);",
+  "vec3 before = step(limit + 0.5, 1.0 - first);",
+  "vec3 above = spacing * (first + 2.0 * r + 2.0 - cell) - q - extent;",
+  "vec3 below = spacing * (cell - first + 1.0) + q - extent;",
+  "vec3 far = min(mix(above, vec3(1e18), after), mix(below, vec3(1e18), before));",
+  "far = mix(far, vec3(1e18), step(far, vec3(0.0)));",
+  "vec3 g = max(abs(q) - extent, 0.0);",
+  "vec3 f = far * far + dot(g, g) - g * g;",
+  "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y);"
+]@}
+
+The numpy form does the same, in the same steps:
+
+@d Repeat a shape in a limited grid in numpy
+@{"numpy": [
+  "cell = clamp(round(p / spacing), -limit, limit)",
+  "q = p - spacing * cell",
+  "side = step(0.0, q)",
+  "r = min(reach, 4.0)",
+  "first = min(max(cell + side - r - 1.0, -limit), limit - 2.0 * r - 1.0)",
+  "best = vec2(1e20, 0.0)",
+  "for i in range(2.0 * r.x + 2.0):",
+  "    for j in range(2.0 * r.y + 2.0):",
+  "        for k in range(2.0 * r.z + 2.0):",
+  "            c = clamp(first + vec3(i, j, k), -limit, limit)",
+  "            h = shape(p - spacing * c)",
+  "            best = h if h.x < best.x else best",
+  "after = step(limit + 0.5, first + 2.0 * r + 2.0)",
+  "before = step(limit + 0.5, 1.0 - first)",
+  "above = spacing * (first + 2.0 * r + 2.0 - cell) - q - extent",
+  "below = spacing * (cell - first + 1.0) + q - extent",
+  "far = min(mix(above, vec3(1e18), after), mix(below, vec3(1e18), before))",
+  "far = mix(far, vec3(1e18), step(far, 0.0))",
+  "g = max(abs(q) - extent, 0.0)",
+  "f = far * far + dot(g, g) - g * g",
+  "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)"
+]@}
 
 \subsection{Polar repetition}
 
@@ -1070,45 +1092,56 @@ as the grids do.
     {"when": "step(32.5, reach)",
      "text": "its shape spans more than 32 sectors; further copies are left out"}
   ],
-  "glsl": [
-    "float sector = 6.283185307179586 / float(count);",
-    "float angle = mod(atan(p.z, p.x) + 0.5 * sector, sector) - 0.5 * sector;",
-    "float r = length(p.xz);",
-    "float side = step(0.0, angle);",
-    "float w = min(reach, 32.0);",
-    "vec2 best = vec2(1e20, 0.0);",
-    "for (float k = side - w - 1.0; k <= side + w; k += 1.0) {",
-    "    float a = angle - k * sector;",
-    "    vec2 h = shape(vec3(r * cos(a), p.y, r * sin(a)));",
-    "    if (h.x < best.x) best = h;",
-    "}",
-    "float ahead = (w + 1.0 + side) * sector - angle;",
-    "float gap = min(ahead, (w + 2.0 - side) * sector + angle) - spread;",
-    "float far = max(r * sin(clamp(gap, 0.0, 1.5707963267948966)), inner - r);",
-    "far = 2.0 * w + 2.0 < float(count) && far > 0.0 ? far : 1e18;",
-    "float above = max(max(bottom - p.y, p.y - top), 0.0);",
-    "return vec2(min(best.x, sqrt(far * far + above * above)), best.y);"
-  ],
-  "numpy": [
-    "sector = 6.283185307179586 / float(count)",
-    "angle = mod(atan(p.z, p.x) + 0.5 * sector, sector) - 0.5 * sector",
-    "r = length(p.xz)",
-    "side = step(0.0, angle)",
-    "w = min(reach, 32.0)",
-    "best = vec2(1e20, 0.0)",
-    "for i in range(2.0 * w + 2.0):",
-    "    a = angle - (side - w - 1.0 + i) * sector",
-    "    h = shape(vec3(r * cos(a), p.y, r * sin(a)))",
-    "    best = h if h.x < best.x else best",
-    "ahead = (w + 1.0 + side) * sector - angle",
-    "gap = min(ahead, (w + 2.0 - side) * sector + angle) - spread",
-    "far = max(r * sin(clamp(gap, 0.0, 1.5707963267948966)), inner - r)",
-    "far = far if 2.0 * w + 2.0 < float(count) and far > 0.0 else 1e18",
-    "above = max(max(bottom - p.y, p.y - top), 0.0)",
-    "return vec2(min(best.x, sqrt(far * far + above * above)), best.y)"
-  ]
+  @<Repeat a shape around the y axis in GLSL@>,
+  @<Repeat a shape around the y axis in numpy@>
 }
 @}
+
+The GLSL form visits the sectors of the window, then adds the bound on the
+copies left out, across the axis and in height:
+
+@d Repeat a shape around the y axis in GLSL
+@{"glsl": [
+  "float sector = 6.283185307179586 / float(count);",
+  "float angle = mod(atan(p.z, p.x) + 0.5 * sector, sector) - 0.5 * sector;",
+  "float r = length(p.xz);",
+  "float side = step(0.0, angle);",
+  "float w = min(reach, 32.0);",
+  "vec2 best = vec2(1e20, 0.0);",
+  "for (float k = side - w - 1.0; k <= side + w; k += 1.0) {",
+  "    float a = angle - k * sector;",
+  "    vec2 h = shape(vec3(r * cos(a), p.y, r * sin(a)));",
+  "    if (h.x < best.x) best = h;",
+  "}",
+  "float ahead = (w + 1.0 + side) * sector - angle;",
+  "float gap = min(ahead, (w + 2.0 - side) * sector + angle) - spread;",
+  "float far = max(r * sin(clamp(gap, 0.0, 1.5707963267948966)), inner - r);",
+  "far = 2.0 * w + 2.0 < float(count) && far > 0.0 ? far : 1e18;",
+  "float above = max(max(bottom - p.y, p.y - top), 0.0);",
+  "return vec2(min(best.x, sqrt(far * far + above * above)), best.y);"
+]@}
+
+The numpy form does the same, in the same steps:
+
+@d Repeat a shape around the y axis in numpy
+@{"numpy": [
+  "sector = 6.283185307179586 / float(count)",
+  "angle = mod(atan(p.z, p.x) + 0.5 * sector, sector) - 0.5 * sector",
+  "r = length(p.xz)",
+  "side = step(0.0, angle)",
+  "w = min(reach, 32.0)",
+  "best = vec2(1e20, 0.0)",
+  "for i in range(2.0 * w + 2.0):",
+  "    a = angle - (side - w - 1.0 + i) * sector",
+  "    h = shape(vec3(r * cos(a), p.y, r * sin(a)))",
+  "    best = h if h.x < best.x else best",
+  "ahead = (w + 1.0 + side) * sector - angle",
+  "gap = min(ahead, (w + 2.0 - side) * sector + angle) - spread",
+  "far = max(r * sin(clamp(gap, 0.0, 1.5707963267948966)), inner - r)",
+  "far = far if 2.0 * w + 2.0 < float(count) and far > 0.0 else 1e18",
+  "above = max(max(bottom - p.y, p.y - top), 0.0)",
+  "return vec2(min(best.x, sqrt(far * far + above * above)), best.y)"
+]@}
 
 \subsection{How the repetitions are tested}
 
