@@ -63,7 +63,8 @@ THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor
 	$(BUILD)/bench/render.csv \
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
 	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png \
-	$(BUILD)/bench/post.csv $(BUILD)/figures/post.png
+	$(BUILD)/bench/post.csv $(BUILD)/figures/post.png \
+	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle $(THESIS_INPUTS)
@@ -113,7 +114,8 @@ $(BUILD)/animation-editor.png: $(PACKAGE_FILES)
 
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
 BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.speed_error \
-	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark qde.bench.post
+	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark qde.bench.post \
+	qde.bench.shadertoy
 
 bench: setup tangle
 	@mkdir -p $(BUILD)/bench
@@ -141,6 +143,11 @@ $(BUILD)/figures/contact.png: $(PACKAGE_FILES)
 $(BUILD)/figures/post.png: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/figures
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.post_figure $@
+
+# The Shadertoy chapter prints the shader that QDE exports of its small sampler scene.
+$(BUILD)/figures/shadertoy.tex: $(PACKAGE_FILES)
+	@mkdir -p $(BUILD)/figures
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.shadertoy_listing $@
 
 $(BUILD)/bench/%.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench
