@@ -63,6 +63,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-timeline.w
 @i chapters/appendix-animation-editor.w
 @i chapters/appendix-player.w
+@i chapters/appendix-post-processing.w
 @i chapters/appendix-shadertoy.w
 
 \chapter{Indices}

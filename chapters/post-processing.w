@@ -1008,6 +1008,9 @@ one line.
 @<Test the chain in windows and on the command line@>
 
 
+@<Test the chain in the player and the render view@>
+
+
 @<Test the LUTs of the colour grade@>
 
 
@@ -1274,7 +1277,18 @@ def test_the_command_line_writes_the_picture_through_the_chain(tmp_path):
     assert agreement(graded, plain) < 0.9
 
 
-def test_the_player_shows_and_exports_the_film_through_the_chain():
+def test_a_shadertoy_export_names_the_effects_it_leaves_out():
+    scene = demo_with(("bloom", {}), ("film_grain", {})).scenes.root
+    first = shadertoy_shader(scene, "demo").splitlines()[0]
+    assert first == "// This scene's post-processing, left out: Bloom, FilmGrain."
+    assert "left out" not in shadertoy_shader(load_project(DEMO).scenes.root,
+                                               "demo").splitlines()[0]@}
+
+The player's window and its export, and the editor's render view, draw
+through the same renderer, each in its own way.
+
+@d Test the chain in the player and the render view
+@{def test_the_player_shows_and_exports_the_film_through_the_chain():
     headless_context()
     film = FilmRenderer(demo_with(("vignette", {"intensity": 1.0})))
     window, plain = FloatTarget(1), Renderer(constant_parameters=True)

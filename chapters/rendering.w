@@ -1659,8 +1659,9 @@ encoding.
     if self._program is None:
         raise RuntimeError("Renderer.trace: no scene; call set_scene first")
     self._program.use()
-    uniforms = frame_uniforms(self._scene, width, height, tracing, shading, view, time)
-    for name, kind, value in uniforms + [("render_linear", "int", int(linear))]:
+    uniforms = frame_uniforms(self._scene, width, height, tracing, shading, view, time,
+                              linear)
+    for name, kind, value in uniforms:
         self._program.set(name, kind, value)
     GL.glBindVertexArray(self._vertex_array)
     GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)@}
@@ -1734,8 +1735,9 @@ lights, and the offset of the slice plane, $n\cdot p = c$ becoming
 $n\cdot p_{\text{rel}} = c - n\cdot o$. Directions need no change.
 
 @d Gather the uniforms of a frame
-@{def frame_uniforms(compiled, width, height, tracing, shading, view, time):
-    """[(name, GLSL type, value)] for every uniform of the tracer in one frame."""
+@{def frame_uniforms(compiled, width, height, tracing, shading, view, time, linear=False):
+    """[(name, GLSL type, value)] for every uniform of the tracer in one frame; with
+    linear, the shaded colour is left linear for post-processing."""
     camera = camera_frame(compiled.camera, height)
     origin = np.asarray(compiled.origin, np.float64)
     uniforms = [
@@ -1749,6 +1751,7 @@ $n\cdot p_{\text{rel}} = c - n\cdot o$. Directions need no change.
         ("render_forward", "vec3", camera.forward),
         ("render_tan_half_fov", "float", camera.tan_half_fov),
         ("render_pixel_angle", "float", camera.pixel_angle),
+        ("render_linear", "int", int(linear)),
     ]
     @<Add the tracing and shading options to the uniforms@>
     @<Add the lights to the uniforms@>

@@ -202,7 +202,7 @@ the curves that it calls.
     code = _with_es_names(_wrapped(constant_map) + "\n" + tracer)
     setup = values.setup()
     main_image = _MAIN_IMAGE.replace("START", _literal(start))
-    return "\n".join([_header(scene.name, project_name, start),
+    return "\n".join([_header(scene.name, project_name, start, compiled.effects),
                       "float render_time;\nvec4 qde_frag_coord;\n",
                       *values.curves.functions(), code, setup, main_image])@| shadertoy_shader @}
 
@@ -210,12 +210,15 @@ The comment at the top says where the file comes from and what it is.
 QDE's project has no licence of its own to pass on, so the comment says
 whose the scene is, and which licence Shadertoy applies to a shader whose
 author names none~\cite{shadertoy-howto}.  Post-processing that QDE runs as
-passes of its own over the traced picture cannot be part of a one-pass
-Image shader, and the comment says that it is left out.
+passes of its own over the traced picture (chapter~\ref{chap:post-processing})
+cannot be part of a one-pass Image shader, and the comment says that it is
+left out; a first line names the effects of the scene that are.
 
 @d Write the comment at the top of an exported shader
-@{def _header(scene, project, start):
-    return textwrap.dedent(f"""\
+@{def _header(scene, project, start, effects=()):
+    left_out = ", ".join(type(effect).__name__ for effect in effects)
+    named = f"// This scene's post-processing, left out: {left_out}.\n" if effects else ""
+    return named + textwrap.dedent(f"""\
         // Scene "{scene}" of the QDE project {project}, exported by QDE as a
         // Shadertoy "Image" shader: QDE's compiled map and its sphere tracer, with
         // the parameters, camera, lights and options baked in. The scene's time is
