@@ -30,6 +30,7 @@
 
 % One bibliography for the whole thesis; each part of the story brings its own entries.
 \begin{thebibliography}{99}
+\addcontentsline{toc}{chapter}{\bibname}
 \InputIfFileExists{chapters/bib-intro.tex}{}{}
 \InputIfFileExists{chapters/bib-model.tex}{}{}
 \InputIfFileExists{chapters/bib-render.tex}{}{}
