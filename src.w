@@ -17,6 +17,7 @@
 @i chapters/demo-project.w
 @i chapters/speed-and-error.w
 @i chapters/hard-cases.w
+@i chapters/testing.w
 @i chapters/application.w
 @i chapters/editor.w
 @i chapters/panels.w
@@ -34,6 +35,7 @@
 \InputIfFileExists{chapters/bib-render.tex}{}{}
 \InputIfFileExists{chapters/bib-speed.tex}{}{}
 \InputIfFileExists{chapters/bib-hard.tex}{}{}
+\InputIfFileExists{chapters/bib-testing.tex}{}{}
 \InputIfFileExists{chapters/bib-editor.tex}{}{}
 \InputIfFileExists{chapters/bib-animation-editor.tex}{}{}
 \InputIfFileExists{chapters/bib-curves.tex}{}{}
@@ -50,6 +52,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-model.w
 @i chapters/appendix-render.w
 @i chapters/appendix-speed.w
+@i chapters/appendix-testing.w
 @i chapters/appendix-application.w
 @i chapters/appendix-editor.w
 @i chapters/appendix-panels.w
