@@ -605,12 +605,12 @@ from qde.storage.files import FileWriteError, write_file
         real_fsync(descriptor)
 
     def replace(source, destination):
-        calls.append(("replace", Path(destination).name))
+        calls.append(("replace", Path(source).parent == tmp_path, Path(destination).name))
         real_replace(source, destination)
     monkeypatch.setattr(os, "fsync", fsync)
     monkeypatch.setattr(os, "replace", replace)
     write_file(target, "{}")
-    assert calls == [("fsync", False), ("replace", "work.json"), ("fsync", True)]
+    assert calls == [("fsync", False), ("replace", True, "work.json"), ("fsync", True)]
 
 
 def test_a_link_is_followed_and_stays_a_link(tmp_path):
