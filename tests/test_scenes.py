@@ -41,6 +41,7 @@ REFUSED = [
     (lambda s: s.rename(s.find("Intro"), " Main "), "there is already a scene called 'Main'"),
     (lambda s: s.create("   "), "a scene's name is a printable text that is not blank"),
     (lambda s: s.move(s.find("Intro"), 0, parent=s.find("Close-up")), "cannot move below itself"),
+    (lambda s: s.move(s.find("Intro"), 0, parent=s.find("Intro")), "cannot move below itself"),
     (lambda s: s.move(s.find("Intro"), 5), "index 5 is outside 0..0"),
     (lambda s: s.delete(SceneGraph().root), "is not part of this project"),
     (lambda s: s.find("Outro"), "no scene called 'Outro'"),
