@@ -971,6 +971,7 @@ def test_a_tempo_counts_bars_and_beats_from_one_and_snaps():
     assert tempo.position(0.0) == (1, 1, 0.0)
     assert tempo.position(2.75) == (2, 2, 0.5)
     assert tempo.snap(2.7) == 2.5 and tempo.snap(2.7, "bar") == 2.0
+    assert tempo.snap(2.9) == 3.0 and tempo.snap(3.1, "bar") == 4.0  # nearest, not last
     assert Tempo(150.0, 4).position(1.2) == (1, 4, 0.0)
 
 
