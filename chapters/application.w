@@ -991,9 +991,13 @@ goes on after a save does not fold itself into the saved state.
                                            {"dome": (step, drag), "blend": (0, step)},
                                            merge_key=("move", token)))
     assert scene.graph.node("dome").value("radius") == pytest.approx(1.9)
+    after = text(document)
     for _ in range(2 * 2):
         document.undo()
     assert text(document) == before and not document.history.undo_text
+    for _ in range(2 * 2):
+        document.redo()
+    assert text(document) == after  # each drag's redo gives its last step
 
 
 def test_a_drag_after_a_save_does_not_merge_into_the_saved_state(tmp_path):
