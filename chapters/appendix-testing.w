@@ -11,8 +11,9 @@ and the camera; each one holds for the numpy form and for the GLSL form on the G
 
 import math
 
-from qde.render import (Renderer, ShadingOptions, camera_frame,  # first: EGL
-                        headless_context, render_reference, sample_map)
+from qde.render import (Renderer, ShadingOptions, TracingOptions,  # first: EGL
+                        camera_frame, headless_context, render_reference,
+                        sample_map)
 from qde.render.reference import primary_directions
 
 import numpy as np
@@ -22,3 +23,27 @@ from qde.compiler import compile_scene
 from qde.model import NodeLibrary, SceneGraph
 
 LIBRARY = NodeLibrary.load()@| LIBRARY @}
+
+\section{The mutation runner}
+
+The runner needs no renderer of its own: every set of tests runs in a
+process of its own.
+
+@d Imports of the mutation runner
+@{"""python -m qde.bench.mutate [NAME ...]: mutation testing (chapter "Tests against the
+truth"). Applies each plausible bug of the table to a copy of the tangled tree, runs
+the tests that cover it, and writes build/bench/mutate.csv and mutate.tex."""
+
+import datetime
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import qde
+from qde.bench.machine import processor
+from qde.storage.files import write_csv, write_file@}

@@ -75,7 +75,7 @@ $10^{-5}$.
 
 
 def assert_distances(tree, table):
-    """Both forms give the hand-derived distance of each (point, distance) of table."""
+    """Both forms give the hand-derived distance of each (point, distance)."""
     points = np.array([point for point, _ in table], np.float64)
     expected = np.array([distance for _, distance in table])
     for form, values in both_forms(scene(tree), points).items():
@@ -105,34 +105,45 @@ $(0.4, -0.3)$ lying on the side.
 @d Tabulate the distances of the primitives
 @{S2, S3, S5 = math.sqrt(2.0), math.sqrt(3.0), math.sqrt(5.0)
 PRIMITIVES = {
-    "sphere": (sphere(1.0), [((0, 0, 0), -1.0), ((2, 0, 0), 1.0), ((0, -3, 0), 2.0),
-                             ((1, 2, 2), 2.0), ((0, 0, 0.5), -0.5)]),
-    "box": (("box", {"half_size": (1.0, 0.5, 0.25)}),
-            [((2, 0, 0), 1.0), ((0, 0, 0), -0.25), ((0, 2, 0), 1.5), ((0, 0, -1), 0.75),
-             ((0.9, 0, 0), -0.1), ((2, 1.5, 0), S2), ((-2, 1.5, 1.25), S3)]),
-    "rounded_box": (("rounded_box", {"half_size": (1.0, 1.0, 1.0), "radius": 0.25}),
-                    [((2, 0, 0), 1.0), ((0, 0, 0), -1.0), ((0, 0, -1.5), 0.5),
-                     ((2, 2, 0), 1.25 * S2 - 0.25), ((2, 2, 2), 1.25 * S3 - 0.25)]),
-    "torus": (("torus", {"major_radius": 1.0, "minor_radius": 0.25}),
-              [((1, 0, 0), -0.25), ((0, 0, -1), -0.25), ((0, 0, 0), 0.75),
-               ((2, 0, 0), 0.75), ((1, 1, 0), 0.75), ((0, 1, 0), S2 - 0.25),
-               ((0, 0.5, 0), 0.5 * S5 - 0.25)]),
-    "cylinder": (("cylinder", {"radius": 0.5, "half_height": 1.0}),
-                 [((0, 0, 0), -0.5), ((2, 0, 0), 1.5), ((0, 3, 0), 2.0),
-                  ((0, -1.5, 0), 0.5), ((0, 0.9, 0), -0.1), ((1.5, 2, 0), S2),
-                  ((0.3, 0, 0.4), 0.0)]),
-    "capsule": (("capsule", {"half_height": 0.5, "radius": 0.25}),
-                [((0, 0, 0), -0.25), ((0, 1, 0), 0.25), ((1, 0, 0), 0.75),
-                 ((0, -1.75, 0), 1.0), ((0, 0, -0.5), 0.25),
-                 ((0.3, 0.9, 0.4), math.sqrt(0.41) - 0.25)]),
-    "cone": (("cone", {"radius": 0.5, "height": 1.0}),
-             [((0, 0, 0), -S5 / 10), ((0, 1.5, 0), 1.0), ((0, -1.5, 0), 1.0),
-              ((1.5, -0.5, 0), 1.0), ((1, 0, 0), 0.3 * S5), ((0, 0.5, 1), 2 / S5),
-              ((0, -0.4, 0), -0.1)]),
-    "plane": (("plane", {"normal": (3.0, 4.0, 0.0), "offset": 1.0}),
-              [((3, 4, 0), 4.0), ((0, 0, 0), -1.0), ((0.6, 0.8, 7), 0.0),
-               ((-4, 3, 2), -1.0)]),
+    "sphere": (
+        sphere(1.0),
+        [((0, 0, 0), -1.0), ((2, 0, 0), 1.0), ((0, -3, 0), 2.0), ((1, 2, 2), 2.0),
+         ((0, 0, 0.5), -0.5)]),
+    "box": (
+        ("box", {"half_size": (1.0, 0.5, 0.25)}),
+        [((2, 0, 0), 1.0), ((0, 0, 0), -0.25), ((0, 2, 0), 1.5), ((0, 0, -1), 0.75),
+         ((0.9, 0, 0), -0.1), ((2, 1.5, 0), S2), ((-2, 1.5, 1.25), S3)]),
+    "rounded_box": (
+        ("rounded_box", {"half_size": (1.0, 1.0, 1.0), "radius": 0.25}),
+        [((2, 0, 0), 1.0), ((0, 0, 0), -1.0), ((0, 0, -1.5), 0.5),
+         ((2, 2, 0), 1.25 * S2 - 0.25), ((2, 2, 2), 1.25 * S3 - 0.25)]),
+    "torus": (
+        ("torus", {"major_radius": 1.0, "minor_radius": 0.25}),
+        [((1, 0, 0), -0.25), ((0, 0, -1), -0.25), ((0, 0, 0), 0.75), ((2, 0, 0), 0.75),
+         ((1, 1, 0), 0.75), ((0, 1, 0), S2 - 0.25), ((0, 0.5, 0), 0.5 * S5 - 0.25)]),
+    "plane": (
+        ("plane", {"normal": (3.0, 4.0, 0.0), "offset": 1.0}),
+        [((3, 4, 0), 4.0), ((0, 0, 0), -1.0), ((0.6, 0.8, 7), 0.0), ((-4, 3, 2), -1.0)]),
 }@| PRIMITIVES S2 S3 S5 @}
+
+The cylinder, the capsule and the cone stand along $y$.
+
+@d Tabulate the distances of the primitives along the y axis
+@{PRIMITIVES.update({
+    "cylinder": (
+        ("cylinder", {"radius": 0.5, "half_height": 1.0}),
+        [((0, 0, 0), -0.5), ((2, 0, 0), 1.5), ((0, 3, 0), 2.0), ((0, -1.5, 0), 0.5),
+         ((0, 0.9, 0), -0.1), ((1.5, 2, 0), S2), ((0.3, 0, 0.4), 0.0)]),
+    "capsule": (
+        ("capsule", {"half_height": 0.5, "radius": 0.25}),
+        [((0, 0, 0), -0.25), ((0, 1, 0), 0.25), ((1, 0, 0), 0.75), ((0, -1.75, 0), 1.0),
+         ((0, 0, -0.5), 0.25), ((0.3, 0.9, 0.4), math.sqrt(0.41) - 0.25)]),
+    "cone": (
+        ("cone", {"radius": 0.5, "height": 1.0}),
+        [((0, 0, 0), -S5 / 10), ((0, 1.5, 0), 1.0), ((0, -1.5, 0), 1.0),
+         ((1.5, -0.5, 0), 1.0), ((1, 0, 0), 0.3 * S5), ((0, 0.5, 1), 2 / S5),
+         ((0, -0.4, 0), -0.1)]),
+})@}
 
 The twisted box turns its cross-section by $\tau y$ about the $y$ axis
 and divides the box's distance by its Lipschitz factor $L$
@@ -147,10 +158,10 @@ onto the $x$ axis.
 L = 0.5 * (TWIST * RIM + math.sqrt((TWIST * RIM) ** 2 + 4.0))
 PRIMITIVES["twisted_box"] = (
     ("twisted_box", {"half_size": (0.5, 1.0, 0.25), "twist": TWIST}),
-    [(p, d / L) for p, d in [((1, 0, 0), 0.5), ((0, 0, 1), 0.75), ((0, 0, 0), -0.25),
-                             ((0.5, 1, 0), 0.25), ((0, 1, 0.5), 0.0), ((0, 3, 0), 2.0),
-                             ((0.3, 0.5, 0.3), 0.3 * S2 - 0.25),
-                             ((0.3, 0.5, -0.3), 0.3 * S2 - 0.5)]])
+    [(p, d / L) for p, d in [
+        ((1, 0, 0), 0.5), ((0, 0, 1), 0.75), ((0, 0, 0), -0.25), ((0.5, 1, 0), 0.25),
+        ((0, 1, 0.5), 0.0), ((0, 3, 0), 2.0), ((0.3, 0.5, 0.3), 0.3 * S2 - 0.25),
+        ((0.3, 0.5, -0.3), 0.3 * S2 - 0.5)]])
 
 
 @@pytest.mark.parametrize("type_id", sorted(PRIMITIVES))
@@ -184,7 +195,8 @@ $a = 0.2$ and $b = 1.2$.
 PAIR = (sphere(1.0), moved((1.0, 0.0, 0.0), sphere(1.0)))
 OPERATIONS = {
     "union": ({}, [((3, 0, 0), 1.0), ((-1.2, 0, 0), 0.2), ((0.5, 0, 0), -0.5)]),
-    "intersection": ({}, [((3, 0, 0), 2.0), ((-1.2, 0, 0), 1.2), ((0.5, 0, 0), -0.5)]),
+    "intersection": ({}, [((3, 0, 0), 2.0), ((-1.2, 0, 0), 1.2),
+                          ((0.5, 0, 0), -0.5)]),
     "difference": ({}, [((3, 0, 0), 2.0), ((-1.2, 0, 0), 0.2), ((1.5, 0, 0), 0.5),
                         ((0.5, 0, 0), 0.5)]),
     "smooth_union": ({"k": K}, [((0.5, 0, 0), -0.5 - K / 4),
@@ -221,7 +233,8 @@ $a$ is nearer at $x = -1.2$ and at $x = 0.45$, $b$ at $x = 3$.
 RED, BLUE = (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)
 SURFACES = {"union": [RED, BLUE, RED], "intersection": [BLUE, RED, BLUE],
             "difference": [RED, RED, RED], "smooth_union": [RED, BLUE, RED],
-            "smooth_intersection": [BLUE, RED, BLUE], "smooth_difference": [RED, RED, RED]}
+            "smooth_intersection": [BLUE, RED, BLUE],
+            "smooth_difference": [RED, RED, RED]}
 
 
 @@pytest.mark.parametrize("type_id", sorted(SURFACES))
@@ -247,7 +260,9 @@ $+y$; one offset along $+y$ turned about $x$ lies along $+z$; a turn by
 $120^\circ$ about $(1, 1, 1)$ takes $x$ to $y$, and one by $-90^\circ$
 about $y$ takes $x$ to $+z$. Each placement is checked by three points: the
 cube's centre, the point opposite it through the origin, and a point one
-unit beside it.
+unit beside it. Translations are folded by the compiler into the frame
+of the point (Section~\ref{sec:origin}), and two of them, one inside the
+other, must add up.
 
 @d Tabulate where the transforms put their shapes
 @{CUBE = ("box", {"half_size": (0.25, 0.25, 0.25)})
@@ -261,23 +276,31 @@ def cube_at(centre):
     """Distances to the small cube at centre (on an axis, 2 from the origin)."""
     centre = np.array(centre, np.float64)
     beside = centre + ([0.0, 1.0, 0.0] if centre[1] == 0 else [1.0, 0.0, 0.0])
-    return [(centre.tolist(), -0.25), ((-centre).tolist(), 3.75), (beside.tolist(), 0.75)]
+    return [(centre.tolist(), -0.25), ((-centre).tolist(), 3.75),
+            (beside.tolist(), 0.75)]
 
 
 TRANSFORMS = {
-    "translate": (moved((1.0, 2.0, 3.0), sphere(0.5)),
-                  [((1, 2, 3), -0.5), ((1, 2, 4), 0.5), ((0, 0, 0), math.sqrt(14) - 0.5)]),
+    "translate": (
+        moved((1.0, 2.0, 3.0), sphere(0.5)),
+        [((1, 2, 3), -0.5), ((1, 2, 4), 0.5), ((0, 0, 0), math.sqrt(14) - 0.5)]),
+    "translate twice": (
+        moved((0.0, 2.0, 0.0), moved((1.0, 0.0, 0.0), sphere(0.5))),
+        [((1, 2, 0), -0.5), ((1, 0, 0), 1.5), ((-1, -2, 0), math.sqrt(20) - 0.5)]),
     "rotate about y": (turned((0, 1, 0), 90.0, (2, 0, 0)),
                        cube_at((0, 0, -2)) + [((2, 0, 0), 1.75 * S2)]),
     "rotate about z": (turned((0, 0, 1), 90.0, (2, 0, 0)), cube_at((0, 2, 0))),
     "rotate about x": (turned((1, 0, 0), 90.0, (0, 2, 0)), cube_at((0, 0, 2))),
-    "rotate about a diagonal": (turned((1, 1, 1), 120.0, (2, 0, 0)), cube_at((0, 2, 0))),
+    "rotate about a diagonal": (turned((1, 1, 1), 120.0, (2, 0, 0)),
+                                cube_at((0, 2, 0))),
     "rotate backwards": (turned((0, 1, 0), -90.0, (2, 0, 0)), cube_at((0, 0, 2))),
-    "scale": (("scale", {"factor": 2.0}, moved((1, 0, 0), sphere(0.5))),
-              [((2, 0, 0), -1.0), ((4, 0, 0), 1.0), ((0, 0, 0), 1.0), ((2, 0, 1.5), 0.5)]),
-    "non_uniform_scale": (("non_uniform_scale", {"factors": (2.0, 1.0, 0.5)}, sphere(1.0)),
-                          [((4, 0, 0), 0.5), ((0, 0, 0), -0.5), ((0, 3, 0), 1.0),
-                           ((1.9, 0, 0), -0.025), ((0, 0, 0.6), 0.1), ((0, 0, 1), 0.5)]),
+    "scale": (
+        ("scale", {"factor": 2.0}, moved((1, 0, 0), sphere(0.5))),
+        [((2, 0, 0), -1.0), ((4, 0, 0), 1.0), ((0, 0, 0), 1.0), ((2, 0, 1.5), 0.5)]),
+    "non_uniform_scale": (
+        ("non_uniform_scale", {"factors": (2.0, 1.0, 0.5)}, sphere(1.0)),
+        [((4, 0, 0), 0.5), ((0, 0, 0), -0.5), ((0, 3, 0), 1.0), ((1.9, 0, 0), -0.025),
+         ((0, 0, 0.6), 0.1), ((0, 0, 1), 0.5)]),
 }@| CUBE turned cube_at TRANSFORMS @}
 
 The non-uniform scale by $\mathbf f = (2, 1, \frac12)$ of the unit sphere
@@ -292,7 +315,8 @@ def test_every_transform_puts_its_shape_where_the_right_hand_rule_says(case):
 
 
 def test_the_table_holds_every_transform_of_the_library():
-    transforms = {d.id for d in LIBRARY if d.category == "transform"} - {"twisted_box"}
+    transforms = {d.id for d in LIBRARY if d.category == "transform"}
+    transforms.remove("twisted_box")
     assert transforms == {case.split()[0] for case in TRANSFORMS}@}
 
 \subsection{Folds}
@@ -309,33 +333,36 @@ centre of every cell; the limited one only in the cells within its limit,
 so that beyond the limit the outermost copy is the nearest.
 
 @d Tabulate where the folds put their copies
-@{SIXTHS = [(2.0 * math.cos(a), 0.0, 2.0 * math.sin(a)) for a in np.radians(range(0, 360, 60))]
+@{SIXTHS = [(2.0 * math.cos(a), 0.0, 2.0 * math.sin(a))
+          for a in np.radians(range(0, 360, 60))]
 FOLDS = {
-    "mirror x": (("mirror", {"mirror_x": True}, moved((1.0, 0.3, 0.0), sphere(0.5))),
-                 [((1, 0.3, 0), -0.5), ((-1, 0.3, 0), -0.5), ((-1, -0.3, 0), 0.1),
-                  ((1, 0.3, -1), 0.5)]),
-    "mirror y and z": (("mirror", {"mirror_x": False, "mirror_y": True, "mirror_z": True},
-                        moved((1.0, 0.3, 0.4), sphere(0.5))),
-                       [((1, -0.3, -0.4), -0.5), ((1, 0.3, -0.4), -0.5),
-                        ((1, -0.3, 0.4), -0.5), ((-1, 0.3, 0.4), 1.5)]),
-    "polar_repetition": (("polar_repetition", {"count": 6},
-                          moved((2.0, 0.0, 0.0), sphere(0.5))),
-                         [(c, -0.5) for c in SIXTHS]
-                         + [((0, 0, 2), math.sqrt(1 + (2 - S3) ** 2) - 0.5),
-                            ((0, 2, 0), 2 * S2 - 0.5), ((0, 0, 0), 1.5)]),
-    "polar_repetition of four": (("polar_repetition", {"count": 4},
-                                  moved((2.0, 0.0, 0.0), sphere(0.5))),
-                                 [((0, 0, 2), -0.5), ((0, 0, -2), -0.5), ((-2, 0, 0), -0.5),
-                                  ((S2, 0, S2), math.sqrt(8 - 4 * S2) - 0.5)]),
-    "infinite_repetition": (("infinite_repetition", {"spacing": (2.0, 3.0, 4.0)},
-                             sphere(0.5)),
-                            [((2, 0, 0), -0.5), ((4, -3, 8), -0.5), ((1, 0, 0), 0.5),
-                             ((0, 1.5, 0), 1.0), ((0, 0, -8), -0.5),
-                             ((1, 1.5, 2), math.sqrt(7.25) - 0.5)]),
-    "limited_repetition": (("limited_repetition", {"spacing": (1.0, 1.0, 1.0),
-                                                   "limit": (1.0, 0.0, 2.0)}, sphere(0.25)),
-                           [((1, 0, -2), -0.25), ((-1, 0, 2), -0.25), ((2.5, 0, 0), 1.25),
-                            ((0, 1, 0), 0.75), ((0, 0, 3), 0.75), ((3, 0, 3), S5 - 0.25)]),
+    "mirror x": (
+        ("mirror", {"mirror_x": True}, moved((1.0, 0.3, 0.0), sphere(0.5))),
+        [((1, 0.3, 0), -0.5), ((-1, 0.3, 0), -0.5), ((-1, -0.3, 0), 0.1),
+         ((1, 0.3, -1), 0.5)]),
+    "mirror y and z": (
+        ("mirror", {"mirror_x": False, "mirror_y": True, "mirror_z": True},
+         moved((1.0, 0.3, 0.4), sphere(0.5))),
+        [((1, -0.3, -0.4), -0.5), ((1, 0.3, -0.4), -0.5), ((1, -0.3, 0.4), -0.5),
+         ((-1, 0.3, 0.4), 1.5)]),
+    "polar_repetition": (
+        ("polar_repetition", {"count": 6}, moved((2.0, 0.0, 0.0), sphere(0.5))),
+        [(c, -0.5) for c in SIXTHS]
+        + [((0, 0, 2), math.sqrt(1 + (2 - S3) ** 2) - 0.5), ((0, 2, 0), 2 * S2 - 0.5),
+           ((0, 0, 0), 1.5)]),
+    "polar_repetition of four": (
+        ("polar_repetition", {"count": 4}, moved((2.0, 0.0, 0.0), sphere(0.5))),
+        [((0, 0, 2), -0.5), ((0, 0, -2), -0.5), ((-2, 0, 0), -0.5),
+         ((S2, 0, S2), math.sqrt(8 - 4 * S2) - 0.5)]),
+    "infinite_repetition": (
+        ("infinite_repetition", {"spacing": (2.0, 3.0, 4.0)}, sphere(0.5)),
+        [((2, 0, 0), -0.5), ((4, -3, 8), -0.5), ((1, 0, 0), 0.5), ((0, 1.5, 0), 1.0),
+         ((0, 0, -8), -0.5), ((1, 1.5, 2), math.sqrt(7.25) - 0.5)]),
+    "limited_repetition": (
+        ("limited_repetition", {"spacing": (1.0, 1.0, 1.0), "limit": (1.0, 0.0, 2.0)},
+         sphere(0.25)),
+        [((1, 0, -2), -0.25), ((-1, 0, 2), -0.25), ((2.5, 0, 0), 1.25),
+         ((0, 1, 0), 0.75), ((0, 0, 3), 0.75), ((3, 0, 3), S5 - 0.25)]),
 }
 
 
@@ -369,11 +396,11 @@ def gl():
 NO_FOG = ShadingOptions(fog_density=0.0)
 
 
-def frames(gl, compiled, width, height, shading=NO_FOG):
+def frames(gl, compiled, width, height, shading=NO_FOG, tracing=TracingOptions()):
     """The frames of the GL renderer and of the reference renderer."""
     gl.set_scene(compiled)
-    return {"glsl": gl.render(width, height, shading=shading),
-            "numpy": render_reference(compiled, width, height, shading=shading)}
+    return {"glsl": gl.render(width, height, tracing, shading),
+            "numpy": render_reference(compiled, width, height, tracing, shading)}
 
 
 def encoded(linear, shading=NO_FOG):
@@ -385,10 +412,13 @@ term alone. The ground occludes nothing above itself, so the occlusion is
 and the light adds nothing, since $\mathbf n\cdot\mathbf l = -1$. Every
 pixel of the ground therefore has the colour
 $(\rho\, a\, \mathbf c_{\text{zenith}})^{1/\gamma}$, with albedo $\rho$ and
-ambient weight $a$.
+ambient weight $a$. The light must add nothing because it lies behind
+the surface, not merely because the ground shadows it, so the test is
+made once more with the shadows switched off.
 
 @d Check a plane lit only by its ambient light
-@{def test_a_plane_lit_from_below_shows_only_its_ambient_light(gl):
+@{@@pytest.mark.parametrize("shadow_steps", [16, 0])
+def test_a_plane_lit_from_below_shows_only_its_ambient_light(gl, shadow_steps):
     albedo = (0.6, 0.4, 0.2)
     compiled = scene(("material", {"colour": albedo, "specular": 1.0},
                       ("plane", {"normal": (0.0, 1.0, 0.0)})),
@@ -396,7 +426,8 @@ ambient weight $a$.
                      lights=[("directional_light", {"direction": (0.0, 1.0, 0.0)})])
     zenith = np.asarray(NO_FOG.sky_zenith)
     expected = encoded(np.multiply(albedo, NO_FOG.ambient) * zenith)
-    for form, frame in frames(gl, compiled, 48, 32).items():
+    tracing = TracingOptions(shadow_steps=shadow_steps)
+    for form, frame in frames(gl, compiled, 48, 32, tracing=tracing).items():
         assert frame.hit[16:].all(), form
         error = np.abs(frame.colour[frame.hit][:, :3] - expected).max()
         assert error <= 1e-3, (form, error)@}
@@ -497,6 +528,8 @@ The tests of this chapter are one file.
 
 @<Tabulate the distances of the primitives@>
 
+@<Tabulate the distances of the primitives along the y axis@>
+
 @<Tabulate the distances of the twisted box@>
 
 
@@ -528,4 +561,559 @@ The tests of this chapter are one file.
 
 
 @<Check that the camera shows right as right and up as up@>
+@}
+
+\section{Mutation testing}
+\label{sec:mutation}
+
+A test suite is as good as the bugs it catches, and the way to find out
+is to make the bugs \cite{demillo-mutation}. A \emph{mutation} is one
+plausible bug: a piece of text in one tangled file (or a few, where the
+bug would be made in two forms at once) replaced by another. The suite
+\emph{kills} the mutation when some test fails with it in place; a
+mutation that \emph{survives} is a bug a user could meet and no test
+would notice. Mutation tools generate their bugs by rule (every
+\texttt{<} made \texttt{<=}, every constant changed) \cite{jia-harman-mutation};
+most of what such rules make is either caught at once or changes
+nothing a user sees. The table here is written by hand instead, each
+entry with the reason a user would care, so that it holds the bugs this
+project's chapters could plausibly contain, and it grows with each
+feature.
+
+@d The description of a mutation
+@{@@dataclass(frozen=True)
+class Mutation:
+    """A plausible bug: in each (file, text, replacement) of edits, file relative to
+    the root of a checkout, every occurrence of text (which must occur) is replaced.
+    tests: the pytest arguments that must fail with the bug in place."""
+
+    family: str
+    name: str
+    why: str
+    tests: tuple
+    edits: tuple
+
+
+def bugs(family, tests, *entries):
+    """The mutations (name, why, *edits) of one family, each run with tests."""
+    return [Mutation(family, name, why, tests, tuple(edits))
+            for name, why, *edits in entries]@| Mutation bugs @}
+
+\subsection{Which tests run}
+
+The whole suite takes minutes on the two cores of this machine, too long
+to run once per mutation. Each family of mutations names the test files
+that cover its code: those of the chapter that defines the mutated files,
+and the tests against the truth wherever they reach it (the nodes, the
+compiler, the tracer and shading, the camera). The tests run with
+\texttt{-x}, so that a killed mutation costs only the time to its first
+failing test. The choice is checked in two ways: before any mutation is
+applied, every chosen set of tests must pass on an unmutated copy (so
+that a kill means the bug, not a broken test), and a mutation that
+survives its set is a missing test in the chapter that the set belongs
+to, which is where the test is then added.
+
+@d Choose the tests that cover each family of mutations
+@{TRUTH = "build/tests/test_truth.py"
+NODE_TESTS = (TRUTH, "tests/test_library.py")
+COMPILER_TESTS = ("tests/test_compiler.py", TRUTH)
+SHADING_TESTS = (TRUTH, "tests/test_render.py", "tests/test_reference.py")
+GRAPH_TESTS = ("tests/test_graph.py", "tests/test_scenes.py")
+STORAGE_TESTS = ("build/tests/test_writing_files.py",
+                 "build/tests/test_hostile_files.py", "tests/test_scenes.py")
+NUWEB_TESTS = ("tests/test_nuweb.py",)
+COMMAND_TESTS = ("build/tests/test_application.py",
+                 "build/tests/test_animation_commands.py",
+                 "-k", "not random_session and not killed_at_any_moment")
+CURVE_TESTS = ("build/tests/test_curves.py",)
+TIMELINE_TESTS = ("build/tests/test_timeline.py", "build/tests/test_animation.py")@| TRUTH NODE_TESTS COMPILER_TESTS SHADING_TESTS GRAPH_TESTS STORAGE_TESTS NUWEB_TESTS COMMAND_TESTS CURVE_TESTS TIMELINE_TESTS @}
+
+The application's tests leave out the random session and the save
+killed at every moment, which take almost a minute between them; the
+other tests of the commands undo and redo every kind of command against
+the saved file.
+
+\subsection{The table of bugs}
+
+A node's bug is made in its definition file, where it reaches both the
+GLSL form and the numpy form at once: that is the bug that the
+comparisons between the forms cannot see.
+
+@d List the plausible bugs of the primitives
+@{def node(type_id):
+    return f"build/qde/nodes/{type_id}.json"
+
+
+PRIMITIVE_BUGS = bugs(
+    "primitives", NODE_TESTS,
+    ("sphere by its diameter", "every sphere is drawn at half its size",
+     (node("sphere"), "length(p) - radius", "length(p) - 0.5 * radius")),
+    ("box without its inside", "the box is hollow to rays that start inside it",
+     (node("box"), " + min(max(q.x, max(q.y, q.z)), 0.0)", "")),
+    ("rounded box not shrunk first", "a rounded box is larger than its size says",
+     (node("rounded_box"), "abs(p) - half_size + r", "abs(p) - half_size")),
+    ("torus standing up", "the ring lies in the xy plane instead of the ground's",
+     (node("torus"), "length(p.xz)", "length(p.xy)")),
+    ("cylinder with its sizes swapped", "radius and height trade places",
+     (node("cylinder"), "vec2(radius, half_height)", "vec2(half_height, radius)")),
+    ("capsule with one half", "the capsule is half as long, off its centre",
+     (node("capsule"), "clamp(p.y, -half_height, half_height)",
+      "clamp(p.y, 0.0, half_height)")),
+    ("cone of half the height", "the cone's side is not where its base and apex are",
+     (node("cone"), "vec2(-radius, 2.0 * h)", "vec2(-radius, h)")),
+    ("plane with an unnormalised normal", "a plane moves with its normal's length",
+     (node("plane"), "dot(p, normalize(normal))", "dot(p, normal)")),
+    ("twist the other way", "the twisted box turns left where it should turn right",
+     (node("twisted_box"), "c * p.x - s * p.z", "c * p.x + s * p.z"),
+     (node("twisted_box"), "s * p.x + c * p.z", "-s * p.x + c * p.z")))@| node PRIMITIVE_BUGS @}
+
+The operations' bugs include the three smooth-minimum bugs that the
+suite once missed, and bugs of the material an operation passes on.
+
+@d List the plausible bugs of the operations
+@{OPERATION_BUGS = bugs(
+    "operations", NODE_TESTS,
+    ("smooth union without its correction", "the crease is not filled: a hard union",
+     (node("smooth_union"), " - h * h * k * 0.25", "")),
+    ("smooth union with twice the correction", "the blend bulges twice as far",
+     (node("smooth_union"), "h * h * k * 0.25", "h * h * k * 0.5")),
+    ("smooth intersection with a linear blend", "a kink where the blend is smooth",
+     (node("smooth_intersection"), "h * h * k * 0.25", "h * k * 0.25")),
+    ("smooth intersection made hard", "the edge of the intersection is not rounded",
+     (node("smooth_intersection"), "-smin(-first.x, -second.x, k)",
+      "max(first.x, second.x)")),
+    ("smooth difference without its correction", "the cut has a sharp edge",
+     (node("smooth_difference"), " - h * h * k * 0.25", "")),
+    ("difference the other way round", "a minus b shows b minus a",
+     (node("difference"), "max(first.x, -second.x)", "max(-first.x, second.x)")),
+    ("intersection as a union", "an intersection shows both shapes whole",
+     (node("intersection"), "first.x > second.x", "first.x < second.x")),
+    ("smooth union's material always a's", "b is painted in a's colour",
+     (node("smooth_union"), "first.y if first.x < second.x else second.y",
+      "first.y")))@| OPERATION_BUGS @}
+
+The transforms' bugs include the rotation that turns the other way in
+both forms, which the suite once missed.
+
+@d List the plausible bugs of the transforms and folds
+@{TRANSFORM_BUGS = bugs(
+    "transforms and folds", NODE_TESTS,
+    ("rotation the other way", "every rotated shape turns left for right",
+     (node("rotate"), "- cross(k, p) * s", "+ cross(k, p) * s")),
+    ("rotation in radians", "an angle in degrees is read as radians",
+     (node("rotate"), "radians(angle)", "angle")),
+    ("translation the other way", "a shape moved by +x lies at -x",
+     (node("translate"), "p - offset", "p + offset")),
+    ("scale without its distance", "a scaled shape's distance is off by the factor",
+     (node("scale"), "h.x * factor", "h.x")),
+    ("non-uniform scale multiplied", "the shape shrinks where it should grow",
+     (node("non_uniform_scale"), "p / factors", "p * factors")),
+    ("mirror with x and z swapped", "the copy appears across the wrong plane",
+     (node("mirror"), "vec3(mirror_x, mirror_y, mirror_z)",
+      "vec3(mirror_z, mirror_y, mirror_x)")),
+    ("polar repetition from the z axis", "the copies do not start at the child",
+     (node("polar_repetition"), "atan(p.z, p.x)", "atan(p.x, p.z)")),
+    ("polar repetition over half a turn", "twice the copies, half as far apart",
+     (node("polar_repetition"), "6.283185307179586 / float(count)",
+      "3.141592653589793 / float(count)")),
+    ("infinite repetition by floor", "the copies sit at the corners of the cells",
+     (node("infinite_repetition"), "round(p / spacing)", "floor(p / spacing)")),
+    ("limited repetition one cell short", "the last row of copies is missing",
+     (node("limited_repetition"), "clamp(cell + corner * side, -limit, limit)",
+      "clamp(cell + corner * side, -limit, limit - 1.0)")))@| TRANSFORM_BUGS @}
+
+The compiler's bugs are in its folding of translations into the frame of
+the point (Section~\ref{sec:origin}), its slots of parameters and its
+GLSL text for materials and switches.
+
+@d List the plausible bugs of the compiler
+@{def compiler(module):
+    return f"build/qde/compiler/{module}.py"
+
+
+COMPILER_BUGS = bugs(
+    "compiler", COMPILER_TESTS,
+    ("folded frames moved the other way", "nested translations add up wrongly",
+     (compiler("topology"), "frames[fold.caller] - moved.get(fold.caller, 0.0)",
+      "frames[fold.caller] + moved.get(fold.caller, 0.0)")),
+    ("folded offset from the wrong end", "a moved shape is mirrored about the eye",
+     (compiler("topology"), "0.0 if fold.carries else move - frame",
+      "0.0 if fold.carries else frame - move")),
+    ("one slot per parameter", "a vector parameter overwrites the next one",
+     (compiler("topology"), "first += entry.size", "first += 1")),
+    ("materials off by one in GLSL", "each shape shows its neighbour's material",
+     (compiler("glsl"), 'f"{reached.material}.0"', 'f"{reached.material - 1}.0"')),
+    ("switches inverted in GLSL", "a switch that is on acts as off on the GPU",
+     (compiler("glsl"), "({slots[0]} != 0.0)", "({slots[0]} == 0.0)")))@| compiler COMPILER_BUGS @}
+
+The tracer's and the shading's bugs are made in both of their forms,
+the GLSL of the tracer and the reference renderer, where the comparison
+of the two renderers cannot see them; one bug of the hit test is made in
+the GLSL alone, as a check that the comparison itself still works. The
+camera's frame is shared by both renderers, so a bug in it is in both.
+
+@d List the plausible bugs of the tracer, the shading and the camera
+@{TRACER, REFERENCE = "build/qde/render/tracer.glsl", "build/qde/render/reference.py"
+CAMERA = "build/qde/render/camera.py"
+SHADING_BUGS = bugs(
+    "tracer, shading and camera", SHADING_TESTS,
+    ("highlight facing away", "the highlight appears where the eye cannot see it",
+     (TRACER, "dot(mirrored, -direction)", "dot(mirrored, direction)"),
+     (REFERENCE, '"ij,ij->i", mirrored, -directions[lit]',
+      '"ij,ij->i", mirrored, directions[lit]')),
+    ("ambient sky upside down", "ground takes the horizon's colour as its ambient",
+     (TRACER, "0.5 + 0.5 * n.y", "0.5 - 0.5 * n.y"),
+     (REFERENCE, "(0.5 + 0.5 * normals[:, 1:2])", "(0.5 - 0.5 * normals[:, 1:2])")),
+    ("lights shine through from behind", "a light below the ground darkens it",
+     (TRACER, "if (diffuse <= 0.0) {", "if (diffuse <= -2.0) {"),
+     (REFERENCE, "lit = diffuse > 0.0", "lit = diffuse > -2.0")),
+    ("gamma applied the wrong way", "every picture is too dark",
+     (TRACER, "vec3(1.0 / render_gamma)", "vec3(render_gamma)"),
+     (REFERENCE, "** (1.0 / shading.gamma)", "** shading.gamma")),
+    ("hit test without the footprint", "far surfaces take more steps (GLSL only)",
+     (TRACER, "if (d <= render_epsilon * t) {", "if (d <= render_epsilon) {")),
+    ("mirrored camera", "the picture shows left as right",
+     (CAMERA, "np.cross(forward, np.asarray(camera.up, np.float64))",
+      "np.cross(np.asarray(camera.up, np.float64), forward)")),
+    ("field of view doubled", "the picture shows twice the angle it should",
+     (CAMERA, "np.radians(camera.fov_degrees) / 2.0",
+      "np.radians(camera.fov_degrees)")),
+    ("aspect by the width", "a wide picture is squashed",
+     (TRACER, "/ render_resolution.y;", "/ render_resolution.x;"),
+     (REFERENCE, "(2.0 * x - width) / height, (2.0 * y - height) / height",
+      "(2.0 * x - width) / width, (2.0 * y - height) / width")))@| TRACER REFERENCE CAMERA SHADING_BUGS @}
+
+The rules of the graph and of the scene tree keep a project sound; a rule
+that is not enforced lets a user make a graph that cannot be compiled or
+a tree that loses scenes.
+
+@d List the plausible bugs of the graph and scene rules
+@{GRAPH, SCENES = "build/qde/model/graph.py", "build/qde/model/scenes.py"
+GRAPH_BUGS = bugs(
+    "graph and scene rules", GRAPH_TESTS,
+    ("cycles accepted", "a connection closes a loop and the compiler never ends",
+     (GRAPH, "if self._feeds(target, source):", "if False:")),
+    ("ports matched by name", "no shape can be connected to anything",
+     (GRAPH, "if giver.definition.output != port.type:",
+      "if giver.definition.output != port.name:")),
+    ("one-connection ports take many", "a second shape silently replaces the first",
+     (GRAPH, "if not port.many and self.connections_into(target, input):",
+      "if port.many and self.connections_into(target, input):")),
+    ("a scene moved below itself", "the scene and its children vanish from the tree",
+     (SCENES, "        above = parent\n", "        above = parent._parent\n")),
+    ("a deleted scene's children keep their names", "names stay taken by lost scenes",
+     (SCENES, "in self._scene_and_below(scene):\n            del self._named",
+      "in [scene]:\n            del self._named")))@| GRAPH SCENES GRAPH_BUGS @}
+
+Storage must keep what a user saved, whole, across a crash: the first of
+these bugs is the one the suite once missed.
+
+@d List the plausible bugs of storage
+@{FILES, PROJECT = "build/qde/storage/files.py", "build/qde/model/project.py"
+STORAGE_BUGS = bugs(
+    "storage", STORAGE_TESTS,
+    ("save without fsync", "a crash after saving can leave an empty project file",
+     (FILES, "os.fsync(file.fileno())", "pass")),
+    ("folder not synced", "a crash can forget that the new file replaced the old",
+     (FILES, "_sync_folder(target.parent)", "pass")),
+    ("saved file unreadable by others", "the file's mode is that of a temporary file",
+     (FILES, "os.chmod(temporary, mode)", "pass")),
+    ("temporary file elsewhere", "the rename crosses file systems and is not atomic",
+     (FILES, "suffix=\".tmp\", dir=target.parent)", "suffix=\".tmp\")")),
+    ("future versions accepted", "a newer file is read as if it were understood",
+     (PROJECT, 'field("version").choice(1, 2)', 'field("version").choice(1, 2, 3)')),
+    ("saved as version 1", "a saved film cannot be opened again",
+     (PROJECT, '{"version": 2, "timeline"', '{"version": 1, "timeline"')))@| FILES PROJECT STORAGE_BUGS @}
+
+The nuweb tool lies outside \texttt{build/}; its bugs are made in the
+copy of \texttt{tools/nuweb.py} that the mutation's checkout holds, and
+its own tests run the copy.
+
+@d List the plausible bugs of the nuweb tool
+@{NUWEB = "tools/nuweb.py"
+NUWEB_BUGS = bugs(
+    "the nuweb tool", NUWEB_TESTS,
+    ("uses lose their column", "tangled Python loses its fragments' indentation",
+     (NUWEB, "return prefix + ' ' * line[0]", "return prefix")),
+    ("unchanged files rewritten", "each tangle touches every file; make redoes all",
+     (NUWEB, "        if not always_replace:\n", "        if always_replace:\n")),
+    ("a doubled escape kept double", "every @@@@ in the code comes out as @@@@",
+     (NUWEB, "out.append(Token('@@', esc, shown_name, line))",
+      "out.append(Token('@@', esc + esc, shown_name, line))")))@| NUWEB NUWEB_BUGS @}
+
+The editor's commands must undo to exactly the state before them,
+whatever was merged into them.
+
+@d List the plausible bugs of the editor's commands
+@{COMMANDS = "build/qde/app/commands.py"
+COMMAND_BUGS = bugs(
+    "editor commands", COMMAND_TESTS,
+    ("undoing a delete loses the connections", "deleted nodes come back unconnected",
+     (COMMANDS, "graph.connect(c.source, c.target, c.input, index)", "pass")),
+    ("a merged edit redoes its first step", "redo after a drag gives back its start",
+     (COMMANDS, "        self.value = later.value\n        return True",
+      "        return True")),
+    ("merged moves forget where they started", "undo of a drag moves a node half way",
+     (COMMANDS, "self._before.setdefault(node_id, position)",
+      "self._before[node_id] = position")),
+    ("a restored connection goes last", "undo of a disconnect reorders the lights",
+     (COMMANDS, "                                 self._index)",
+      "                                 None)")))@| COMMANDS COMMAND_BUGS @}
+
+The curves of the animation are pure functions of time and their keys.
+
+@d List the plausible bugs of the curves
+@{CURVES = "build/qde/model/curves.py"
+CURVE_BUGS = bugs(
+    "curves", CURVE_TESTS,
+    ("linear keys run backwards", "a linear move starts at its end",
+     (CURVES, "start.value + (end.value - start.value) * fraction",
+      "end.value + (start.value - end.value) * fraction")),
+    ("uneven keys weighted the other way", "a smooth curve bends at the wrong key",
+     (CURVES, "w1, w2 = 2 * h1 + h0, h1 + 2 * h0", "w1, w2 = h1 + 2 * h0, 2 * h1 + h0")),
+    ("a turning key not flat", "a smooth curve runs past its peak",
+     (CURVES, "            slopes.append(0.0)", "            slopes.append(before)")),
+    ("a loop measured from zero", "a loop jumps when its first key is not at 0",
+     (CURVES, "first + (time - first) % (last - first)",
+      "first + (time - first) % last")),
+    ("a Hermite basis without its constant", "smooth curves start from nothing",
+     (CURVES, "(2 * s3 - 3 * s2 + 1) * v0", "(2 * s3 - 3 * s2) * v0")),
+    ("a constant key holds the next value", "a step comes one key early",
+     (CURVES, "return start.value\n        span", "return end.value\n        span")))@| CURVES CURVE_BUGS @}
+
+The time line decides which scene is seen when, and at what scene time.
+
+@d List the plausible bugs of the time line
+@{TIMELINE = "build/qde/model/timeline.py"
+TIMELINE_BUGS = bugs(
+    "time line", TIMELINE_TESTS,
+    ("a clip shows its end", "two clips claim the same frame at a cut",
+     (TIMELINE, "return self.start <= time < self.end",
+      "return self.start <= time <= self.end")),
+    ("offset subtracted", "a clip that starts later in its scene starts earlier",
+     (TIMELINE, "time - self.start + self.offset",
+      "time - self.start - self.offset")),
+    ("bars counted from zero", "the transport shows bar 0 at the start",
+     (TIMELINE, "return bar + 1, beat + 1", "return bar, beat + 1")),
+    ("overlap tested against the start", "a clip may be dropped over another's end",
+     (TIMELINE, "other.start < clip.end", "other.start < clip.start")),
+    ("snap rounds down", "a key dragged just before a beat snaps to the one before",
+     (TIMELINE, "round(time / length) * length",
+      "math.floor(time / length) * length")))@| TIMELINE TIMELINE_BUGS @}
+
+\subsection{The runner}
+
+Each mutation is made in a checkout of its own: a temporary folder with
+copies of \texttt{build/qde}, \texttt{build/tests}, \texttt{tests/} and
+\texttt{tools/}, laid out as in the repository, since the tests find the
+package and the tool beside themselves. The tangled tree itself is never
+touched. A text that no longer occurs in its file (because the code
+moved on) stops the run with the mutation's name: the table must follow
+the code.
+
+@d Make a checkout with a mutation in place
+@{def checkout(into, mutation=None):
+    """Copy what the tests read into the folder into; apply mutation's edits there.
+    Returns the number of places changed."""
+    skip = shutil.ignore_patterns("__pycache__", "*.pyc")
+    for part in ("qde", "tests"):
+        shutil.copytree(BUILD / part, into / "build" / part, ignore=skip)
+    shutil.copytree(ROOT / "tests", into / "tests", ignore=skip)
+    shutil.copytree(ROOT / "tools", into / "tools", ignore=skip)
+    changed = 0
+    for path, text, replacement in (mutation.edits if mutation else ()):
+        file = into / path
+        source = file.read_text(encoding="utf-8")
+        if text not in source:
+            raise MutationError(f"mutation {mutation.name!r}: {path} no longer "
+                                f"holds {text!r}")
+        changed += source.count(text)
+        file.write_text(source.replace(text, replacement), encoding="utf-8")
+    return changed@| checkout @}
+
+The tests run as \texttt{make test} runs them, with the checkout's
+package and harness first on the path, in a process of their own with a
+time limit: a bug that makes a test hang is killed by the limit. Exit
+status 1 (a test failed) and 2 (a module did not even import) kill the
+mutation; any other failure is the runner's and stops it.
+
+@d Run a set of tests in a checkout
+@{def run_tests(root, tests, limit=600):
+    """('passed' | 'failed' | 'timeout', seconds) of pytest on tests in root."""
+    environment = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1",
+                   "PYTHONPATH": f"{root / 'build'}{os.pathsep}{root / 'tests'}"}
+    command = [sys.executable, "-m", "pytest", "-q", "-x", "-p", "harness",
+               "-p", "no:cacheprovider", *tests]
+    start = time.perf_counter()
+    try:
+        done = subprocess.run(command, cwd=root, env=environment, capture_output=True,
+                              text=True, timeout=limit)
+    except subprocess.TimeoutExpired:
+        return "timeout", time.perf_counter() - start
+    seconds = time.perf_counter() - start
+    if done.returncode not in (0, 1, 2):
+        tail = (done.stdout + done.stderr).strip().splitlines()[-3:]
+        raise MutationError(f"pytest {' '.join(tests)}: exit {done.returncode}: "
+                            + " / ".join(tail))
+    return ("passed" if done.returncode == 0 else "failed"), seconds@| run_tests @}
+
+The run first checks every set of tests on an unmutated checkout, then
+applies the mutations one at a time, each in a fresh checkout, and
+records for each whether it was killed and how long that took. Named
+mutations (by the start of their names) can be run alone while a test
+is written; only a run of the whole table writes its results.
+
+@d Run the mutations and record what survived
+@{def run(mutations, limit=600):
+    """The rows (mutation, outcome, seconds) of running mutations."""
+    with tempfile.TemporaryDirectory(prefix="qde-mutate-") as folder:
+        clean = Path(folder) / "clean"
+        checkout(clean)
+        for tests in dict.fromkeys(m.tests for m in mutations):
+            outcome, seconds = run_tests(clean, tests, limit)
+            print(f"unmutated: {outcome} in {seconds:.0f} s: {' '.join(tests)}",
+                  flush=True)
+            if outcome != "passed":
+                raise MutationError(f"the unmutated tests fail: {' '.join(tests)}")
+        rows = []
+        for number, mutation in enumerate(mutations, 1):
+            root = Path(folder) / f"m{number}"
+            checkout(root, mutation)
+            outcome, seconds = run_tests(root, mutation.tests, limit)
+            shutil.rmtree(root)
+            result = "survived" if outcome == "passed" else "killed"
+            rows.append((mutation, result, seconds))
+            print(f"{number:3d} {result:8s} {seconds:5.1f} s  {mutation.name}",
+                  flush=True)
+    return rows@| run @}
+
+The results are a CSV file, one row per mutation, and a \LaTeX{} file
+with the score and one table per family, which this chapter shows.
+\texttt{make mutate} keeps a copy of the \LaTeX{} file in
+\texttt{chapters/mutate-results.tex}, so that the thesis can be typeset
+without the quarter of an hour the run takes; the file says when and on
+what machine it was measured.
+
+@d Write the rows of the mutations and their table
+@{def write_results(rows, seconds):
+    """build/bench/mutate.csv and build/bench/mutate.tex of the rows of a run."""
+    OUTPUT.mkdir(parents=True, exist_ok=True)
+    write_csv(OUTPUT / "mutate.csv",
+              [("family", "mutation", "result", "seconds", "files"),
+               *((m.family, m.name, result, f"{s:.1f}",
+                  " ".join(dict.fromkeys(path for path, _, _ in m.edits)))
+                 for m, result, s in rows)])
+    killed = sum(result == "killed" for _, result, _ in rows)
+    when = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    lines = [f"% Written by python -m qde.bench.mutate on {when}.",
+             f"\\newcommand{{\\mutateKilled}}{{{killed}}}",
+             f"\\newcommand{{\\mutateTotal}}{{{len(rows)}}}",
+             f"\\newcommand{{\\mutateWhen}}{{{when}}}",
+             f"\\newcommand{{\\mutateMachine}}{{{os.cpu_count()} cores, "
+             f"{processor()}}}",
+             f"\\newcommand{{\\mutateMinutes}}{{{seconds / 60.0:.0f}}}"]
+    for family in dict.fromkeys(m.family for m, _, _ in rows):
+        lines += ["\\begin{center}\\small", "\\begin{tabular}{lrr}", "\\toprule",
+                  f"\\multicolumn{{3}}{{l}}{{\\emph{{{family}}}}}\\\\", "\\midrule"]
+        lines += [f"{m.name} & {result} & {s:.1f}\\,s\\\\"
+                  for m, result, s in rows if m.family == family]
+        lines += ["\\bottomrule", "\\end{tabular}", "\\end{center}"]
+    write_file(OUTPUT / "mutate.tex", "\n".join(lines) + "\n")@| write_results @}
+
+@d Run the table of mutations from the command line
+@{MUTATIONS = (PRIMITIVE_BUGS + OPERATION_BUGS + TRANSFORM_BUGS + COMPILER_BUGS
+             + SHADING_BUGS + GRAPH_BUGS + STORAGE_BUGS + NUWEB_BUGS + COMMAND_BUGS
+             + CURVE_BUGS + TIMELINE_BUGS)
+
+
+def main(arguments=None):
+    """Run every mutation, or those whose names start with one of the arguments."""
+    names = sys.argv[1:] if arguments is None else arguments
+    chosen = [m for m in MUTATIONS
+              if not names or any(m.name.startswith(n) for n in names)]
+    if not chosen:
+        raise SystemExit(f"mutate: no mutation is called {' or '.join(names)}")
+    start = time.perf_counter()
+    try:
+        rows = run(chosen)
+    except MutationError as error:
+        raise SystemExit(f"mutate: {error}") from None
+    seconds = time.perf_counter() - start
+    survivors = [m.name for m, result, _ in rows if result == "survived"]
+    print(f"mutate: {len(rows) - len(survivors)} of {len(rows)} killed "
+          f"in {seconds:.0f} s"
+          + (f"; survived: {', '.join(survivors)}" if survivors else ""))
+    if not names:
+        write_results(rows, seconds)
+        print(f"mutate: wrote {OUTPUT / 'mutate.csv'} and {OUTPUT / 'mutate.tex'}")
+    return 1 if survivors else 0@| MUTATIONS main @}
+
+@o qde/bench/mutate.py
+@{@<Imports of the mutation runner@>
+
+BUILD = Path(qde.__file__).resolve().parent.parent
+ROOT = BUILD.parent
+OUTPUT = BUILD / "bench"
+
+
+class MutationError(Exception):
+    """A mutation that cannot be made, or tests that fail without one."""
+
+
+@<The description of a mutation@>
+
+
+@<Choose the tests that cover each family of mutations@>
+
+
+@<List the plausible bugs of the primitives@>
+
+
+@<List the plausible bugs of the operations@>
+
+
+@<List the plausible bugs of the transforms and folds@>
+
+
+@<List the plausible bugs of the compiler@>
+
+
+@<List the plausible bugs of the tracer, the shading and the camera@>
+
+
+@<List the plausible bugs of the graph and scene rules@>
+
+
+@<List the plausible bugs of storage@>
+
+
+@<List the plausible bugs of the nuweb tool@>
+
+
+@<List the plausible bugs of the editor's commands@>
+
+
+@<List the plausible bugs of the curves@>
+
+
+@<List the plausible bugs of the time line@>
+
+
+@<Make a checkout with a mutation in place@>
+
+
+@<Run a set of tests in a checkout@>
+
+
+@<Run the mutations and record what survived@>
+
+
+@<Write the rows of the mutations and their table@>
+
+
+@<Run the table of mutations from the command line@>
+
+
+if __name__ == "__main__":
+    sys.exit(main())
 @}
