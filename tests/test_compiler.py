@@ -12,6 +12,7 @@ from qde.compiler import SceneCompiler, compile_scene
 from qde.foundation import Camera, Light, Material
 from qde.model import NodeLibrary, SceneGraph
 from qde.model.definitions import BUILTIN_FOLDER
+from qde.render import sample_map
 
 LIBRARY = NodeLibrary.load()
 
@@ -110,9 +111,13 @@ def test_parameters_fill_the_uniform_array_in_their_types():
     compiled = compile_scene(scene.scene)
     assert compiled.parameters.dtype == np.float32
     assert compiled.parameters.tolist() == pytest.approx([0.1, 0.2, 0.3, 1.0, 0.0, 1.0, 5.0, *Camera().position])
+    # The text is the compiler's contract with the renderer, which uploads the array by
+    # slot; that the GLSL reads each slot as its type is what the map's values show.
     assert "uniform float qde_params[10];" in compiled.glsl
     assert "vec3(qde_params[0], qde_params[1], qde_params[2])" in compiled.glsl
     assert "(qde_params[5] != 0.0)" in compiled.glsl and "int(qde_params[6])" in compiled.glsl
+    points = np.random.default_rng(5).uniform(-2.0, 2.0, (2000, 3))
+    assert np.allclose(sample_map(compiled, points), compiled.evaluate(points), atol=1e-5)
 
 
 def test_camera_lights_and_materials_become_records():
@@ -141,6 +146,8 @@ def test_missing_pieces_are_the_empty_shape_and_the_default_camera():
     compiled = compile_scene(scene.scene)
     assert "vec2 qde_empty(vec3 p)" in compiled.glsl and compiled.camera == Camera() and compiled.lights == ()
     assert compiled.evaluate([(0.0, 0.0, 0.0), (3.0, 0.0, 0.0)])[:, 0].tolist() == [-2.0, 1.0]
+    assert np.allclose(sample_map(compiled, [(0.0, 0.0, 0.0), (3.0, 0.0, 0.0)])[:, 0], [-2.0, 1.0],
+                       atol=1e-5)  # the GLSL's empty input too is nothing, not a surface
     with pytest.raises(ValueError, match=r"expected points of shape \(N, 3\)"):
         compiled.evaluate([1.0, 2.0, 3.0])
 

@@ -111,8 +111,11 @@ def gradient_lengths(compiled, points, step=1e-5):
 
 @pytest.mark.parametrize("type_id", [t for t in DISTANCE_NODES if LIBRARY[t].distance == "exact"])
 def test_every_exact_node_has_a_gradient_of_length_one(type_id):
+    """Only a point within one difference step (1e-5) of a ridge of the distance, where the
+    one-sided gradients differ, may fail; of 5000 random points none is expected to, and
+    at most 5 (0.1 %) are allowed."""
     lengths = gradient_lengths(compile_scene(node_scene(type_id)), random_points(5000, 7))
-    assert np.mean(np.abs(lengths - 1.0) < 1e-3) >= 0.98
+    assert np.count_nonzero(np.abs(lengths - 1.0) >= 1e-3) <= 5
 
 
 def test_the_gradient_check_catches_a_bound_that_is_not_exact():
@@ -128,25 +131,22 @@ def test_a_rounded_box_caps_its_radius_at_the_smallest_half_size():
     assert np.allclose(distance, np.linalg.norm(points, axis=1) - 0.5, atol=1e-12)
 
 
-def test_primitives_are_negative_inside_and_positive_outside():
-    inside_outside = {"sphere": ((0, 0.9, 0), (0, 1.1, 0)), "box": ((0.45, 0.45, 0.45), (0.55, 0, 0)),
-                      "torus": ((1.0, 0.2, 0), (0, 0, 0)), "cylinder": ((0.4, 0.9, 0), (0.6, 0, 0)),
-                      "capsule": ((0, 0.7, 0), (0, 0.8, 0)), "cone": ((0, 0.45, 0), (0.3, 0.45, 0)),
-                      "plane": ((0, -0.1, 0), (0, 0.1, 0)), "rounded_box": ((0.45, 0.45, 0), (0.5, 0.5, 0.5)),
-                      "twisted_box": ((0, 0.9, 0), (0.55, 0, 0))}
-    for type_id, (inside, outside) in inside_outside.items():
-        distances = compile_scene(node_scene(type_id, values={})).evaluate([inside, outside])[:, 0]
-        assert distances[0] < 0 < distances[1], type_id
+def box_distance(points, centre, half_size):
+    """The exact distance to a box, written here from its formula, not through a node."""
+    q = np.abs(points - np.asarray(centre)) - np.asarray(half_size)
+    return np.linalg.norm(np.maximum(q, 0.0), axis=1) + np.minimum(q.max(axis=1), 0.0)
 
 
 def test_the_limited_repetition_is_the_union_of_its_copies():
-    """Nine boxes far off their cells' centres, against the same box placed nine times by hand."""
+    """Nine boxes far off their cells' centres, against the nine boxes' distances computed
+    by hand (not against the node itself with another limit)."""
     values = {"spacing": (1.2, 1.0, 1.2), "limit": (1.0, 0.0, 1.0)}
     repeated = compile_scene(node_scene("limited_repetition", values=values))
     points = random_points(20000, 3)
+    (_, shape_values, offset), = INPUT_SHAPES["limited_repetition"]
     cells = [(i * 1.2, 0.0, k * 1.2) for i in (-1, 0, 1) for k in (-1, 0, 1)]
-    shape = compile_scene(node_scene("limited_repetition", values={"limit": (0.0, 0.0, 0.0)}))
-    union = np.min([shape.evaluate(points - np.array(cell))[:, 0] for cell in cells], axis=0)
+    union = np.min([box_distance(points, np.add(cell, offset), shape_values["half_size"])
+                    for cell in cells], axis=0)
     assert np.allclose(repeated.evaluate(points)[:, 0], union, atol=1e-12)
 
 

@@ -133,10 +133,18 @@ def test_a_broken_node_keeps_the_last_image_and_names_the_node(renderer):
 
 
 def test_the_tracer_program_is_what_set_scene_compiles():
+    """A linked program that holds the scene's parameters and the tracer's uniforms, and
+    that GL forgets when it is deleted (a nonzero name alone would prove nothing)."""
+    from OpenGL import GL
+
     headless_context()
     program = build_tracer_program(hand_scene())
-    assert program.program > 0
+    name = program.program
+    assert GL.glIsProgram(name) and GL.glGetProgramiv(name, GL.GL_LINK_STATUS) == GL.GL_TRUE
+    for uniform in ("qde_params", "render_epsilon", "render_right", "render_ambient"):
+        assert GL.glGetUniformLocation(name, uniform) >= 0, uniform
     program.delete()
+    assert not GL.glIsProgram(name)
 
 
 OPTION_SETS = [TracingOptions(), TracingOptions(omega=1.0, best_candidate=False),

@@ -9,13 +9,23 @@ from qde.model import load_project
 from qde.render import ShadingOptions, TracingOptions
 
 
-def test_configurations_measured_together_keep_their_own_counts(renderer):
+def test_configurations_measured_together_keep_their_own_counts(renderer, monkeypatch):
     renderer.set_scene(compile_scene(load_project(DEMO_PROJECT).scenes.root))
+    drawn, draw = [], renderer.draw
+
+    def counted(width, height, tracing, *rest, **named):
+        drawn.append((width, height, tracing))
+        draw(width, height, tracing, *rest, **named)
+    monkeypatch.setattr(renderer, "draw", counted)
     configurations = [(renderer, 64, 36, TracingOptions(), ShadingOptions()),
                       (renderer, 32, 18, TracingOptions(shadow_steps=0), ShadingOptions()),
                       (renderer, 64, 36, TracingOptions(omega=1.0, best_candidate=False),
                        ShadingOptions())]
     relaxed, unshadowed, plain = measure_together(configurations)
+    for _, width, height, tracing, _ in configurations:
+        # a warm-up frame, RUNS timed frames and one frame for the counts, each
+        assert drawn.count((width, height, tracing)) == 1 + RUNS + 1
+    assert RUNS >= 3  # a median of at least three timed frames
     for (_, width, height, tracing, shading), measured in zip(configurations,
                                                              (relaxed, unshadowed, plain)):
         frame = renderer.render(width, height, tracing, shading)
@@ -24,4 +34,3 @@ def test_configurations_measured_together_keep_their_own_counts(renderer):
         assert np.isfinite(measured.fps_median) and 0.0 < measured.fps_min <= measured.fps_median
     assert unshadowed.mean_shadow_steps == 0.0 < relaxed.mean_shadow_steps
     assert relaxed.mean_steps < plain.mean_steps
-    assert RUNS >= 3

@@ -8,6 +8,10 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
+from qde.compiler import SceneAnimation
+from qde.model import load_project
+from qde.render import Renderer, TracingOptions, View, headless_context
+
 BUILD = Path(__file__).resolve().parent.parent / "build"
 DEMO = BUILD / "qde" / "projects" / "demo.json"
 
@@ -19,13 +23,25 @@ def run_render(*arguments):
                           capture_output=True, text=True, timeout=120)
 
 
+def rendered_here(width, height, tracing=TracingOptions(), view=View()):
+    """The demo's root scene at time 0 as this process renders it, in 8-bit pixels: what
+    the command line must write (a blank or a wrong picture cannot pass for it)."""
+    headless_context()
+    renderer = Renderer()
+    renderer.set_scene(SceneAnimation(load_project(DEMO).scenes.root).at(0.0))
+    frame = renderer.render(width, height, tracing=tracing, view=view)
+    renderer.delete()
+    return np.clip(np.rint(frame.colour[..., :3] * 255.0), 0, 255).astype(int)
+
+
 def test_the_demo_renders_to_a_png_without_a_display(tmp_path):
     output = tmp_path / "demo.png"
     done = run_render(DEMO, "--scene", "Main", "--size", "64x36", "--time", "0", "-o", output)
     assert done.returncode == 0, done.stderr
     pixels = np.asarray(Image.open(output))
     assert pixels.shape == (36, 64, 3)
-    assert pixels.std() > 10
+    assert pixels.std() > 10  # not blank; and the very picture of the renderer:
+    assert np.abs(pixels.astype(int) - rendered_here(64, 36)).max() <= 1
 
 
 def test_a_debug_view_and_tracing_options_can_be_chosen(tmp_path):
@@ -33,8 +49,10 @@ def test_a_debug_view_and_tracing_options_can_be_chosen(tmp_path):
     done = run_render(DEMO, "--size", "32x18", "--view", "steps", "--omega", "1", "--max-steps", "16",
                       "--best-candidate", "off", "-o", output)
     assert done.returncode == 0, done.stderr
-    red = np.asarray(Image.open(output))[..., 0]
-    assert red.max() == 255
+    pixels = np.asarray(Image.open(output)).astype(int)
+    assert pixels[..., 0].max() == 255  # some ray used all 16 steps; and every pixel is
+    tracing = TracingOptions(omega=1.0, max_steps=16, best_candidate=False)
+    assert np.abs(pixels - rendered_here(32, 18, tracing, View("steps"))).max() <= 1
 
 
 def test_an_unknown_scene_is_named_and_nothing_is_written(tmp_path):

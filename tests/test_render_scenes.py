@@ -38,6 +38,9 @@ def test_every_bundled_scene_matches_the_reference(path, name):
         close = (np.abs(gl.colour - reference.colour).max(axis=2) <= 2.0 / 255.0).mean()
         assert close >= 0.995, (constant, close)
         assert (gl.hit != reference.hit).mean() <= 0.002
+        # Enough: these only rule out an empty frame agreeing with an empty reference;
+        # the pixels themselves are compared above, and the colours of shading are held
+        # to closed forms in test_truth.
         assert gl.hit.mean() > 0.3 and gl.colour[..., :3].std() > 0.05
 
 

@@ -82,6 +82,9 @@ def test_the_view_refines_to_the_off_screen_picture(qtbot, view, project):
     with qtbot.waitSignal(view.compile_succeeded):
         view.show_scene(project.scenes.root)
     shown = refined_image(qtbot, view)
+    # Enough: the std only rules out two blank pictures agreeing; the comparison that
+    # follows is exact, and the off-screen renderer is held against the reference
+    # renderer (test_render_scenes) and against closed forms (test_truth).
     assert shown.std() > 10.0
     assert np.abs(shown.astype(int) - offscreen(view)).max() <= 1
     assert [frame[:3] for frame in frames] == [(40, 23, True), (WIDTH, HEIGHT, False)]
