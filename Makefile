@@ -5,6 +5,7 @@
 #   make test    setup, tangle, check the tangled code, pytest, the nuweb conformance corpus
 #   make run     setup, tangle, start the editor on the demo (no display: a screenshot instead)
 #   make bench   the benchmarks; CSV files in build/bench/
+#   make mutate  mutation testing: every plausible bug of the table must make a test fail
 #   make clean   remove build/
 
 SHELL   := /bin/bash
@@ -19,7 +20,7 @@ DEBIAN_PACKAGES := texlive-latex-base texlive-latex-recommended texlive-fonts-re
 	xvfb xauth libxcb-icccm4 libxcb-keysyms1 libxcb-xinerama0 libxcb-render-util0 libxcb-image0 \
 	libxcb-randr0 libxcb-shape0 libxcb-xfixes0 libxcb-xkb1 libxkbcommon-x11-0 libfontconfig1 libdbus-1-3
 
-.PHONY: setup debian-packages tangle check-tangle pdf weave test run bench clean
+.PHONY: setup debian-packages tangle check-tangle pdf weave test run bench mutate clean
 
 setup: debian-packages .venv/installed
 
@@ -139,6 +140,15 @@ $(BUILD)/figures/contact.png: $(PACKAGE_FILES)
 $(BUILD)/bench/%.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.$*
+
+# Mutation testing (chapter "Tests against the truth"): each bug of the table in a copy of the
+# tangled tree, with the tests that cover it; about five minutes. The table of a run in which
+# every bug was caught is kept in chapters/mutate-results.tex, which the thesis shows.
+mutate: setup tangle
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.mutate
+	@cp $(BUILD)/bench/mutate.tex chapters/.mutate-results.tex.tmp && \
+	  mv chapters/.mutate-results.tex.tmp chapters/mutate-results.tex && \
+	  echo "mutate: kept the table in chapters/mutate-results.tex"
 
 clean:
 	rm -rf $(BUILD)

@@ -131,6 +131,10 @@ Target & What it does \\
 \texttt{make run} & Setup and tangle, then starts QDE. \\
 \texttt{make bench} & Runs the benchmarks; their tables land in
   \texttt{build/bench/}. \\
+\texttt{make mutate} & Mutation testing
+  (Section~\ref{sec:mutation}): applies each plausible bug of a table to a
+  copy of \texttt{build/} and runs the tests that cover it; every bug must
+  make a test fail. \\
 \texttt{make clean} & Removes \texttt{build/}. \\
 \bottomrule
 \end{tabular}

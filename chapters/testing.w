@@ -33,7 +33,7 @@ A test builds its scene from a tree of nodes written as nested tuples
 order. A camera and lights can be added for the tests of shading.
 
 @d Build a compiled scene from a tree of nodes
-@{def scene(tree, camera=None, lights=()):
+@{def truth_scene(tree, camera=None, lights=()):
     """The compiled scene of a tree (type, values, *inputs) of nodes, with an optional
     camera (its values) and lights (type, values)."""
     scenes = SceneGraph()
@@ -55,12 +55,12 @@ order. A camera and lights can be added for the tests of shading.
     return compile_scene(scenes.root)
 
 
-def moved(offset, node):
-    return ("translate", {"offset": offset}, node)
+def moved_to(offset, shape):
+    return ("translate", {"offset": offset}, shape)
 
 
-def sphere(radius):
-    return ("sphere", {"radius": radius})@| scene moved sphere @}
+def ball(radius):
+    return ("sphere", {"radius": radius})@| truth_scene moved_to ball @}
 
 A table is a list of points with the distance that the definition gives
 there. The numpy form computes in double precision and must meet each
@@ -78,7 +78,7 @@ def assert_distances(tree, table):
     """Both forms give the hand-derived distance of each (point, distance)."""
     points = np.array([point for point, _ in table], np.float64)
     expected = np.array([distance for _, distance in table])
-    for form, values in both_forms(scene(tree), points).items():
+    for form, values in both_forms(truth_scene(tree), points).items():
         tolerance = 1e-12 if form == "numpy" else 1e-5
         wrong = np.flatnonzero(np.abs(values[:, 0] - expected) > tolerance)
         assert wrong.size == 0, (f"{form}: at {points[wrong].tolist()} "
@@ -106,7 +106,7 @@ $(0.4, -0.3)$ lying on the side.
 @{S2, S3, S5 = math.sqrt(2.0), math.sqrt(3.0), math.sqrt(5.0)
 PRIMITIVES = {
     "sphere": (
-        sphere(1.0),
+        ball(1.0),
         [((0, 0, 0), -1.0), ((2, 0, 0), 1.0), ((0, -3, 0), 2.0), ((1, 2, 2), 2.0),
          ((0, 0, 0.5), -0.5)]),
     "box": (
@@ -119,11 +119,13 @@ PRIMITIVES = {
          ((2, 2, 0), 1.25 * S2 - 0.25), ((2, 2, 2), 1.25 * S3 - 0.25)]),
     "torus": (
         ("torus", {"major_radius": 1.0, "minor_radius": 0.25}),
-        [((1, 0, 0), -0.25), ((0, 0, -1), -0.25), ((0, 0, 0), 0.75), ((2, 0, 0), 0.75),
-         ((1, 1, 0), 0.75), ((0, 1, 0), S2 - 0.25), ((0, 0.5, 0), 0.5 * S5 - 0.25)]),
+        [((1, 0, 0), -0.25), ((0, 0, -1), -0.25), ((0, 0, 0), 0.75),
+         ((2, 0, 0), 0.75), ((1, 1, 0), 0.75), ((0, 1, 0), S2 - 0.25),
+         ((0, 0.5, 0), 0.5 * S5 - 0.25)]),
     "plane": (
         ("plane", {"normal": (3.0, 4.0, 0.0), "offset": 1.0}),
-        [((3, 4, 0), 4.0), ((0, 0, 0), -1.0), ((0.6, 0.8, 7), 0.0), ((-4, 3, 2), -1.0)]),
+        [((3, 4, 0), 4.0), ((0, 0, 0), -1.0), ((0.6, 0.8, 7), 0.0),
+         ((-4, 3, 2), -1.0)]),
 }@| PRIMITIVES S2 S3 S5 @}
 
 The cylinder, the capsule and the cone stand along $y$.
@@ -136,8 +138,9 @@ The cylinder, the capsule and the cone stand along $y$.
          ((0, 0.9, 0), -0.1), ((1.5, 2, 0), S2), ((0.3, 0, 0.4), 0.0)]),
     "capsule": (
         ("capsule", {"half_height": 0.5, "radius": 0.25}),
-        [((0, 0, 0), -0.25), ((0, 1, 0), 0.25), ((1, 0, 0), 0.75), ((0, -1.75, 0), 1.0),
-         ((0, 0, -0.5), 0.25), ((0.3, 0.9, 0.4), math.sqrt(0.41) - 0.25)]),
+        [((0, 0, 0), -0.25), ((0, 1, 0), 0.25), ((1, 0, 0), 0.75),
+         ((0, -1.75, 0), 1.0), ((0, 0, -0.5), 0.25),
+         ((0.3, 0.9, 0.4), math.sqrt(0.41) - 0.25)]),
     "cone": (
         ("cone", {"radius": 0.5, "height": 1.0}),
         [((0, 0, 0), -S5 / 10), ((0, 1.5, 0), 1.0), ((0, -1.5, 0), 1.0),
@@ -155,10 +158,10 @@ onto the $x$ axis.
 
 @d Tabulate the distances of the twisted box
 @{TWIST, RIM = 0.5 * math.pi, math.hypot(0.5, 0.25)
-L = 0.5 * (TWIST * RIM + math.sqrt((TWIST * RIM) ** 2 + 4.0))
+TWIST_LIPSCHITZ = 0.5 * (TWIST * RIM + math.sqrt((TWIST * RIM) ** 2 + 4.0))
 PRIMITIVES["twisted_box"] = (
     ("twisted_box", {"half_size": (0.5, 1.0, 0.25), "twist": TWIST}),
-    [(p, d / L) for p, d in [
+    [(p, d / TWIST_LIPSCHITZ) for p, d in [
         ((1, 0, 0), 0.5), ((0, 0, 1), 0.75), ((0, 0, 0), -0.25), ((0.5, 1, 0), 0.25),
         ((0, 1, 0.5), 0.0), ((0, 3, 0), 2.0), ((0.3, 0.5, 0.3), 0.3 * S2 - 0.25),
         ((0.3, 0.5, -0.3), 0.3 * S2 - 0.5)]])
@@ -171,7 +174,7 @@ def test_every_primitive_has_its_hand_derived_distances(type_id):
 
 def test_the_table_holds_every_primitive_of_the_library():
     primitives = {d.id for d in LIBRARY if d.category == "primitive"}
-    assert primitives | {"twisted_box"} == set(PRIMITIVES)@| L @}
+    assert primitives | {"twisted_box"} == set(PRIMITIVES)@| TWIST_LIPSCHITZ @}
 
 \subsection{Operations}
 
@@ -191,23 +194,24 @@ $x = \frac32$; far out at $x = 3$, $a = 2$ and $b = 1$; at $x = -1.2$,
 $a = 0.2$ and $b = 1.2$.
 
 @d Tabulate the values of the operations
-@{K = 0.4
-PAIR = (sphere(1.0), moved((1.0, 0.0, 0.0), sphere(1.0)))
+@{BLEND = 0.4
+PAIR = (ball(1.0), moved_to((1.0, 0.0, 0.0), ball(1.0)))
+FILL, HALF_FILL = BLEND / 4, BLEND / 16
 OPERATIONS = {
     "union": ({}, [((3, 0, 0), 1.0), ((-1.2, 0, 0), 0.2), ((0.5, 0, 0), -0.5)]),
     "intersection": ({}, [((3, 0, 0), 2.0), ((-1.2, 0, 0), 1.2),
                           ((0.5, 0, 0), -0.5)]),
     "difference": ({}, [((3, 0, 0), 2.0), ((-1.2, 0, 0), 0.2), ((1.5, 0, 0), 0.5),
                         ((0.5, 0, 0), 0.5)]),
-    "smooth_union": ({"k": K}, [((0.5, 0, 0), -0.5 - K / 4),
-                                ((0.5 + K / 4, 0, 0), -0.5 - K / 4 - K / 16),
-                                ((3, 0, 0), 1.0), ((-1.2, 0, 0), 0.2)]),
-    "smooth_intersection": ({"k": K}, [((0.5, 0, 0), -0.5 + K / 4),
-                                       ((0.5 + K / 4, 0, 0), -0.5 + K / 4 + K / 16),
-                                       ((3, 0, 0), 2.0), ((-1.2, 0, 0), 1.2)]),
-    "smooth_difference": ({"k": K}, [((1.5, 0, 0), 0.5 + K / 4),
-                                     ((1.5 - K / 4, 0, 0), 0.5 + K / 4 + K / 16),
-                                     ((3, 0, 0), 2.0), ((-1.2, 0, 0), 0.2)]),
+    "smooth_union": ({"k": BLEND}, [((0.5, 0, 0), -0.5 - FILL),
+                                    ((0.5 + FILL, 0, 0), -0.5 - FILL - HALF_FILL),
+                                    ((3, 0, 0), 1.0), ((-1.2, 0, 0), 0.2)]),
+    "smooth_intersection": ({"k": BLEND}, [
+        ((0.5, 0, 0), -0.5 + FILL), ((0.5 + FILL, 0, 0), -0.5 + FILL + HALF_FILL),
+        ((3, 0, 0), 2.0), ((-1.2, 0, 0), 1.2)]),
+    "smooth_difference": ({"k": BLEND}, [((1.5, 0, 0), 0.5 + FILL),
+                                         ((1.5 - FILL, 0, 0), 0.5 + FILL + HALF_FILL),
+                                         ((3, 0, 0), 2.0), ((-1.2, 0, 0), 0.2)]),
 }
 
 
@@ -218,7 +222,7 @@ def test_every_operation_has_its_analytic_values(type_id):
 
 
 def test_the_table_holds_every_operation_of_the_library():
-    assert {d.id for d in LIBRARY if d.category == "operation"} == set(OPERATIONS)@| K PAIR OPERATIONS @}
+    assert {d.id for d in LIBRARY if d.category == "operation"} == set(OPERATIONS)@| BLEND FILL HALF_FILL PAIR OPERATIONS @}
 
 An operation also passes on a material: a union that of the nearer
 surface, an intersection that of the farther one, which bounds the
@@ -226,8 +230,8 @@ result, and a difference always that of $a$. With $a$ red and $b$ blue,
 $a$ is nearer at $x = -1.2$ and at $x = 0.45$, $b$ at $x = 3$.
 
 @d Check the materials that the operations pass on
-@{def coloured(colour, node):
-    return ("material", {"colour": colour}, node)
+@{def coloured(colour, shape):
+    return ("material", {"colour": colour}, shape)
 
 
 RED, BLUE = (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)
@@ -240,7 +244,7 @@ SURFACES = {"union": [RED, BLUE, RED], "intersection": [BLUE, RED, BLUE],
 @@pytest.mark.parametrize("type_id", sorted(SURFACES))
 def test_every_operation_passes_on_the_material_its_definition_names(type_id):
     a, b = coloured(RED, PAIR[0]), coloured(BLUE, PAIR[1])
-    compiled = scene((type_id, OPERATIONS[type_id][0], a, b))
+    compiled = truth_scene((type_id, OPERATIONS[type_id][0], a, b))
     points = [(-1.2, 0, 0), (3, 0, 0), (0.45, 0, 0)]
     for form, values in both_forms(compiled, points).items():
         colours = [compiled.materials[int(m)].colour for m in values[:, 1]]
@@ -264,12 +268,12 @@ unit beside it. Translations are folded by the compiler into the frame
 of the point (Section~\ref{sec:origin}), and two of them, one inside the
 other, must add up.
 
-@d Tabulate where the transforms put their shapes
+@d Place a small cube by a rotation
 @{CUBE = ("box", {"half_size": (0.25, 0.25, 0.25)})
 
 
 def turned(axis, angle, offset):
-    return ("rotate", {"axis": axis, "angle": angle}, moved(offset, CUBE))
+    return ("rotate", {"axis": axis, "angle": angle}, moved_to(offset, CUBE))
 
 
 def cube_at(centre):
@@ -277,15 +281,15 @@ def cube_at(centre):
     centre = np.array(centre, np.float64)
     beside = centre + ([0.0, 1.0, 0.0] if centre[1] == 0 else [1.0, 0.0, 0.0])
     return [(centre.tolist(), -0.25), ((-centre).tolist(), 3.75),
-            (beside.tolist(), 0.75)]
+            (beside.tolist(), 0.75)]@| CUBE turned cube_at @}
 
-
-TRANSFORMS = {
+@d Tabulate where the transforms put their shapes
+@{TRANSFORMS = {
     "translate": (
-        moved((1.0, 2.0, 3.0), sphere(0.5)),
+        moved_to((1.0, 2.0, 3.0), ball(0.5)),
         [((1, 2, 3), -0.5), ((1, 2, 4), 0.5), ((0, 0, 0), math.sqrt(14) - 0.5)]),
     "translate twice": (
-        moved((0.0, 2.0, 0.0), moved((1.0, 0.0, 0.0), sphere(0.5))),
+        moved_to((0.0, 2.0, 0.0), moved_to((1.0, 0.0, 0.0), ball(0.5))),
         [((1, 2, 0), -0.5), ((1, 0, 0), 1.5), ((-1, -2, 0), math.sqrt(20) - 0.5)]),
     "rotate about y": (turned((0, 1, 0), 90.0, (2, 0, 0)),
                        cube_at((0, 0, -2)) + [((2, 0, 0), 1.75 * S2)]),
@@ -295,13 +299,13 @@ TRANSFORMS = {
                                 cube_at((0, 2, 0))),
     "rotate backwards": (turned((0, 1, 0), -90.0, (2, 0, 0)), cube_at((0, 0, 2))),
     "scale": (
-        ("scale", {"factor": 2.0}, moved((1, 0, 0), sphere(0.5))),
+        ("scale", {"factor": 2.0}, moved_to((1, 0, 0), ball(0.5))),
         [((2, 0, 0), -1.0), ((4, 0, 0), 1.0), ((0, 0, 0), 1.0), ((2, 0, 1.5), 0.5)]),
     "non_uniform_scale": (
-        ("non_uniform_scale", {"factors": (2.0, 1.0, 0.5)}, sphere(1.0)),
+        ("non_uniform_scale", {"factors": (2.0, 1.0, 0.5)}, ball(1.0)),
         [((4, 0, 0), 0.5), ((0, 0, 0), -0.5), ((0, 3, 0), 1.0), ((1.9, 0, 0), -0.025),
          ((0, 0, 0.6), 0.1), ((0, 0, 1), 0.5)]),
-}@| CUBE turned cube_at TRANSFORMS @}
+}@| TRANSFORMS @}
 
 The non-uniform scale by $\mathbf f = (2, 1, \frac12)$ of the unit sphere
 is an ellipsoid of those semi-axes, measured by the node as
@@ -337,33 +341,40 @@ so that beyond the limit the outermost copy is the nearest.
           for a in np.radians(range(0, 360, 60))]
 FOLDS = {
     "mirror x": (
-        ("mirror", {"mirror_x": True}, moved((1.0, 0.3, 0.0), sphere(0.5))),
+        ("mirror", {"mirror_x": True}, moved_to((1.0, 0.3, 0.0), ball(0.5))),
         [((1, 0.3, 0), -0.5), ((-1, 0.3, 0), -0.5), ((-1, -0.3, 0), 0.1),
          ((1, 0.3, -1), 0.5)]),
     "mirror y and z": (
         ("mirror", {"mirror_x": False, "mirror_y": True, "mirror_z": True},
-         moved((1.0, 0.3, 0.4), sphere(0.5))),
+         moved_to((1.0, 0.3, 0.4), ball(0.5))),
         [((1, -0.3, -0.4), -0.5), ((1, 0.3, -0.4), -0.5), ((1, -0.3, 0.4), -0.5),
          ((-1, 0.3, 0.4), 1.5)]),
     "polar_repetition": (
-        ("polar_repetition", {"count": 6}, moved((2.0, 0.0, 0.0), sphere(0.5))),
+        ("polar_repetition", {"count": 6}, moved_to((2.0, 0.0, 0.0), ball(0.5))),
         [(c, -0.5) for c in SIXTHS]
         + [((0, 0, 2), math.sqrt(1 + (2 - S3) ** 2) - 0.5), ((0, 2, 0), 2 * S2 - 0.5),
            ((0, 0, 0), 1.5)]),
     "polar_repetition of four": (
-        ("polar_repetition", {"count": 4}, moved((2.0, 0.0, 0.0), sphere(0.5))),
+        ("polar_repetition", {"count": 4}, moved_to((2.0, 0.0, 0.0), ball(0.5))),
         [((0, 0, 2), -0.5), ((0, 0, -2), -0.5), ((-2, 0, 0), -0.5),
          ((S2, 0, S2), math.sqrt(8 - 4 * S2) - 0.5)]),
+}@| SIXTHS FOLDS @}
+
+The lattices put a copy at the centre of every cell, or of every cell
+within the limit.
+
+@d Tabulate where the lattices put their copies
+@{FOLDS.update({
     "infinite_repetition": (
-        ("infinite_repetition", {"spacing": (2.0, 3.0, 4.0)}, sphere(0.5)),
+        ("infinite_repetition", {"spacing": (2.0, 3.0, 4.0)}, ball(0.5)),
         [((2, 0, 0), -0.5), ((4, -3, 8), -0.5), ((1, 0, 0), 0.5), ((0, 1.5, 0), 1.0),
          ((0, 0, -8), -0.5), ((1, 1.5, 2), math.sqrt(7.25) - 0.5)]),
     "limited_repetition": (
         ("limited_repetition", {"spacing": (1.0, 1.0, 1.0), "limit": (1.0, 0.0, 2.0)},
-         sphere(0.25)),
+         ball(0.25)),
         [((1, 0, -2), -0.25), ((-1, 0, 2), -0.25), ((2.5, 0, 0), 1.25),
          ((0, 1, 0), 0.75), ((0, 0, 3), 0.75), ((3, 0, 3), S5 - 0.25)]),
-}
+})
 
 
 @@pytest.mark.parametrize("case", sorted(FOLDS))
@@ -373,7 +384,7 @@ def test_every_fold_puts_its_copies_where_its_definition_says(case):
 
 def test_the_table_holds_every_fold_of_the_library():
     folds = {d.id for d in LIBRARY if d.category == "replication"}
-    assert folds == {case.split()[0] for case in FOLDS}@| SIXTHS FOLDS @}
+    assert folds == {case.split()[0] for case in FOLDS}@}
 
 \section{Colours in closed form}
 \label{sec:truth-colours}
@@ -420,7 +431,7 @@ made once more with the shadows switched off.
 @{@@pytest.mark.parametrize("shadow_steps", [16, 0])
 def test_a_plane_lit_from_below_shows_only_its_ambient_light(gl, shadow_steps):
     albedo = (0.6, 0.4, 0.2)
-    compiled = scene(("material", {"colour": albedo, "specular": 1.0},
+    compiled = truth_scene(("material", {"colour": albedo, "specular": 1.0},
                       ("plane", {"normal": (0.0, 1.0, 0.0)})),
                      camera={"position": (0.0, 2.0, 4.0), "target": (0.0, 0.0, 0.0)},
                      lights=[("directional_light", {"direction": (0.0, 1.0, 0.0)})])
@@ -447,8 +458,8 @@ brightest pixel, by a margin.
 @d Check a sphere lit from the eye
 @{def test_a_sphere_lit_from_the_eye_is_brightest_at_its_centre(gl):
     albedo, specular, eye = np.array([0.4, 0.3, 0.2]), 0.3, (0.0, 0.0, 4.0)
-    compiled = scene(("material", {"colour": tuple(albedo), "specular": specular,
-                                   "shininess": 8.0}, sphere(1.0)),
+    glossy = {"colour": tuple(albedo), "specular": specular, "shininess": 8.0}
+    compiled = truth_scene(("material", glossy, ball(1.0)),
                      camera={"position": eye, "target": (0.0, 0.0, 0.0),
                              "fov_degrees": 40.0},
                      lights=[("point_light", {"position": eye, "intensity": 1.0})])
@@ -480,7 +491,7 @@ that slant, about $0.07$).
 
 
 def test_the_highlight_is_where_the_light_is_mirrored_into_the_eye(gl):
-    compiled = scene(("material", {"colour": (0.0, 0.0, 0.0), "specular": 1.0,
+    compiled = truth_scene(("material", {"colour": (0.0, 0.0, 0.0), "specular": 1.0,
                                    "shininess": 400.0}, ("plane", {})),
                      camera={"position": (0.0, 1.0, 4.0), "target": (0.0, 0.0, 0.0)},
                      lights=[("point_light", {"position": (0.0, 3.0, -4.0),
@@ -504,7 +515,7 @@ caught too.
 @d Check that the camera shows right as right and up as up
 @{def test_the_camera_shows_right_as_right_and_up_as_up(gl):
     width, height, tangent = 64, 48, math.tan(math.radians(22.5))
-    compiled = scene(moved((1.0, 0.5, 0.0), sphere(0.3)),
+    compiled = truth_scene(moved_to((1.0, 0.5, 0.0), ball(0.3)),
                      camera={"position": (0.0, 0.0, 5.0), "target": (0.0, 0.0, 0.0)})
     column = width / 2 + height / 2 * 1.0 / (5.0 * tangent) - 0.5
     row = height / 2 - height / 2 * 0.5 / (5.0 * tangent) - 0.5
@@ -516,17 +527,8 @@ caught too.
 
 The tests of this chapter are one file.
 
-@o tests/test_truth.py
-@{@<Imports of the tests against the truth@>
-
-
-@<Build a compiled scene from a tree of nodes@>
-
-
-@<Check both forms against a table of distances@>
-
-
-@<Tabulate the distances of the primitives@>
+@d Tabulate and test the distances of every node
+@{@<Tabulate the distances of the primitives@>
 
 @<Tabulate the distances of the primitives along the y axis@>
 
@@ -539,6 +541,9 @@ The tests of this chapter are one file.
 @<Check the materials that the operations pass on@>
 
 
+@<Place a small cube by a rotation@>
+
+
 @<Tabulate where the transforms put their shapes@>
 
 
@@ -547,8 +552,10 @@ The tests of this chapter are one file.
 
 @<Tabulate where the folds put their copies@>
 
+@<Tabulate where the lattices put their copies@>@}
 
-@<Render a scene with both renderers@>
+@d Test the colours of shading and the camera's pixels
+@{@<Render a scene with both renderers@>
 
 
 @<Check a plane lit only by its ambient light@>
@@ -560,7 +567,22 @@ The tests of this chapter are one file.
 @<Check that the highlight is where the mirror direction says@>
 
 
-@<Check that the camera shows right as right and up as up@>
+@<Check that the camera shows right as right and up as up@>@}
+
+@o tests/test_truth.py
+@{@<Imports of the tests against the truth@>
+
+
+@<Build a compiled scene from a tree of nodes@>
+
+
+@<Check both forms against a table of distances@>
+
+
+@<Tabulate and test the distances of every node@>
+
+
+@<Test the colours of shading and the camera's pixels@>
 @}
 
 \section{Mutation testing}
@@ -580,6 +602,18 @@ entry with the reason a user would care, so that it holds the bugs this
 project's chapters could plausibly contain, and it grows with each
 feature.
 
+The runner lives in the tangled package, beside the tree it copies; the
+repository holds that tree, the tests and the tools.
+
+@d Name the runner's folders and its error
+@{BUILD = Path(qde.__file__).resolve().parent.parent
+ROOT = BUILD.parent
+OUTPUT = BUILD / "bench"
+
+
+class MutationError(Exception):
+    """A mutation that cannot be made, or tests that fail without one."""@| BUILD ROOT OUTPUT MutationError @}
+
 @d The description of a mutation
 @{@@dataclass(frozen=True)
 class Mutation:
@@ -594,10 +628,10 @@ class Mutation:
     edits: tuple
 
 
-def bugs(family, tests, *entries):
+def family_bugs(family, tests, *entries):
     """The mutations (name, why, *edits) of one family, each run with tests."""
     return [Mutation(family, name, why, tests, tuple(edits))
-            for name, why, *edits in entries]@| Mutation bugs @}
+            for name, why, *edits in entries]@| Mutation family_bugs @}
 
 \subsection{Which tests run}
 
@@ -614,10 +648,10 @@ survives its set is a missing test in the chapter that the set belongs
 to, which is where the test is then added.
 
 @d Choose the tests that cover each family of mutations
-@{TRUTH = "build/tests/test_truth.py"
-NODE_TESTS = (TRUTH, "tests/test_library.py")
-COMPILER_TESTS = ("tests/test_compiler.py", TRUTH)
-SHADING_TESTS = (TRUTH, "tests/test_render.py", "tests/test_reference.py")
+@{TRUTH_TESTS = "build/tests/test_truth.py"
+NODE_TESTS = (TRUTH_TESTS, "tests/test_library.py")
+COMPILER_TESTS = ("tests/test_compiler.py", TRUTH_TESTS)
+SHADING_TESTS = (TRUTH_TESTS, "tests/test_render.py", "tests/test_reference.py")
 GRAPH_TESTS = ("tests/test_graph.py", "tests/test_scenes.py")
 STORAGE_TESTS = ("build/tests/test_writing_files.py",
                  "build/tests/test_hostile_files.py", "tests/test_scenes.py")
@@ -626,7 +660,7 @@ COMMAND_TESTS = ("build/tests/test_application.py",
                  "build/tests/test_animation_commands.py",
                  "-k", "not random_session and not killed_at_any_moment")
 CURVE_TESTS = ("build/tests/test_curves.py",)
-TIMELINE_TESTS = ("build/tests/test_timeline.py", "build/tests/test_animation.py")@| TRUTH NODE_TESTS COMPILER_TESTS SHADING_TESTS GRAPH_TESTS STORAGE_TESTS NUWEB_TESTS COMMAND_TESTS CURVE_TESTS TIMELINE_TESTS @}
+TIMELINE_TESTS = ("build/tests/test_timeline.py", "build/tests/test_animation.py")@| TRUTH_TESTS NODE_TESTS COMPILER_TESTS SHADING_TESTS GRAPH_TESTS STORAGE_TESTS NUWEB_TESTS COMMAND_TESTS CURVE_TESTS TIMELINE_TESTS @}
 
 The application's tests leave out the random session and the save
 killed at every moment, which take almost a minute between them; the
@@ -640,86 +674,90 @@ GLSL form and the numpy form at once: that is the bug that the
 comparisons between the forms cannot see.
 
 @d List the plausible bugs of the primitives
-@{def node(type_id):
+@{def node_file(type_id):
     return f"build/qde/nodes/{type_id}.json"
 
 
-PRIMITIVE_BUGS = bugs(
+PRIMITIVE_BUGS = family_bugs(
     "primitives", NODE_TESTS,
     ("sphere by its diameter", "every sphere is drawn at half its size",
-     (node("sphere"), "length(p) - radius", "length(p) - 0.5 * radius")),
+     (node_file("sphere"), "length(p) - radius", "length(p) - 0.5 * radius")),
     ("box without its inside", "the box is hollow to rays that start inside it",
-     (node("box"), " + min(max(q.x, max(q.y, q.z)), 0.0)", "")),
+     (node_file("box"), " + min(max(q.x, max(q.y, q.z)), 0.0)", "")),
     ("rounded box not shrunk first", "a rounded box is larger than its size says",
-     (node("rounded_box"), "abs(p) - half_size + r", "abs(p) - half_size")),
+     (node_file("rounded_box"), "abs(p) - half_size + r", "abs(p) - half_size")),
     ("torus standing up", "the ring lies in the xy plane instead of the ground's",
-     (node("torus"), "length(p.xz)", "length(p.xy)")),
+     (node_file("torus"), "length(p.xz)", "length(p.xy)")),
     ("cylinder with its sizes swapped", "radius and height trade places",
-     (node("cylinder"), "vec2(radius, half_height)", "vec2(half_height, radius)")),
+     (node_file("cylinder"), "vec2(radius, half_height)",
+      "vec2(half_height, radius)")),
     ("capsule with one half", "the capsule is half as long, off its centre",
-     (node("capsule"), "clamp(p.y, -half_height, half_height)",
+     (node_file("capsule"), "clamp(p.y, -half_height, half_height)",
       "clamp(p.y, 0.0, half_height)")),
     ("cone of half the height", "the cone's side is not where its base and apex are",
-     (node("cone"), "vec2(-radius, 2.0 * h)", "vec2(-radius, h)")),
+     (node_file("cone"), "vec2(-radius, 2.0 * h)", "vec2(-radius, h)")),
     ("plane with an unnormalised normal", "a plane moves with its normal's length",
-     (node("plane"), "dot(p, normalize(normal))", "dot(p, normal)")),
+     (node_file("plane"), "dot(p, normalize(normal))", "dot(p, normal)")),
     ("twist the other way", "the twisted box turns left where it should turn right",
-     (node("twisted_box"), "c * p.x - s * p.z", "c * p.x + s * p.z"),
-     (node("twisted_box"), "s * p.x + c * p.z", "-s * p.x + c * p.z")))@| node PRIMITIVE_BUGS @}
+     (node_file("twisted_box"), "c * p.x - s * p.z", "c * p.x + s * p.z"),
+     (node_file("twisted_box"), "s * p.x + c * p.z", "-s * p.x + c * p.z")))@| node_file PRIMITIVE_BUGS @}
 
 The operations' bugs include the three smooth-minimum bugs that the
-suite once missed, and bugs of the material an operation passes on.
+suite once missed, and bugs of the material an operation passes on or a
+material node gives.
 
 @d List the plausible bugs of the operations
-@{OPERATION_BUGS = bugs(
+@{OPERATION_BUGS = family_bugs(
     "operations", NODE_TESTS,
     ("smooth union without its correction", "the crease is not filled: a hard union",
-     (node("smooth_union"), " - h * h * k * 0.25", "")),
+     (node_file("smooth_union"), " - h * h * k * 0.25", "")),
     ("smooth union with twice the correction", "the blend bulges twice as far",
-     (node("smooth_union"), "h * h * k * 0.25", "h * h * k * 0.5")),
+     (node_file("smooth_union"), "h * h * k * 0.25", "h * h * k * 0.5")),
     ("smooth intersection with a linear blend", "a kink where the blend is smooth",
-     (node("smooth_intersection"), "h * h * k * 0.25", "h * k * 0.25")),
+     (node_file("smooth_intersection"), "h * h * k * 0.25", "h * k * 0.25")),
     ("smooth intersection made hard", "the edge of the intersection is not rounded",
-     (node("smooth_intersection"), "-smin(-first.x, -second.x, k)",
+     (node_file("smooth_intersection"), "-smin(-first.x, -second.x, k)",
       "max(first.x, second.x)")),
     ("smooth difference without its correction", "the cut has a sharp edge",
-     (node("smooth_difference"), " - h * h * k * 0.25", "")),
+     (node_file("smooth_difference"), " - h * h * k * 0.25", "")),
     ("difference the other way round", "a minus b shows b minus a",
-     (node("difference"), "max(first.x, -second.x)", "max(-first.x, second.x)")),
+     (node_file("difference"), "max(first.x, -second.x)", "max(-first.x, second.x)")),
     ("intersection as a union", "an intersection shows both shapes whole",
-     (node("intersection"), "first.x > second.x", "first.x < second.x")),
+     (node_file("intersection"), "first.x > second.x", "first.x < second.x")),
     ("smooth union's material always a's", "b is painted in a's colour",
-     (node("smooth_union"), "first.y if first.x < second.x else second.y",
-      "first.y")))@| OPERATION_BUGS @}
+     (node_file("smooth_union"), "first.y if first.x < second.x else second.y",
+      "first.y")),
+    ("material node without its material", "a coloured shape keeps the default grey",
+     (node_file("material"), "vec2(shape(p).x, material)", "shape(p)")))@| OPERATION_BUGS @}
 
 The transforms' bugs include the rotation that turns the other way in
 both forms, which the suite once missed.
 
 @d List the plausible bugs of the transforms and folds
-@{TRANSFORM_BUGS = bugs(
+@{TRANSFORM_BUGS = family_bugs(
     "transforms and folds", NODE_TESTS,
     ("rotation the other way", "every rotated shape turns left for right",
-     (node("rotate"), "- cross(k, p) * s", "+ cross(k, p) * s")),
+     (node_file("rotate"), "- cross(k, p) * s", "+ cross(k, p) * s")),
     ("rotation in radians", "an angle in degrees is read as radians",
-     (node("rotate"), "radians(angle)", "angle")),
+     (node_file("rotate"), "radians(angle)", "angle")),
     ("translation the other way", "a shape moved by +x lies at -x",
-     (node("translate"), "p - offset", "p + offset")),
+     (node_file("translate"), "p - offset", "p + offset")),
     ("scale without its distance", "a scaled shape's distance is off by the factor",
-     (node("scale"), "h.x * factor", "h.x")),
+     (node_file("scale"), "h.x * factor", "h.x")),
     ("non-uniform scale multiplied", "the shape shrinks where it should grow",
-     (node("non_uniform_scale"), "p / factors", "p * factors")),
+     (node_file("non_uniform_scale"), "p / factors", "p * factors")),
     ("mirror with x and z swapped", "the copy appears across the wrong plane",
-     (node("mirror"), "vec3(mirror_x, mirror_y, mirror_z)",
+     (node_file("mirror"), "vec3(mirror_x, mirror_y, mirror_z)",
       "vec3(mirror_z, mirror_y, mirror_x)")),
     ("polar repetition from the z axis", "the copies do not start at the child",
-     (node("polar_repetition"), "atan(p.z, p.x)", "atan(p.x, p.z)")),
+     (node_file("polar_repetition"), "atan(p.z, p.x)", "atan(p.x, p.z)")),
     ("polar repetition over half a turn", "twice the copies, half as far apart",
-     (node("polar_repetition"), "6.283185307179586 / float(count)",
+     (node_file("polar_repetition"), "6.283185307179586 / float(count)",
       "3.141592653589793 / float(count)")),
     ("infinite repetition by floor", "the copies sit at the corners of the cells",
-     (node("infinite_repetition"), "round(p / spacing)", "floor(p / spacing)")),
+     (node_file("infinite_repetition"), "round(p / spacing)", "floor(p / spacing)")),
     ("limited repetition one cell short", "the last row of copies is missing",
-     (node("limited_repetition"), "clamp(cell + corner * side, -limit, limit)",
+     (node_file("limited_repetition"), "clamp(cell + corner * side, -limit, limit)",
       "clamp(cell + corner * side, -limit, limit - 1.0)")))@| TRANSFORM_BUGS @}
 
 The compiler's bugs are in its folding of translations into the frame of
@@ -727,24 +765,25 @@ the point (Section~\ref{sec:origin}), its slots of parameters and its
 GLSL text for materials and switches.
 
 @d List the plausible bugs of the compiler
-@{def compiler(module):
+@{def compiler_file(module):
     return f"build/qde/compiler/{module}.py"
 
 
-COMPILER_BUGS = bugs(
+COMPILER_BUGS = family_bugs(
     "compiler", COMPILER_TESTS,
     ("folded frames moved the other way", "nested translations add up wrongly",
-     (compiler("topology"), "frames[fold.caller] - moved.get(fold.caller, 0.0)",
+     (compiler_file("topology"), "frames[fold.caller] - moved.get(fold.caller, 0.0)",
       "frames[fold.caller] + moved.get(fold.caller, 0.0)")),
     ("folded offset from the wrong end", "a moved shape is mirrored about the eye",
-     (compiler("topology"), "0.0 if fold.carries else move - frame",
+     (compiler_file("topology"), "0.0 if fold.carries else move - frame",
       "0.0 if fold.carries else frame - move")),
     ("one slot per parameter", "a vector parameter overwrites the next one",
-     (compiler("topology"), "first += entry.size", "first += 1")),
+     (compiler_file("topology"), "first += entry.size", "first += 1")),
     ("materials off by one in GLSL", "each shape shows its neighbour's material",
-     (compiler("glsl"), 'f"{reached.material}.0"', 'f"{reached.material - 1}.0"')),
+     (compiler_file("glsl"), 'f"{reached.material}.0"',
+      'f"{reached.material - 1}.0"')),
     ("switches inverted in GLSL", "a switch that is on acts as off on the GPU",
-     (compiler("glsl"), "({slots[0]} != 0.0)", "({slots[0]} == 0.0)")))@| compiler COMPILER_BUGS @}
+     (compiler_file("glsl"), "({slots[0]} != 0.0)", "({slots[0]} == 0.0)")))@| compiler_file COMPILER_BUGS @}
 
 The tracer's and the shading's bugs are made in both of their forms,
 the GLSL of the tracer and the reference renderer, where the comparison
@@ -753,153 +792,163 @@ the GLSL alone, as a check that the comparison itself still works. The
 camera's frame is shared by both renderers, so a bug in it is in both.
 
 @d List the plausible bugs of the tracer, the shading and the camera
-@{TRACER, REFERENCE = "build/qde/render/tracer.glsl", "build/qde/render/reference.py"
-CAMERA = "build/qde/render/camera.py"
-SHADING_BUGS = bugs(
+@{TRACER_FILE = "build/qde/render/tracer.glsl"
+REFERENCE_FILE = "build/qde/render/reference.py"
+CAMERA_FILE = "build/qde/render/camera.py"
+SHADING_BUGS = family_bugs(
     "tracer, shading and camera", SHADING_TESTS,
     ("highlight facing away", "the highlight appears where the eye cannot see it",
-     (TRACER, "dot(mirrored, -direction)", "dot(mirrored, direction)"),
-     (REFERENCE, '"ij,ij->i", mirrored, -directions[lit]',
+     (TRACER_FILE, "dot(mirrored, -direction)", "dot(mirrored, direction)"),
+     (REFERENCE_FILE, '"ij,ij->i", mirrored, -directions[lit]',
       '"ij,ij->i", mirrored, directions[lit]')),
     ("ambient sky upside down", "ground takes the horizon's colour as its ambient",
-     (TRACER, "0.5 + 0.5 * n.y", "0.5 - 0.5 * n.y"),
-     (REFERENCE, "(0.5 + 0.5 * normals[:, 1:2])", "(0.5 - 0.5 * normals[:, 1:2])")),
+     (TRACER_FILE, "0.5 + 0.5 * n.y", "0.5 - 0.5 * n.y"),
+     (REFERENCE_FILE, "(0.5 + 0.5 * normals[:, 1:2])",
+      "(0.5 - 0.5 * normals[:, 1:2])")),
     ("lights shine through from behind", "a light below the ground darkens it",
-     (TRACER, "if (diffuse <= 0.0) {", "if (diffuse <= -2.0) {"),
-     (REFERENCE, "lit = diffuse > 0.0", "lit = diffuse > -2.0")),
+     (TRACER_FILE, "if (diffuse <= 0.0) {", "if (diffuse <= -2.0) {"),
+     (REFERENCE_FILE, "lit = diffuse > 0.0", "lit = diffuse > -2.0")),
     ("gamma applied the wrong way", "every picture is too dark",
-     (TRACER, "vec3(1.0 / render_gamma)", "vec3(render_gamma)"),
-     (REFERENCE, "** (1.0 / shading.gamma)", "** shading.gamma")),
+     (TRACER_FILE, "vec3(1.0 / render_gamma)", "vec3(render_gamma)"),
+     (REFERENCE_FILE, "** (1.0 / shading.gamma)", "** shading.gamma")),
     ("hit test without the footprint", "far surfaces take more steps (GLSL only)",
-     (TRACER, "if (d <= render_epsilon * t) {", "if (d <= render_epsilon) {")),
+     (TRACER_FILE, "if (d <= render_epsilon * t) {", "if (d <= render_epsilon) {")),
+    ("sun from the wrong side", "a directional light shines from where it points to",
+     ("build/qde/render/lighting.py", "-shines / np.linalg.norm(shines)",
+      "shines / np.linalg.norm(shines)")),
     ("mirrored camera", "the picture shows left as right",
-     (CAMERA, "np.cross(forward, np.asarray(camera.up, np.float64))",
+     (CAMERA_FILE, "np.cross(forward, np.asarray(camera.up, np.float64))",
       "np.cross(np.asarray(camera.up, np.float64), forward)")),
     ("field of view doubled", "the picture shows twice the angle it should",
-     (CAMERA, "np.radians(camera.fov_degrees) / 2.0",
+     (CAMERA_FILE, "np.radians(camera.fov_degrees) / 2.0",
       "np.radians(camera.fov_degrees)")),
     ("aspect by the width", "a wide picture is squashed",
-     (TRACER, "/ render_resolution.y;", "/ render_resolution.x;"),
-     (REFERENCE, "(2.0 * x - width) / height, (2.0 * y - height) / height",
-      "(2.0 * x - width) / width, (2.0 * y - height) / width")))@| TRACER REFERENCE CAMERA SHADING_BUGS @}
+     (TRACER_FILE, "/ render_resolution.y;", "/ render_resolution.x;"),
+     (REFERENCE_FILE, "(2.0 * x - width) / height, (2.0 * y - height) / height",
+      "(2.0 * x - width) / width, (2.0 * y - height) / width")))@| TRACER_FILE REFERENCE_FILE CAMERA_FILE SHADING_BUGS @}
 
 The rules of the graph and of the scene tree keep a project sound; a rule
 that is not enforced lets a user make a graph that cannot be compiled or
 a tree that loses scenes.
 
 @d List the plausible bugs of the graph and scene rules
-@{GRAPH, SCENES = "build/qde/model/graph.py", "build/qde/model/scenes.py"
-GRAPH_BUGS = bugs(
+@{GRAPH_FILE, SCENES_FILE = "build/qde/model/graph.py", "build/qde/model/scenes.py"
+GRAPH_BUGS = family_bugs(
     "graph and scene rules", GRAPH_TESTS,
     ("cycles accepted", "a connection closes a loop and the compiler never ends",
-     (GRAPH, "if self._feeds(target, source):", "if False:")),
+     (GRAPH_FILE, "if self._feeds(target, source):", "if False:")),
     ("ports matched by name", "no shape can be connected to anything",
-     (GRAPH, "if giver.definition.output != port.type:",
+     (GRAPH_FILE, "if giver.definition.output != port.type:",
       "if giver.definition.output != port.name:")),
     ("one-connection ports take many", "a second shape silently replaces the first",
-     (GRAPH, "if not port.many and self.connections_into(target, input):",
+     (GRAPH_FILE, "if not port.many and self.connections_into(target, input):",
       "if port.many and self.connections_into(target, input):")),
     ("a scene moved below itself", "the scene and its children vanish from the tree",
-     (SCENES, "        above = parent\n", "        above = parent._parent\n")),
+     (SCENES_FILE, "        above = parent\n", "        above = parent._parent\n")),
     ("a deleted scene's children keep their names", "names stay taken by lost scenes",
-     (SCENES, "in self._scene_and_below(scene):\n            del self._named",
-      "in [scene]:\n            del self._named")))@| GRAPH SCENES GRAPH_BUGS @}
+     (SCENES_FILE, "in self._scene_and_below(scene):\n            del self._named",
+      "in [scene]:\n            del self._named")))@| GRAPH_FILE SCENES_FILE GRAPH_BUGS @}
 
 Storage must keep what a user saved, whole, across a crash: the first of
 these bugs is the one the suite once missed.
 
 @d List the plausible bugs of storage
-@{FILES, PROJECT = "build/qde/storage/files.py", "build/qde/model/project.py"
-STORAGE_BUGS = bugs(
+@{FILES_FILE, PROJECT_FILE = "build/qde/storage/files.py", "build/qde/model/project.py"
+STORAGE_BUGS = family_bugs(
     "storage", STORAGE_TESTS,
     ("save without fsync", "a crash after saving can leave an empty project file",
-     (FILES, "os.fsync(file.fileno())", "pass")),
+     (FILES_FILE, "os.fsync(file.fileno())", "pass")),
     ("folder not synced", "a crash can forget that the new file replaced the old",
-     (FILES, "_sync_folder(target.parent)", "pass")),
+     (FILES_FILE, "_sync_folder(target.parent)", "pass")),
     ("saved file unreadable by others", "the file's mode is that of a temporary file",
-     (FILES, "os.chmod(temporary, mode)", "pass")),
+     (FILES_FILE, "os.chmod(temporary, mode)", "pass")),
     ("temporary file elsewhere", "the rename crosses file systems and is not atomic",
-     (FILES, "suffix=\".tmp\", dir=target.parent)", "suffix=\".tmp\")")),
+     (FILES_FILE, "suffix=\".tmp\", dir=target.parent)", "suffix=\".tmp\")")),
     ("future versions accepted", "a newer file is read as if it were understood",
-     (PROJECT, 'field("version").choice(1, 2)', 'field("version").choice(1, 2, 3)')),
+     (PROJECT_FILE, 'field("version").choice(1, 2)',
+      'field("version").choice(1, 2, 3)')),
     ("saved as version 1", "a saved film cannot be opened again",
-     (PROJECT, '{"version": 2, "timeline"', '{"version": 1, "timeline"')))@| FILES PROJECT STORAGE_BUGS @}
+     (PROJECT_FILE, '{"version": 2, "timeline"', '{"version": 1, "timeline"')))@| FILES_FILE PROJECT_FILE STORAGE_BUGS @}
 
 The nuweb tool lies outside \texttt{build/}; its bugs are made in the
 copy of \texttt{tools/nuweb.py} that the mutation's checkout holds, and
 its own tests run the copy.
 
 @d List the plausible bugs of the nuweb tool
-@{NUWEB = "tools/nuweb.py"
-NUWEB_BUGS = bugs(
+@{NUWEB_FILE = "tools/nuweb.py"
+NUWEB_BUGS = family_bugs(
     "the nuweb tool", NUWEB_TESTS,
     ("uses lose their column", "tangled Python loses its fragments' indentation",
-     (NUWEB, "return prefix + ' ' * line[0]", "return prefix")),
+     (NUWEB_FILE, "return prefix + ' ' * line[0]", "return prefix")),
     ("unchanged files rewritten", "each tangle touches every file; make redoes all",
-     (NUWEB, "        if not always_replace:\n", "        if always_replace:\n")),
+     (NUWEB_FILE, "        if not always_replace:\n",
+      "        if always_replace:\n")),
     ("a doubled escape kept double", "every @@@@ in the code comes out as @@@@",
-     (NUWEB, "out.append(Token('@@', esc, shown_name, line))",
-      "out.append(Token('@@', esc + esc, shown_name, line))")))@| NUWEB NUWEB_BUGS @}
+     (NUWEB_FILE, "out.append(Token('@@', esc, shown_name, line))",
+      "out.append(Token('@@', esc + esc, shown_name, line))")))@| NUWEB_FILE NUWEB_BUGS @}
 
 The editor's commands must undo to exactly the state before them,
 whatever was merged into them.
 
 @d List the plausible bugs of the editor's commands
-@{COMMANDS = "build/qde/app/commands.py"
-COMMAND_BUGS = bugs(
+@{COMMANDS_FILE = "build/qde/app/commands.py"
+COMMAND_BUGS = family_bugs(
     "editor commands", COMMAND_TESTS,
     ("undoing a delete loses the connections", "deleted nodes come back unconnected",
-     (COMMANDS, "graph.connect(c.source, c.target, c.input, index)", "pass")),
+     (COMMANDS_FILE, "graph.connect(c.source, c.target, c.input, index)", "pass")),
     ("a merged edit redoes its first step", "redo after a drag gives back its start",
-     (COMMANDS, "        self.value = later.value\n        return True",
+     (COMMANDS_FILE, "        self.value = later.value\n        return True",
       "        return True")),
     ("merged moves forget where they started", "undo of a drag moves a node half way",
-     (COMMANDS, "self._before.setdefault(node_id, position)",
+     (COMMANDS_FILE, "self._before.setdefault(node_id, position)",
       "self._before[node_id] = position")),
     ("a restored connection goes last", "undo of a disconnect reorders the lights",
-     (COMMANDS, "                                 self._index)",
-      "                                 None)")))@| COMMANDS COMMAND_BUGS @}
+     (COMMANDS_FILE, "                                 self._index)",
+      "                                 None)")))@| COMMANDS_FILE COMMAND_BUGS @}
 
 The curves of the animation are pure functions of time and their keys.
 
 @d List the plausible bugs of the curves
-@{CURVES = "build/qde/model/curves.py"
-CURVE_BUGS = bugs(
+@{CURVES_FILE = "build/qde/model/curves.py"
+CURVE_BUGS = family_bugs(
     "curves", CURVE_TESTS,
     ("linear keys run backwards", "a linear move starts at its end",
-     (CURVES, "start.value + (end.value - start.value) * fraction",
+     (CURVES_FILE, "start.value + (end.value - start.value) * fraction",
       "end.value + (start.value - end.value) * fraction")),
     ("uneven keys weighted the other way", "a smooth curve bends at the wrong key",
-     (CURVES, "w1, w2 = 2 * h1 + h0, h1 + 2 * h0", "w1, w2 = h1 + 2 * h0, 2 * h1 + h0")),
+     (CURVES_FILE, "w1, w2 = 2 * h1 + h0, h1 + 2 * h0",
+      "w1, w2 = h1 + 2 * h0, 2 * h1 + h0")),
     ("a turning key not flat", "a smooth curve runs past its peak",
-     (CURVES, "            slopes.append(0.0)", "            slopes.append(before)")),
+     (CURVES_FILE, "            slopes.append(0.0)",
+      "            slopes.append(before)")),
     ("a loop measured from zero", "a loop jumps when its first key is not at 0",
-     (CURVES, "first + (time - first) % (last - first)",
+     (CURVES_FILE, "first + (time - first) % (last - first)",
       "first + (time - first) % last")),
     ("a Hermite basis without its constant", "smooth curves start from nothing",
-     (CURVES, "(2 * s3 - 3 * s2 + 1) * v0", "(2 * s3 - 3 * s2) * v0")),
+     (CURVES_FILE, "(2 * s3 - 3 * s2 + 1) * v0", "(2 * s3 - 3 * s2) * v0")),
     ("a constant key holds the next value", "a step comes one key early",
-     (CURVES, "return start.value\n        span", "return end.value\n        span")))@| CURVES CURVE_BUGS @}
+     (CURVES_FILE, "return start.value\n        span",
+      "return end.value\n        span")))@| CURVES_FILE CURVE_BUGS @}
 
 The time line decides which scene is seen when, and at what scene time.
 
 @d List the plausible bugs of the time line
-@{TIMELINE = "build/qde/model/timeline.py"
-TIMELINE_BUGS = bugs(
+@{TIMELINE_FILE = "build/qde/model/timeline.py"
+TIMELINE_BUGS = family_bugs(
     "time line", TIMELINE_TESTS,
     ("a clip shows its end", "two clips claim the same frame at a cut",
-     (TIMELINE, "return self.start <= time < self.end",
+     (TIMELINE_FILE, "return self.start <= time < self.end",
       "return self.start <= time <= self.end")),
     ("offset subtracted", "a clip that starts later in its scene starts earlier",
-     (TIMELINE, "time - self.start + self.offset",
+     (TIMELINE_FILE, "time - self.start + self.offset",
       "time - self.start - self.offset")),
     ("bars counted from zero", "the transport shows bar 0 at the start",
-     (TIMELINE, "return bar + 1, beat + 1", "return bar, beat + 1")),
+     (TIMELINE_FILE, "return bar + 1, beat + 1", "return bar, beat + 1")),
     ("overlap tested against the start", "a clip may be dropped over another's end",
-     (TIMELINE, "other.start < clip.end", "other.start < clip.start")),
+     (TIMELINE_FILE, "other.start < clip.end", "other.start < clip.start")),
     ("snap rounds down", "a key dragged just before a beat snaps to the one before",
-     (TIMELINE, "round(time / length) * length",
-      "math.floor(time / length) * length")))@| TIMELINE TIMELINE_BUGS @}
+     (TIMELINE_FILE, "round(time / length) * length",
+      "math.floor(time / length) * length")))@| TIMELINE_FILE TIMELINE_BUGS @}
 
 \subsection{The runner}
 
@@ -964,7 +1013,7 @@ mutations (by the start of their names) can be run alone while a test
 is written; only a run of the whole table writes its results.
 
 @d Run the mutations and record what survived
-@{def run(mutations, limit=600):
+@{def run_mutations(mutations, limit=600):
     """The rows (mutation, outcome, seconds) of running mutations."""
     with tempfile.TemporaryDirectory(prefix="qde-mutate-") as folder:
         clean = Path(folder) / "clean"
@@ -985,13 +1034,13 @@ is written; only a run of the whole table writes its results.
             rows.append((mutation, result, seconds))
             print(f"{number:3d} {result:8s} {seconds:5.1f} s  {mutation.name}",
                   flush=True)
-    return rows@| run @}
+    return rows@| run_mutations @}
 
 The results are a CSV file, one row per mutation, and a \LaTeX{} file
 with the score and one table per family, which this chapter shows.
 \texttt{make mutate} keeps a copy of the \LaTeX{} file in
 \texttt{chapters/mutate-results.tex}, so that the thesis can be typeset
-without the quarter of an hour the run takes; the file says when and on
+without the minutes that the run takes; the file says when and on
 what machine it was measured.
 
 @d Write the rows of the mutations and their table
@@ -1012,13 +1061,22 @@ what machine it was measured.
              f"\\newcommand{{\\mutateMachine}}{{{os.cpu_count()} cores, "
              f"{processor()}}}",
              f"\\newcommand{{\\mutateMinutes}}{{{seconds / 60.0:.0f}}}"]
-    for family in dict.fromkeys(m.family for m, _, _ in rows):
-        lines += ["\\begin{center}\\small", "\\begin{tabular}{lrr}", "\\toprule",
+    lines += ["\\newcommand{\\mutateTables}{%", *family_tables(rows), "}"]
+    write_file(OUTPUT / "mutate.tex", "\n".join(lines) + "\n")
+
+
+def family_tables(rows):
+    """One small table per family of mutations, two side by side."""
+    lines = []
+    for number, family in enumerate(dict.fromkeys(m.family for m, _, _ in rows)):
+        lines += ["\\begin{minipage}[t]{0.49\\textwidth}\\centering\\footnotesize",
+                  "\\begin{tabular}{p{4.5cm}rr}", "\\toprule",
                   f"\\multicolumn{{3}}{{l}}{{\\emph{{{family}}}}}\\\\", "\\midrule"]
         lines += [f"{m.name} & {result} & {s:.1f}\\,s\\\\"
                   for m, result, s in rows if m.family == family]
-        lines += ["\\bottomrule", "\\end{tabular}", "\\end{center}"]
-    write_file(OUTPUT / "mutate.tex", "\n".join(lines) + "\n")@| write_results @}
+        lines += ["\\bottomrule", "\\end{tabular}", "\\end{minipage}"]
+        lines.append("\\hfill" if number % 2 == 0 else "\\par\\medskip")
+    return lines@| write_results family_tables @}
 
 @d Run the table of mutations from the command line
 @{MUTATIONS = (PRIMITIVE_BUGS + OPERATION_BUGS + TRANSFORM_BUGS + COMPILER_BUGS
@@ -1035,7 +1093,7 @@ def main(arguments=None):
         raise SystemExit(f"mutate: no mutation is called {' or '.join(names)}")
     start = time.perf_counter()
     try:
-        rows = run(chosen)
+        rows = run_mutations(chosen)
     except MutationError as error:
         raise SystemExit(f"mutate: {error}") from None
     seconds = time.perf_counter() - start
@@ -1048,25 +1106,10 @@ def main(arguments=None):
         print(f"mutate: wrote {OUTPUT / 'mutate.csv'} and {OUTPUT / 'mutate.tex'}")
     return 1 if survivors else 0@| MUTATIONS main @}
 
-@o qde/bench/mutate.py
-@{@<Imports of the mutation runner@>
+The table is the bugs of every family, in the order of the chapters.
 
-BUILD = Path(qde.__file__).resolve().parent.parent
-ROOT = BUILD.parent
-OUTPUT = BUILD / "bench"
-
-
-class MutationError(Exception):
-    """A mutation that cannot be made, or tests that fail without one."""
-
-
-@<The description of a mutation@>
-
-
-@<Choose the tests that cover each family of mutations@>
-
-
-@<List the plausible bugs of the primitives@>
+@d List the plausible bugs of every family
+@{@<List the plausible bugs of the primitives@>
 
 
 @<List the plausible bugs of the operations@>
@@ -1096,7 +1139,22 @@ class MutationError(Exception):
 @<List the plausible bugs of the curves@>
 
 
-@<List the plausible bugs of the time line@>
+@<List the plausible bugs of the time line@>@}
+
+@o qde/bench/mutate.py
+@{@<Imports of the mutation runner@>
+
+
+@<Name the runner's folders and its error@>
+
+
+@<The description of a mutation@>
+
+
+@<Choose the tests that cover each family of mutations@>
+
+
+@<List the plausible bugs of every family@>
 
 
 @<Make a checkout with a mutation in place@>
@@ -1117,3 +1175,87 @@ class MutationError(Exception):
 if __name__ == "__main__":
     sys.exit(main())
 @}
+
+\subsection{What the mutations found}
+\label{sec:mutation-results}
+
+\input{chapters/mutate-results.tex}
+
+The first run of the table, when these tests were written, killed 60 of
+its then 68 mutations. Each of the eight survivors taught something, and
+each is now killed:
+\begin{itemize}
+\item \emph{Limited repetition one cell short}, first made in the clamp
+  that finds the point's cell: the node searches the neighbouring cells
+  within the limit as well, and so restores the missing copy. The
+  mutation changed nothing a user sees (an \emph{equivalent} mutation);
+  the table now makes the bug in the clamp of the neighbours, which the
+  tests kill.
+\item \emph{Folded frames moved the other way}: no test put a translation
+  inside another, where the compiler's frames add up; the transforms'
+  table now does (\texttt{translate twice}).
+\item \emph{Lights shine through from behind}: the plane under a light
+  from below was kept dark by its own shadow, not by the test of the
+  normal against the light; the test now runs with shadows off as well.
+\item \emph{A scene moved below itself}: the tests refused a move below
+  a child, never one into the scene itself; now they do.
+\item \emph{Temporary file elsewhere}: the test of the order of writes
+  did not say where the temporary file lies; a file made in another
+  folder is renamed across file systems, which is not atomic. The test
+  now records the folder.
+\item \emph{A merged edit undoes to its last step}, first made in where
+  the value before an edit is kept: the command runs again only on redo,
+  after undo has put the first value back, so it was equivalent. The bug
+  that replaced it, a merged edit that redoes its first step, survived
+  too: no test redid a drag. The drag test now redoes both drags.
+\item \emph{Smooth keys overshoot}, first made by removing the clamp of
+  the smooth interpolation: the Fritsch--Butland slopes never overshoot,
+  so the clamp guards only against rounding and the mutation was
+  equivalent. Two bugs of the slopes replaced it, and were killed.
+\item \emph{Snap rounds down}: the test snapped only times that round
+  down; it now snaps one that rounds up.
+\end{itemize}
+The five bugs that the suite once missed (the introduction of this
+chapter) are in the table too: the two of the smooth union, the one of
+the smooth difference, the rotation the other way and the save without
+\texttt{fsync}; the tests against the truth and the recorded order of
+writes kill each of them.
+
+The last run, of \mutateWhen{} on \mutateMachine, killed \mutateKilled{}
+of \mutateTotal{} mutations in \mutateMinutes{} minutes (the seconds of
+each mutation include copying the tree and starting pytest):
+
+\mutateTables
+
+\section{Weak tests}
+\label{sec:weak-tests}
+
+The same search through the suite found tests that could hardly fail.
+Each is strengthened, or says in a comment why it is enough:
+\begin{itemize}
+\item The command line's picture was checked to have a spread of
+  colours (\texttt{std > 10}), and its debug view to have one saturated
+  pixel; both are now compared pixel by pixel with the picture that the
+  renderer draws in the test's own process.
+\item The tracer program was checked to have a name greater than 0; it is
+  now checked to be linked, to hold the scene's parameters and the
+  tracer's uniforms, and to be gone after \texttt{delete}.
+\item The render benchmark's test asserted only that its module constant
+  \texttt{RUNS} is at least 3; it now counts the frames drawn for each
+  configuration.
+\item Every exact node was allowed 2\,\% of points with a gradient that
+  is not of length 1; no point of the 5000 fails, and now at most 5 may.
+\item The limited repetition was checked against itself with another
+  limit; it is now checked against nine boxes whose distances the test
+  computes from the box's formula.
+\item The compiler's layout of parameters and its empty input were
+  checked as text of the generated GLSL only; the text stays (it is the
+  contract with the renderer, which uploads the array by slot), and the
+  GLSL is now also evaluated at points.
+\item The test that primitives are negative at one point and positive at
+  another is replaced by the tables of Section~\ref{sec:truth-distances}.
+\item The spread of colours that the view and the bundled scenes are
+  checked for stays, with a comment: it only rules out that two blank
+  pictures agree, and the pictures themselves are compared exactly.
+\end{itemize}
+
