@@ -352,7 +352,7 @@ FOLDS = {
     "polar_repetition": (
         ("polar_repetition", {"count": 6}, moved_to((2.0, 0.0, 0.0), ball(0.5))),
         [(c, -0.5) for c in SIXTHS]
-        + [((0, 0, 2), math.sqrt(1 + (2 - S3) ** 2) - 0.5), ((0, 2, 0), 2 * S2 - 0.5),
+        + [((0, 0, 2), math.sqrt(1 + (2 - S3) ** 2) - 0.5), ((2, 1, 0), 0.5),
            ((0, 0, 0), 1.5)]),
     "polar_repetition of four": (
         ("polar_repetition", {"count": 4}, moved_to((2.0, 0.0, 0.0), ball(0.5))),
@@ -361,7 +361,10 @@ FOLDS = {
 }@| SIXTHS FOLDS @}
 
 The lattices put a copy at the centre of every cell, or of every cell
-within the limit.
+within the limit; a child off its cell's centre has its nearest copy in
+the neighbouring cell, which the node must search: at $x = -0.9$ the
+nearest copy of a sphere placed at $x = 0.8$ is the one at $-1.2$, in the
+cell beside the point's own.
 
 @d Tabulate where the lattices put their copies
 @{FOLDS.update({
@@ -369,6 +372,11 @@ within the limit.
         ("infinite_repetition", {"spacing": (2.0, 3.0, 4.0)}, ball(0.5)),
         [((2, 0, 0), -0.5), ((4, -3, 8), -0.5), ((1, 0, 0), 0.5), ((0, 1.5, 0), 1.0),
          ((0, 0, -8), -0.5), ((1, 1.5, 2), math.sqrt(7.25) - 0.5)]),
+    "infinite_repetition off the centre": (
+        ("infinite_repetition", {"spacing": (2.0, 2.0, 2.0)},
+         moved_to((0.8, 0.0, 0.0), ball(0.5))),
+        [((-1.2, 0, 0), -0.5), ((-0.9, 0, 0), -0.2), ((0.8, 0, 2), -0.5),
+         ((2.8, 0, 0), -0.5), ((-0.2, 0, 0), 0.5)]),
     "limited_repetition": (
         ("limited_repetition", {"spacing": (1.0, 1.0, 1.0), "limit": (1.0, 0.0, 2.0)},
          ball(0.25)),
@@ -754,11 +762,11 @@ both forms, which the suite once missed.
     ("polar repetition over half a turn", "twice the copies, half as far apart",
      (node_file("polar_repetition"), "6.283185307179586 / float(count)",
       "3.141592653589793 / float(count)")),
-    ("infinite repetition by floor", "the copies sit at the corners of the cells",
-     (node_file("infinite_repetition"), "round(p / spacing)", "floor(p / spacing)")),
+    ("infinite repetition searching the wrong side", "an off-centre copy is lost",
+     (node_file("infinite_repetition"), "side = step(0.0, q)", "side = step(q, 0.0)")),
     ("limited repetition one cell short", "the last row of copies is missing",
-     (node_file("limited_repetition"), "clamp(cell + corner * side, -limit, limit)",
-      "clamp(cell + corner * side, -limit, limit - 1.0)")))@| TRANSFORM_BUGS @}
+     (node_file("limited_repetition"), "clamp(first + vec3(i, j, k), -limit, limit)",
+      "clamp(first + vec3(i, j, k), -limit, limit - 1.0)")))@| TRANSFORM_BUGS @}
 
 The compiler's bugs are in its folding of translations into the frame of
 the point (Section~\ref{sec:origin}), its slots of parameters and its
@@ -1189,8 +1197,8 @@ each is now killed:
   that finds the point's cell: the node searches the neighbouring cells
   within the limit as well, and so restores the missing copy. The
   mutation changed nothing a user sees (an \emph{equivalent} mutation);
-  the table now makes the bug in the clamp of the neighbours, which the
-  tests kill.
+  the table now makes the bug in the clamp of the cells searched, which
+  the tests kill.
 \item \emph{Folded frames moved the other way}: no test put a translation
   inside another, where the compiler's frames add up; the transforms'
   table now does (\texttt{translate twice}).
