@@ -763,7 +763,8 @@ both forms, which the suite once missed.
      (node_file("polar_repetition"), "6.283185307179586 / float(count)",
       "3.141592653589793 / float(count)")),
     ("infinite repetition searching the wrong side", "an off-centre copy is lost",
-     (node_file("infinite_repetition"), "side = step(0.0, q)", "side = step(q, 0.0)")),
+     (node_file("infinite_repetition"), "side = step(0.0, q)",
+      "side = step(q, 0.0)")),
     ("limited repetition one cell short", "the last row of copies is missing",
      (node_file("limited_repetition"), "clamp(first + vec3(i, j, k), -limit, limit)",
       "clamp(first + vec3(i, j, k), -limit, limit - 1.0)")))@| TRANSFORM_BUGS @}
