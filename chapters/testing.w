@@ -5,13 +5,14 @@ The tests of the earlier chapters compare QDE with itself: the GLSL form
 of a node with its numpy form, the GL renderer with the reference
 renderer, a node with the same node at other parameter values. Such a
 test catches a bug in one of two forms, and it is blind to a bug made in
-both. When the suite was tried against plausible bugs made one at a time
-in the tangled code, 5 of 28 went unnoticed for exactly that reason
-(\texttt{issues show 15}): the smooth union without its correction term
-or with another constant in it, the smooth difference without its
-correction, a rotation turning the other way, and a save without its
-\texttt{fsync}. Every one of them changes what a user sees or keeps,
-and the forms, changing together, kept agreeing.
+both. When the suite was once tried, by hand, against 28 plausible bugs
+made one at a time in the tangled code, five went unnoticed. Four of
+them for exactly that reason: the smooth union without its correction
+term or with another constant in it, the smooth difference without its
+correction, and a rotation turning the other way, each made in both
+forms, which kept agreeing. The fifth, a save without its
+\texttt{fsync}, because no test looked at what a save does in what
+order. Every one of them changes what a user sees or keeps.
 
 This chapter adds what compares QDE with something outside it. First,
 values derived by hand from each definition: distances at chosen points
@@ -1190,8 +1191,8 @@ if __name__ == "__main__":
 
 \input{chapters/mutate-results.tex}
 
-The first run of the table, when these tests were written, killed 60 of
-its then 68 mutations. Each of the eight survivors taught something, and
+The first run of the table, on 17 December 2026 when these tests were
+written, killed 60 of its then 68 mutations. Each of the eight survivors taught something, and
 each is now killed:
 \begin{itemize}
 \item \emph{Limited repetition one cell short}, first made in the clamp
