@@ -27,9 +27,11 @@
 @i chapters/timeline.w
 @i chapters/animation-editor.w
 @i chapters/player.w
+@i chapters/shadertoy.w
 
 % One bibliography for the whole thesis; each part of the story brings its own entries.
 \begin{thebibliography}{99}
+\addcontentsline{toc}{chapter}{\bibname}
 \InputIfFileExists{chapters/bib-intro.tex}{}{}
 \InputIfFileExists{chapters/bib-model.tex}{}{}
 \InputIfFileExists{chapters/bib-render.tex}{}{}
@@ -40,6 +42,7 @@
 \InputIfFileExists{chapters/bib-animation-editor.tex}{}{}
 \InputIfFileExists{chapters/bib-curves.tex}{}{}
 \InputIfFileExists{chapters/bib-player.tex}{}{}
+\InputIfFileExists{chapters/bib-shadertoy.tex}{}{}
 \end{thebibliography}
 
 \appendix
@@ -62,6 +65,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-timeline.w
 @i chapters/appendix-animation-editor.w
 @i chapters/appendix-player.w
+@i chapters/appendix-shadertoy.w
 
 \chapter{Indices}
 \label{chap:indices}
