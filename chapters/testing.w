@@ -916,6 +916,22 @@ COMMAND_BUGS = family_bugs(
      (COMMANDS_FILE, "                                 self._index)",
       "                                 None)")))@| COMMANDS_FILE COMMAND_BUGS @}
 
+The Shadertoy exporter (Chapter~\ref{chap:shadertoy}) must write a shader
+that draws what QDE draws, from the scene time that the user chose.
+
+@d List the plausible bugs of the Shadertoy exporter
+@{EXPORTER_FILE = "build/qde/app/shadertoy.py"
+EXPORTER_BUGS = family_bugs(
+    "Shadertoy exporter", ("build/tests/test_shadertoy.py",),
+    ("the export starts at time 0", "an excerpt of a film plays from its beginning",
+     (EXPORTER_FILE, "qde_setup(iResolution.xy, START + iTime);",
+      "qde_setup(iResolution.xy, iTime);")),
+    ("values written with four digits", "the exported scene is not quite the scene",
+     (EXPORTER_FILE, 'text = f"{number:.9g}"', 'text = f"{number:.4g}"')),
+    ("a moving difference turned around", "an animated offset moves the other way",
+     (EXPORTER_FILE, 'f"({_scalar(x)} - {_scalar(y)})"',
+      'f"({_scalar(y)} - {_scalar(x)})"')))@| EXPORTER_FILE EXPORTER_BUGS @}
+
 The curves of the animation are pure functions of time and their keys.
 
 @d List the plausible bugs of the curves
@@ -1091,7 +1107,7 @@ def family_tables(rows):
 @d Run the table of mutations from the command line
 @{MUTATIONS = (PRIMITIVE_BUGS + OPERATION_BUGS + TRANSFORM_BUGS + COMPILER_BUGS
              + SHADING_BUGS + GRAPH_BUGS + STORAGE_BUGS + NUWEB_BUGS + COMMAND_BUGS
-             + CURVE_BUGS + TIMELINE_BUGS)
+             + EXPORTER_BUGS + CURVE_BUGS + TIMELINE_BUGS)
 
 
 def main(arguments=None):
@@ -1144,6 +1160,9 @@ The table is the bugs of every family, in the order of the chapters.
 
 
 @<List the plausible bugs of the editor's commands@>
+
+
+@<List the plausible bugs of the Shadertoy exporter@>
 
 
 @<List the plausible bugs of the curves@>
