@@ -23,8 +23,9 @@ def test_configurations_measured_together_keep_their_own_counts(renderer, monkey
                        ShadingOptions())]
     relaxed, unshadowed, plain = measure_together(configurations)
     for _, width, height, tracing, _ in configurations:
-        # a warm-up frame, RUNS timed frames and one frame for the counts, each
-        assert drawn.count((width, height, tracing)) == 1 + RUNS + 1
+        # a warm-up frame and RUNS timed frames, each drawn; the frame for the counts is
+        # rendered off screen (Renderer.render traces it without draw)
+        assert drawn.count((width, height, tracing)) == 1 + RUNS
     assert RUNS >= 3  # a median of at least three timed frames
     for (_, width, height, tracing, shading), measured in zip(configurations,
                                                              (relaxed, unshadowed, plain)):
