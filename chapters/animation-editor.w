@@ -2362,7 +2362,6 @@ the time line, key buttons, dope sheet and curve view with real mouse and keys."
 
 @d Imports of the animation editor tests
 @{import json
-import math
 import types
 from pathlib import Path
 

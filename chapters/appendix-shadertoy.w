@@ -56,6 +56,7 @@ import numpy
 
 import qde
 from qde.render import Renderer, ShaderError, headless_context  # first: EGL
+from qde.render.program import FULL_SCREEN_VERTEX_SHADER
 from qde.render.target import FloatTarget
 from OpenGL import GL
 from qde.app.shadertoy import shadertoy_shader

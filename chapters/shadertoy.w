@@ -1094,14 +1094,8 @@ void main()
 The vertex shader is the renderer's full-screen triangle, in GLSL ES.
 
 @d Compile and link a GLSL ES program
-@{ES_VERTEX_SHADER = """#version 300 es
-void main()
-{
-    vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0,
-                       float((gl_VertexID & 2) << 1) - 1.0);
-    gl_Position = vec4(corner, 0.0, 1.0);
-}
-"""
+@{ES_VERTEX_SHADER = FULL_SCREEN_VERTEX_SHADER.replace("#version 330 core",
+                                                     "#version 300 es")
 
 
 def es_program(fragment):
