@@ -932,6 +932,29 @@ EXPORTER_BUGS = family_bugs(
      (EXPORTER_FILE, 'f"({_scalar(x)} - {_scalar(y)})"',
       'f"({_scalar(y)} - {_scalar(x)})"')))@| EXPORTER_FILE EXPORTER_BUGS @}
 
+The post-processing passes (Chapter~\ref{chap:post-processing}) must do
+in GLSL what their numpy reference does; a bug in one form is a picture
+that the user did not ask for.
+
+@d List the plausible bugs of the post-processing passes
+@{POST_FILE = "build/qde/render/post.glsl"
+POST_BUGS = family_bugs(
+    "post-processing", ("build/tests/test_post.py",),
+    ("bloom gathers the whole image", "everything glows, not only the highlights",
+     (POST_FILE, "sum += threshold ? max(c - post_threshold, 0.0) : c;", "sum += c;")),
+    ("a blur along one axis only", "the glow smears sideways",
+     (POST_FILE, "at + i * ivec2(post_direction)", "at + i * ivec2(1, 0)")),
+    ("saturation turned around", "more saturation gives less colour",
+     (POST_FILE, "c = luminance + post_saturation * (c - luminance);",
+      "c = c + post_saturation * (luminance - c);")),
+    ("a vignette about the corner", "the picture darkens from one corner",
+     (POST_FILE, "length(position - 0.5 * size)", "length(position)")),
+    ("the grain forgets its seed", "two seeds give the same grain",
+     (POST_FILE, "post_hash(uint(post_seed) + post_hash(frame))",
+      "post_hash(post_hash(frame))")),
+    ("lift raises the highlights", "the lift brightens white instead of black",
+     (POST_FILE, "c + post_lift * (1.0 - c)", "c + post_lift * c")))@| POST_FILE POST_BUGS @}
+
 The curves of the animation are pure functions of time and their keys.
 
 @d List the plausible bugs of the curves
@@ -1107,7 +1130,7 @@ def family_tables(rows):
 @d Run the table of mutations from the command line
 @{MUTATIONS = (PRIMITIVE_BUGS + OPERATION_BUGS + TRANSFORM_BUGS + COMPILER_BUGS
              + SHADING_BUGS + GRAPH_BUGS + STORAGE_BUGS + NUWEB_BUGS + COMMAND_BUGS
-             + EXPORTER_BUGS + CURVE_BUGS + TIMELINE_BUGS)
+             + EXPORTER_BUGS + POST_BUGS + CURVE_BUGS + TIMELINE_BUGS)
 
 
 def main(arguments=None):
@@ -1163,6 +1186,9 @@ The table is the bugs of every family, in the order of the chapters.
 
 
 @<List the plausible bugs of the Shadertoy exporter@>
+
+
+@<List the plausible bugs of the post-processing passes@>
 
 
 @<List the plausible bugs of the curves@>
