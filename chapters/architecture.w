@@ -109,8 +109,9 @@ Layers, each using only the layers below it:
 - application: qde.app (documents, commands, undo, the Shadertoy export), qde.bench,
   and each package's __main__ (its command line)
 - domain: qde.model (node definitions, node graph, scenes), qde.compiler
-- technical services: qde.render (OpenGL), qde.storage (JSON documents on disk)
-- foundation: qde.foundation (value types, change signals)
+- technical services: qde.render (OpenGL, tracing and post-processing passes),
+  qde.storage (JSON documents, .cube LUTs and atomic writes on disk)
+- foundation: qde.foundation (value types, effect records, change signals)
 
 The domain imports neither Qt nor OpenGL.
 """

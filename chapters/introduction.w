@@ -33,8 +33,10 @@ reference renderer and the measurements that check it; then the editor
 itself, which \texttt{make run} starts on the bundled demo project; and
 last the time line, the animation curves and the player, which plays a
 film in a window or exports it as frames or a video
-(chapters~\ref{chap:curves} to~\ref{chap:player}).  A scene can also leave
-QDE altogether, as one Shadertoy shader (chapter~\ref{chap:shadertoy}).
+(chapters~\ref{chap:curves} to~\ref{chap:player}).  Effects such as bloom,
+colour grading, a vignette and film grain finish the picture
+(chapter~\ref{chap:post-processing}), and a scene can also leave QDE
+altogether, as one Shadertoy shader (chapter~\ref{chap:shadertoy}).
 
 \section{The problem}
 
