@@ -73,6 +73,71 @@ document takes the design up again and carries it through.  Where we keep a
 decision of the original design we say so; where we depart from it, for
 example by refusing executable code in node definition files, we say why.
 
+\section{One frame, from a file to its pixels}
+\label{sec:one-frame}
+
+Before any of its parts, here is the whole of QDE at work, as the command
+\texttt{python -m qde.render} runs it to turn the demo project into the
+picture below.  Its heart, shortened, is seven lines
+(section~\ref{sec:render-cli}):
+
+\begin{center}
+\begin{minipage}{0.86\textwidth}
+\begin{verbatim}
+scenes = load_project(arguments.project).scenes
+scene = scenes.find(arguments.scene)
+compiled = SceneAnimation(scene).at(arguments.time)
+headless_context()
+renderer = Renderer(constant_parameters=True)
+renderer.set_scene(compiled)
+renderer.render(width, height, tracing=tracing).save_png(arguments.output)
+\end{verbatim}
+\end{minipage}
+\end{center}
+
+\begin{center}
+\includegraphics[width=0.62\textwidth]{demo.png}\\
+\small The frame these lines make of the demo project (chapter~\ref{chap:demo}).
+\end{center}
+
+\emph{Load.}  The project file is JSON: scenes in a tree, each a node graph
+of nodes with values and the connections between them, and a time line.
+Reading it checks every field once, where it is read, and names the place
+of a mistake (chapter~\ref{chap:scenes}); the kinds of nodes are not built
+into the program but read from definition files (chapters~\ref{chap:node-definitions}
+and~\ref{chap:node-library}).
+
+\emph{Compile.}  The compiler walks the graph from its output node and
+writes one GLSL function per node that the output reaches, each node's
+definition supplying its own text; what depends on the graph's shape alone,
+the \emph{topology}, is kept apart from the values, so that a value edit
+recompiles nothing (chapter~\ref{chap:compiler}).  Binding the values at
+the requested time evaluates the animation curves
+(chapter~\ref{chap:timeline}) and, once per frame on the processor, what
+the nodes derive from their values: Lipschitz factors, and the boxes that
+tell a repetition how many cells it must look at
+(section~\ref{sec:bounds}).
+
+\emph{Render.}  The renderer links the compiled map into a fragment shader
+around the sphere tracer and draws one triangle that covers the screen
+(chapter~\ref{chap:rendering}): each pixel's ray steps by the map's distance,
+over-relaxed where that is safe (section~\ref{sec:sphere-tracing}), and a hit
+is shaded with soft shadows, ambient occlusion and fog
+(section~\ref{sec:shading}); effects such as bloom then run as passes over
+the float image (chapter~\ref{chap:post-processing}).  A second renderer in
+numpy does the same without a graphics card and is the reference that the
+first is measured against (chapter~\ref{chap:reference}).
+
+\emph{Save.}  The frame is read back, encoded and written as a PNG, through
+one function that writes every file of QDE: beside its target, synced and
+renamed into place, so that a failure leaves the old file as it was
+(section~\ref{sec:atomic-writes}).
+
+The editor (chapters~\ref{chap:application} to~\ref{chap:animation-editor})
+runs the same path many times a second, with the parameters as uniforms so
+that a drag compiles nothing, and the player (chapter~\ref{chap:player})
+runs it once per frame of a film.
+
 \section{How to read this document}
 
 This document is a \emph{literate program} \cite{knuth-literate}.  The code of
@@ -90,9 +155,21 @@ the layers they live in.  Chapter~\ref{chap:building} explains how the document
 and the program are built from the same sources.  The chapters after them
 follow the data: from the small foundation and the node definitions, through
 the node graph, scenes and the node library, to the compiler, the renderer,
-the reference renderer and the demo project.  Two chapters then measure
-the renderer: its speed against its error, and its behaviour on the hard cases
-where sphere tracing is known to go wrong.  The last chapters build the
-editor: the application layer of commands and undo
+the reference renderer and the demo project.  Three chapters then measure
+and test the renderer: its speed against its error, its behaviour on the
+hard cases where sphere tracing is known to go wrong, and the tests that
+hold every node and shading term against values derived by hand, with the
+table of plausible bugs that they must catch.  The chapters after them build
+the editor: the application layer of commands and undo
 (chapter~\ref{chap:application}), the main window
-(chapter~\ref{chap:editor}) and its panels.
+(chapter~\ref{chap:editor}) and its panels; then the animation curves, the
+time line and their editors, the player, the post-processing effects and
+the export to Shadertoy.
+
+A first reading may skip the building of the document
+(chapter~\ref{chap:building}), the three chapters of measurements and tests
+(chapters~\ref{chap:speed}, \ref{chap:hard-cases} and~\ref{chap:testing}),
+whose results the other chapters quote where they need them, the sections
+on how each chapter's code is tested, and the appendix
+(chapter~\ref{chap:boilerplate}), which holds the imports and other
+boilerplate.
