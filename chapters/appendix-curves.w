@@ -27,8 +27,8 @@ from hypothesis import strategies as st
 from qde.model import EXTRAPOLATIONS, INTERPOLATIONS, Curve, CurveError, Key
 from qde.model.curves import _bezier_parameter, _hermite@}
 
-The figure of the curves chooses matplotlib's Agg back end, which draws into
-files, before it imports \texttt{pyplot}, and uses two private functions of
+The figure of the curves takes \texttt{pyplot} from the plots' own module,
+set for files and the document's type, and uses two private functions of
 the curves module: the Hermite polynomial, for the Catmull--Rom curve, and
 the handles of a Bézier segment as the evaluation uses them.
 
@@ -39,12 +39,9 @@ one curve per interpolation, written to build/figures/curves.pdf."""
 import sys
 from pathlib import Path
 
-import matplotlib
 import numpy as np
 
 import qde
 from qde.model import INTERPOLATIONS, Curve, Key
-from qde.model.curves import _bezier_handles, _hermite
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after the choice of back end)@}
+from qde.bench.plots import plt
+from qde.model.curves import _bezier_handles, _hermite@}

@@ -10,9 +10,9 @@ The benchmarks of \texttt{qde.bench} are modules run with
 \section{The speed-against-error benchmark}
 
 The benchmark imports the renderer before anything that imports OpenGL, so
-that PyOpenGL is set up for EGL (Section~\ref{sec:headless}), and chooses
-matplotlib's Agg back end, which draws into files and needs no window
-system, before it imports \texttt{pyplot}.
+that PyOpenGL is set up for EGL (Section~\ref{sec:headless}), and takes
+\texttt{pyplot} from the plots' own module, which has chosen the back end
+and the type (chapter~\ref{chap:speed}).
 
 @d Imports of the speed-against-error benchmark
 @{"""python -m qde.bench.speed_error: speed against error of the tracing options.
@@ -30,21 +30,18 @@ from pathlib import Path
 from qde.render import (Frame, Renderer, ShadingOptions,  # first: EGL
                         TracingOptions, headless_context)
 
-import matplotlib
 import numpy as np
 from OpenGL import GL
 from PIL import Image
 
 import qde
 from qde.bench.machine import processor
+from qde.bench.plots import plt
 from qde.storage.files import write_csv, write_file
 from qde.bench.render import measure
 from qde.compiler import compile_scene
 from qde.model import load_project
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after the choice of back end)
-from matplotlib.lines import Line2D  # noqa: E402@}
+from matplotlib.lines import Line2D@}
 
 \section{The other rows of the board}
 \label{sec:board-rows}

@@ -729,6 +729,27 @@ drawn with matplotlib~\cite{hunter2007}.
 Colour gives $\varepsilon$, the marker's shape $\omega$, and a filled marker
 means that the best-candidate rule is on.
 
+Every plot of the thesis is set in the type of the text around it:
+Computer Modern, of which the document's Latin Modern is the digital
+descendant, ships with matplotlib, and its sizes of 7 to 10 points match
+the document's small print.  The one module that all plots import chooses
+it, and matplotlib's Agg back end, which draws into files and needs no
+window system, before \texttt{pyplot} is imported.
+
+@o qde/bench/plots.py
+@{"""matplotlib for the thesis's plots: files without a window, in the document's type."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+matplotlib.rcParams.update({
+    "font.family": "serif", "font.serif": ["cmr10"], "mathtext.fontset": "cm",
+    "axes.formatter.use_mathtext": True, "axes.unicode_minus": False,
+    "font.size": 8})
+import matplotlib.pyplot as plt  # noqa: E402  (after the choice of back end)
+
+__all__ = ["plt"]@}
+
 
 @d Plot error against steps with the front
 @{def plot_scene(sweep, path):
