@@ -64,6 +64,7 @@ THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor
 	$(BUILD)/bench/render.csv \
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
 	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png \
+	$(BUILD)/figures/tracing.pdf $(BUILD)/figures/cells.pdf \
 	$(BUILD)/bench/post.csv $(BUILD)/figures/post.png \
 	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv
 
@@ -136,6 +137,12 @@ $(BUILD)/bench/player.csv: $(PACKAGE_FILES)
 # twelve frames of the demo film, exported by the player and tiled.
 $(BUILD)/figures/curves.pdf: $(PACKAGE_FILES)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.curve_plots $@
+
+$(BUILD)/figures/tracing.pdf: $(PACKAGE_FILES)
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.tracing_figure $@
+
+$(BUILD)/figures/cells.pdf: $(PACKAGE_FILES)
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.cells_figure $@
 
 $(BUILD)/figures/contact.png: $(PACKAGE_FILES)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.contact $@

@@ -832,6 +832,98 @@ window, leaves the copies further away out (it drops every $\delta_i$ that
 is not positive, so that it never reports a surface where there is none)
 and says so in a warning.
 
+\input{figures/cells.tex}
+\begin{figure}[t]
+\centering
+\includegraphics[width=0.8\textwidth]{figures/cells.pdf}
+\caption{A limited repetition of a box off its cell's centre, in the plane
+$z = 0$, with the walls of its cells dashed.  From the point, the copy in
+its own cell lies $\cellsOwn$ away (red): a step of that length would end
+inside the copy next door.  The repetition's value there is $\cellsTrue$
+(blue), the distance to that nearer copy.  Drawn by \texttt{make pdf}
+(\texttt{qde.bench.cells\_figure}) from the node's own map.}
+\label{fig:cells}
+\end{figure}
+
+Figure~\ref{fig:cells} shows why the own cell is not enough.  The figure
+is drawn from the compiled maps of the repetition and of its one copy (a
+limit of zero), and it writes the two distances it shows for the caption.
+
+@o qde/bench/cells_figure.py
+@{"""python -m qde.bench.cells_figure [PATH]: a repetition of a box off its cell's centre
+and the two distances from one point, as chapter 'The node library' shows them."""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import qde
+from qde.bench.plots import plt
+from qde.compiler import compile_scene
+from qde.model import NodeLibrary, SceneGraph
+from qde.storage.files import write_file
+
+SPACING, LIMIT = (2.0, 2.0, 2.0), (2.0, 1.0, 0.0)
+HALF_SIZE, OFFSET, POINT = (0.4, 0.3, 0.3), (0.45, 0.3, 0.0), (-0.8, 0.15, 0.0)
+
+
+def repeated(limit):
+    library = NodeLibrary.load()
+    scene = SceneGraph().root
+    graph = scene.graph
+    box = graph.add_node(library["box"], {"half_size": HALF_SIZE}).id
+    moved = graph.add_node(library["translate"], {"offset": OFFSET}).id
+    copies = graph.add_node(library["limited_repetition"],
+                            {"spacing": SPACING, "limit": limit}).id
+    graph.connect(box, moved, "shape")
+    graph.connect(moved, copies, "shape")
+    graph.connect(copies, graph.add_node(library["output"]).id, "shape")
+    return compile_scene(scene)
+
+
+@<Draw the cells, the copies and the two distances@>
+
+
+def main(arguments=None):
+    arguments = sys.argv[1:] if arguments is None else arguments
+    path = Path(arguments[0] if arguments else Path(qde.__file__).parent.parent
+                / "figures" / "cells.pdf")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    own, true = draw_cells(path)
+    write_file(path.with_suffix(".tex"), f"\\newcommand{{\\cellsOwn}}{{{own:.2f}}}\n"
+                                         f"\\newcommand{{\\cellsTrue}}{{{true:.2f}}}\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+@}
+
+@d Draw the cells, the copies and the two distances
+@{def draw_cells(path):
+    """Draw the figure into path; the distances to the own copy and to the nearest."""
+    grid, alone = repeated(LIMIT), repeated((0.0, 0.0, 0.0))
+    point = np.array([POINT])
+    own, true = alone.evaluate(point)[0, 0], grid.evaluate(point)[0, 0]
+    figure, axes = plt.subplots(figsize=(5.0, 2.6))
+    x, y = np.meshgrid(np.linspace(-5.0, 5.0, 500), np.linspace(-2.4, 2.4, 240))
+    plane = np.stack([x.ravel(), y.ravel(), np.zeros(x.size)], axis=1)
+    inside = grid.evaluate(plane)[:, 0].reshape(x.shape) < 0.0
+    axes.contourf(x, y, inside, levels=[0.5, 1.5], colors=["0.7"])
+    for wall in (-5.0, -3.0, -1.0, 1.0, 3.0, 5.0):
+        axes.axvline(wall, color="0.6", lw=0.5, ls="--")
+        axes.axhline(wall, color="0.6", lw=0.5, ls="--")
+    for radius, colour, style in ((own, "tab:red", "--"), (true, "tab:blue", "-")):
+        axes.add_patch(plt.Circle(POINT[:2], radius, fill=False, color=colour,
+                                  ls=style, lw=0.8))
+    axes.plot(*POINT[:2], ".", color="k", ms=4)
+    axes.set_aspect("equal")
+    axes.set(xlim=(-5.0, 5.0), ylim=(-2.4, 2.4), xticks=[], yticks=[])
+    figure.tight_layout()
+    figure.savefig(path)
+    return own, true@}
+
 \subsection{Infinite repetition}
 
 Cells of size $\mathbf s$ repeat without end; a point's cell is

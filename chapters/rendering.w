@@ -975,6 +975,118 @@ option \texttt{relaxation="fixed"} restores Keinert et al.'s rule, every
 step $\omega r_i$ until the first failure and plain steps after it, so
 that Chapter~\ref{chap:speed} can measure what the adaptive rule gains.
 
+\begin{figure}[t]
+\centering
+\includegraphics[width=0.8\textwidth]{figures/tracing.pdf}
+\caption{One ray of the numpy tracer, the same rule as the shader's, in the
+plane $z = 0$ of a scene of a long box and a sphere, with the sphere of
+every sample (its radius the distance there).  Plain steps creep along
+the box; a fixed $\omega$ jumps further, until a relaxed step ends inside
+the sphere, fails the overlap test (red) and falls back to the plain step;
+the adaptive rule relaxes as far as the slope of the distance allows and
+falls back once, at the sphere.  Drawn by \texttt{make pdf}
+(\texttt{qde.bench.tracing\_figure}).}
+\label{fig:tracing}
+\end{figure}
+
+Figure~\ref{fig:tracing} shows the three rules on one ray.  The figure is
+drawn from the tracer itself: the reference's \texttt{trace\_rays}
+(chapter~\ref{chap:reference}) is given a map that records the points at
+which it is evaluated, and a sample that lies behind the one before it
+marks that one as a step that failed the test.
+
+@o qde/bench/tracing_figure.py
+@{"""python -m qde.bench.tracing_figure [PATH]: one ray traced plainly, with a fixed
+and with the adaptive relaxation, as chapter 'Rendering' shows it
+(by default build/figures/tracing.pdf)."""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import qde
+from qde.bench.plots import plt
+from qde.compiler import compile_scene
+from qde.model import NodeLibrary, SceneGraph
+from qde.render.options import TracingOptions
+from qde.render.reference import trace_rays
+
+ORIGIN, DIRECTION = np.array([-2.6, 0.0, 0.0]), np.array([1.0, 0.02, 0.0])
+RULES = [("plain", TracingOptions(omega=1.0, best_candidate=False)),
+         ("fixed $\\omega = 1.9$",
+          TracingOptions(omega=1.9, relaxation="fixed", best_candidate=False)),
+         ("adaptive, $\\omega \\leq 1.9$", TracingOptions(omega=1.9))]
+
+
+@<Build the scene of the tracing figure@>
+
+
+@<Draw one ray's samples and their spheres@>
+
+
+def main(arguments=None):
+    arguments = sys.argv[1:] if arguments is None else arguments
+    path = Path(arguments[0] if arguments else Path(qde.__file__).parent.parent
+                / "figures" / "tracing.pdf")
+    compiled = box_and_sphere()
+    figure, axes = plt.subplots(len(RULES), 1, figsize=(5.0, 5.2))
+    for panel, (title, options) in zip(axes, RULES):
+        draw_ray(panel, compiled, title, options)
+    figure.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+@}
+
+@d Build the scene of the tracing figure
+@{def box_and_sphere():
+    """A long box under the ray and a sphere ahead of it, compiled."""
+    library = NodeLibrary.load()
+    scene = SceneGraph().root
+    graph = scene.graph
+    union = graph.add_node(library["union"], {}).id
+    for port, kind, values, offset in (
+            ("a", "box", {"half_size": (3.6, 0.4, 1.0)}, (0.6, -0.9, 0.0)),
+            ("b", "sphere", {"radius": 0.5}, (3.0, 0.3, 0.0))):
+        shape = graph.add_node(library[kind], values).id
+        moved = graph.add_node(library["translate"], {"offset": offset}).id
+        graph.connect(shape, moved, "shape")
+        graph.connect(moved, union, port)
+    graph.connect(union, graph.add_node(library["output"]).id, "shape")
+    return compile_scene(scene)@}
+
+@d Draw one ray's samples and their spheres
+@{def draw_ray(axes, compiled, title, options):
+    samples = []
+
+    def recorded(points):
+        samples.append(points.copy())
+        return compiled.evaluate(points)
+    direction = DIRECTION / np.linalg.norm(DIRECTION)
+    trace_rays(recorded, ORIGIN, direction[None], options, 1e-3)
+    points = np.concatenate(samples)
+    radii = np.abs(compiled.evaluate(points)[:, 0])
+    failed = np.append(points[1:, 0] < points[:-1, 0], False)
+    x, y = np.meshgrid(np.linspace(-2.8, 3.9, 400), np.linspace(-1.2, 1.4, 160))
+    grid = np.stack([x.ravel(), y.ravel(), np.zeros(x.size)], axis=1)
+    inside = compiled.evaluate(grid)[:, 0].reshape(x.shape) < 0.0
+    axes.contourf(x, y, inside, levels=[0.5, 1.5], colors=["0.75"])
+    end = ORIGIN + 6.5 * direction
+    axes.plot([ORIGIN[0], end[0]], [ORIGIN[1], end[1]], color="0.4", lw=0.6, ls=":")
+    for point, radius, bad in zip(points, radii, failed):
+        colour = "tab:red" if bad else "tab:blue"
+        axes.add_patch(plt.Circle(point[:2], radius, fill=False, lw=0.7, color=colour,
+                                  ls="--" if bad else "-"))
+        axes.plot(*point[:2], "x" if bad else ".", color=colour, ms=4)
+    axes.set_title(f"{title}: {len(points)} evaluations", fontsize=8)
+    axes.set_aspect("equal")
+    axes.set(xlim=(-2.8, 3.9), ylim=(-1.2, 1.4), xticks=[], yticks=[])@}
+
 All of this needs $f$ to be a bound. A map that changes faster than the
 distance, $\lvert f(a) - f(b)\rvert \le L\lVert a - b\rVert$ with $L > 1$,
 lets a step of $f$ pass through a surface; Hart's remedy~\cite{hart-sphere-tracing} is
