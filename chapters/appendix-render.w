@@ -164,3 +164,19 @@ from qde.bench.machine import processor
 from qde.storage.files import write_csv, write_file
 from qde.compiler import compile_scene
 from qde.model import load_project@}
+
+The figure of sphere tracing traces with the reference renderer's own loop and draws
+with the plots' module.
+
+@d Imports of the tracing figure
+@{import sys
+from pathlib import Path
+
+import numpy as np
+
+import qde
+from qde.bench.plots import plt
+from qde.compiler import compile_scene
+from qde.model import NodeLibrary, SceneGraph
+from qde.render.options import TracingOptions
+from qde.render.reference import trace_rays@}

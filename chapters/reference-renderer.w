@@ -225,7 +225,7 @@ walking[moving] = ~out
 active = active[walking]@}
 
 @d The relaxation factor for the slope of the distance, in numpy
-@{OVERLAP_SHARE = 0.95
+@{OVERLAP_SHARE = @<Overlap consecutive spheres by this share@>
 
 
 def relaxation(slope, omega):

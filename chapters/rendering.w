@@ -808,9 +808,20 @@ light is given by its position, a directional one by the unit vector
 \emph{towards} the light; both carry their colour already multiplied by
 their intensity, the \emph{radiance} $L$.
 
+The largest numbers of lights and materials are the sizes of those arrays,
+and the Python side checks a scene against the same numbers before it
+draws; each is defined once, in a fragment that both languages include.
+The count of materials includes the default material of index 0.
+
+@d Allow this many lights
+@{8@}
+
+@d Allow this many materials
+@{64@}
+
 @d Uniforms of the tracer
-@{const int RENDER_MAX_LIGHTS = 8;
-const int RENDER_MAX_MATERIALS = 64;
+@{const int RENDER_MAX_LIGHTS = @<Allow this many lights@>;
+const int RENDER_MAX_MATERIALS = @<Allow this many materials@>;
 
 @<Uniforms of the camera and of the tracing options@>
 
@@ -1000,17 +1011,7 @@ marks that one as a step that failed the test.
 and with the adaptive relaxation, as chapter 'Rendering' shows it
 (by default build/figures/tracing.pdf)."""
 
-import sys
-from pathlib import Path
-
-import numpy as np
-
-import qde
-from qde.bench.plots import plt
-from qde.compiler import compile_scene
-from qde.model import NodeLibrary, SceneGraph
-from qde.render.options import TracingOptions
-from qde.render.reference import trace_rays
+@<Imports of the tracing figure@>
 
 ORIGIN, DIRECTION = np.array([-2.6, 0.0, 0.0]), np.array([1.0, 0.02, 0.0])
 RULES = [("plain", TracingOptions(omega=1.0, best_candidate=False)),
@@ -1025,7 +1026,15 @@ RULES = [("plain", TracingOptions(omega=1.0, best_candidate=False)),
 @<Draw one ray's samples and their spheres@>
 
 
-def main(arguments=None):
+@<Draw the three rules into the figure's file@>
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+@}
+
+@d Draw the three rules into the figure's file
+@{def main(arguments=None):
     arguments = sys.argv[1:] if arguments is None else arguments
     path = Path(arguments[0] if arguments else Path(qde.__file__).parent.parent
                 / "figures" / "tracing.pdf")
@@ -1036,12 +1045,7 @@ def main(arguments=None):
     figure.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(path)
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
-@}
+    return 0@}
 
 @d Build the scene of the tracing figure
 @{def box_and_sphere():
@@ -1195,8 +1199,14 @@ $m_i = 1$: the denominator is kept at least $2\beta/\omega$, where the
 factor reaches $\omega$ anyway. Under the fixed rule the factor is
 $\omega$ itself.
 
+The share $\beta$ is defined once, for the shader here and for the numpy
+tracer of chapter~\ref{chap:reference}.
+
+@d Overlap consecutive spheres by this share
+@{0.95@}
+
 @d Choose the relaxation factor for the slope of the distance
-@{const float render_overlap_share = 0.95;
+@{const float render_overlap_share = @<Overlap consecutive spheres by this share@>;
 
 float render_relaxation(float slope)
 {
@@ -1947,8 +1957,8 @@ materials the default \texttt{Material} of Chapter~\ref{chap:foundation},
 a neutral grey.
 
 @d Convert lights and materials to the shader's terms
-@{MAX_LIGHTS = 8
-MAX_MATERIALS = 64
+@{MAX_LIGHTS = @<Allow this many lights@>
+MAX_MATERIALS = @<Allow this many materials@>
 
 
 def light_vector(light, origin=(0.0, 0.0, 0.0)):
