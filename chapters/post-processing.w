@@ -408,7 +408,9 @@ A pass binds its source texture to unit 0 and, for the passes that combine
 two images, a second one to unit 1; the samplers read texels, so the
 textures are set to nearest filtering, without which a texture that has no
 mipmaps counts as incomplete and reads black. The pass's uniforms come as
-keyword arguments, each a GLSL type and a value.
+keyword arguments, each a GLSL type and a value; the pass number and the
+switch of the look-up are uniforms only of the one program that serves
+every pass, and constants of the others.
 
 @d Draw one pass from one or two textures
 @{def _pass(self, number, source, other=None, lut=False, **uniforms):
@@ -432,8 +434,9 @@ keyword arguments, each a GLSL type and a value.
     program.set("post_source", "int", 0)
     program.set("post_other", "int", 1)
     program.set("post_lut", "int", 2)
-    program.set("post_pass", "int", number)
-    program.set("post_has_lut", "int", int(lut))
+    if not self.specialised:
+        program.set("post_pass", "int", number)
+        program.set("post_has_lut", "int", int(lut))
     for name, (kind, value) in uniforms.items():
         program.set(name, kind, value)
     GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)@}

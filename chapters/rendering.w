@@ -352,7 +352,7 @@ first draw; the renderer's first frame after a new program pays for that.)
     def fail(log):
         return _shader_error(log, first_map_line, map_text.count("\n"), source_map)
     @<Compile the two shaders and link them@>
-    return ShaderProgram(program)@| build_program @}
+    return ShaderProgram(program, re.findall(r"\buniform\s+\w+\s+(\w+)", source))@| build_program @}
 
 Shader and program objects are deleted on every path out, so a broken map
 leaves nothing behind; the linked program keeps its compiled shaders alive
@@ -387,14 +387,18 @@ A \texttt{ShaderProgram} wraps the linked program and sets uniforms by
 name. Locations are looked up once and remembered. A uniform that the
 driver optimised away (for example \texttt{qde\_params} in a scene without
 parameters, or the light arrays in the sampler) has location $-1$; setting
-it is then quietly nothing, because the shader does not depend on it.
+it is then quietly nothing, because the shader does not depend on it.  A
+name that the source does not declare at all is another matter: it is a
+misspelling, or a uniform that a change took away, and setting it raises,
+so that no test passes with a value that goes nowhere.  The program knows
+its declarations from the text it was built from.
 
 @d A linked program that sets its uniforms by name
 @{class ShaderProgram:
     """A linked GL program; sets uniforms by name and remembers their locations."""
 
-    def __init__(self, program):
-        self.program = program
+    def __init__(self, program, declared):
+        self.program, self.declared = program, frozenset(declared)
         self._locations = {}
 
     def use(self):
@@ -404,6 +408,8 @@ it is then quietly nothing, because the shader does not depend on it.
     def set(self, name, kind, values):
         """Set uniform `name` of GLSL type `kind` ('int', 'float', 'vec2', 'vec3',
         'vec4') from a number or a sequence; a sequence may fill an array uniform."""
+        if name not in self.declared:
+            raise KeyError(f"the program declares no uniform {name!r}")
         location = self._locations.get(name)
         if location is None:
             location = self._locations[name] = GL.glGetUniformLocation(self.program, name)
@@ -1771,7 +1777,11 @@ def _own_target(self):
 
 Tracing itself is the one draw call, after the uniforms of the frame have
 been uploaded; with \texttt{linear} the shader leaves out the display
-encoding.
+encoding.  The frame's uniforms name both arrays of parameters, and a
+program declares the one its kind needs: \texttt{qde\_params} with
+uniform parameters, \texttt{qde\_live} for the live slots of a constant
+program that has any (section~\ref{sec:live-slots}); the tracer sets what
+the program declares of the two, and every other name strictly.
 
 @d Trace the scene into the bound framebuffer
 @{def trace(self, width, height, tracing=TracingOptions(), shading=ShadingOptions(),
@@ -1784,6 +1794,8 @@ encoding.
     uniforms = frame_uniforms(self._scene, width, height, tracing, shading, view, time,
                               linear)
     for name, kind, value in uniforms:
+        if name in PARAMETER_ARRAYS and name not in self._program.declared:
+            continue
         self._program.set(name, kind, value)
     GL.glBindVertexArray(self._vertex_array)
     GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)@}
@@ -1857,7 +1869,10 @@ lights, and the offset of the slice plane, $n\cdot p = c$ becoming
 $n\cdot p_{\text{rel}} = c - n\cdot o$. Directions need no change.
 
 @d Gather the uniforms of a frame
-@{def frame_uniforms(compiled, width, height, tracing, shading, view, time, linear=False):
+@{PARAMETER_ARRAYS = ("qde_params", "qde_live")
+
+
+def frame_uniforms(compiled, width, height, tracing, shading, view, time, linear=False):
     """[(name, GLSL type, value)] for every uniform of the tracer in one frame; with
     linear, the shaded colour is left linear for post-processing."""
     camera = camera_frame(compiled.camera, height)

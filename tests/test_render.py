@@ -144,6 +144,10 @@ def test_the_tracer_program_is_what_set_scene_compiles():
     assert GL.glIsProgram(name) and GL.glGetProgramiv(name, GL.GL_LINK_STATUS) == GL.GL_TRUE
     for uniform in ("qde_params", "render_epsilon", "render_right", "render_ambient"):
         assert GL.glGetUniformLocation(name, uniform) >= 0, uniform
+    program.set("render_epsilon", "float", 1e-3)
+    with pytest.raises(KeyError, match="the program declares no uniform 'render_epsilom'"):
+        program.set("render_epsilom", "float", 1e-3)  # a misspelling goes nowhere silently no more
+    GL.glUseProgram(0)  # a program in use is only marked for deletion
     program.delete()
     assert not GL.glIsProgram(name)
 
