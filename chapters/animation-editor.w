@@ -64,7 +64,8 @@ and $v_0 = a$ at $p_0 = P$; an empty range ($a = b$) is widened by one
 unit, so that a single key is framed too.
 
 @o qde/editor/timing.py
-@{"""The arithmetic of the time panels, without Qt: axes, ruler ticks, frames,
+@{# Tangled from chapters/animation-editor.w: edit the chapter, not this file.
+"""The arithmetic of the time panels, without Qt: axes, ruler ticks, frames,
 playback and the scene time at the playhead."""
 
 @<Imports of the timing module@>
@@ -429,7 +430,8 @@ is no room, goes to the status bar with the time line's reason, and the
 clip stays where it was last allowed to be.
 
 @o qde/editor/timeline.py
-@{"""The time line dock: the transport, the ruler, the loop range and the clips of
+@{# Tangled from chapters/animation-editor.w: edit the chapter, not this file.
+"""The time line dock: the transport, the ruler, the loop range and the clips of
 the track, edited through commands."""
 
 @<Imports of the time line dock@>
@@ -1176,7 +1178,8 @@ parameter's row, and \texttt{\_value}, the value an editor shows):
 \end{itemize}
 
 @o qde/editor/key_buttons.py
-@{"""Key buttons beside the animatable inputs of the parameter view, and auto-key
+@{# Tangled from chapters/animation-editor.w: edit the chapter, not this file.
+"""Key buttons beside the animatable inputs of the parameter view, and auto-key
 for the inputs that are animated."""
 
 @<Imports of the key buttons module@>
@@ -1415,7 +1418,8 @@ onto or past another, is said in the status bar, and the keys stay where
 the last allowed step put them.
 
 @o qde/editor/key_views.py
-@{"""The dope sheet and the curve view: the selected node's keys, edited through
+@{# Tangled from chapters/animation-editor.w: edit the chapter, not this file.
+"""The dope sheet and the curve view: the selected node's keys, edited through
 SetCurves commands."""
 
 @<Imports of the key views module@>
@@ -2331,7 +2335,8 @@ against views whose drags give no merge key, and then fail: a drag of six
 moves of the mouse is six undo steps.
 
 @o tests/test_animation_editor.py
-@{"""The panels of chapter 'The animation editor': the arithmetic without a window,
+@{# Tangled from chapters/animation-editor.w: edit the chapter, not this file.
+"""The panels of chapter 'The animation editor': the arithmetic without a window,
 the time line, key buttons, dope sheet and curve view with real mouse and keys."""
 
 @<Imports of the animation editor tests@>
@@ -2726,7 +2731,8 @@ writes a picture of the window.
 Without a display it starts a virtual X server of its own.
 
 @o qde/editor/animation_figure.py
-@{"""python -m qde.editor.animation_figure PNG [PROJECT]: the editor with a film (the
+@{# Tangled from chapters/animation-editor.w: edit the chapter, not this file.
+"""python -m qde.editor.animation_figure PNG [PROJECT]: the editor with a film (the
 demo's by default) at a moment of it, a node with keys selected."""
 
 @<Imports of the animation figure@>

@@ -4,7 +4,8 @@ The package \texttt{qde.app} gathers the names that the user interface
 uses.
 
 @o qde/app/__init__.py
-@{"""The application layer: the open document, undoable commands, clipboard and
+@{# Tangled from chapters/appendix-application.w: edit the chapter, not this file.
+"""The application layer: the open document, undoable commands, clipboard and
 recovery.
 
 No Qt and no OpenGL: everything here is tested without a window. The one exception,

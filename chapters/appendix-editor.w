@@ -4,7 +4,8 @@ The package \texttt{qde.editor} is the user-interface layer.  Its modules
 import Qt only through \texttt{qde.editor.qt} (section~\ref{sec:qt-door}).
 
 @o qde/editor/__init__.py
-@{"""QDE's editor: the user-interface layer (Qt, through qde.editor.qt only)."""@}
+@{# Tangled from chapters/appendix-editor.w: edit the chapter, not this file.
+"""QDE's editor: the user-interface layer (Qt, through qde.editor.qt only)."""@}
 
 @d Imports of the main window module
 @{import functools

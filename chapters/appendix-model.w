@@ -4,7 +4,8 @@ The package \texttt{qde.foundation} gathers the names that the layers above
 use, so that they import from one place.
 
 @o qde/foundation/__init__.py
-@{"""The foundation layer: the observer mechanism and value types that cross layers."""
+@{# Tangled from chapters/appendix-model.w: edit the chapter, not this file.
+"""The foundation layer: the observer mechanism and value types that cross layers."""
 
 from qde.foundation.signals import Signal
 from qde.foundation.effects import (EFFECT_TYPES, Bloom, ColourGrade, FilmGrain,
@@ -23,7 +24,8 @@ The package \texttt{qde.model} is the domain's description of a project:
 node definitions, node graphs, scenes and the project that holds them.
 
 @o qde/model/__init__.py
-@{"""The domain model: node definitions, graphs, scenes and projects; no Qt, no OpenGL."""
+@{# Tangled from chapters/appendix-model.w: edit the chapter, not this file.
+"""The domain model: node definitions, graphs, scenes and projects; no Qt, no OpenGL."""
 
 from qde.model.curves import EXTRAPOLATIONS, INTERPOLATIONS, Curve, CurveError, Key
 from qde.model.definitions import (DefinitionError, Input, NodeDefinition, NodeLibrary,
@@ -91,7 +93,8 @@ The package \texttt{qde.storage} reads and writes documents; it knows JSON
 and files, and nothing of what a project means.
 
 @o qde/storage/__init__.py
-@{"""Technical services for files: JSON documents read with places, written atomically."""
+@{# Tangled from chapters/appendix-model.w: edit the chapter, not this file.
+"""Technical services for files: JSON documents read with places, written atomically."""
 
 from qde.storage.documents import (DocumentError, Located, read_document, shown,
                                    write_document)
@@ -110,7 +113,8 @@ The package \texttt{qde.compiler} offers \texttt{compile\_scene}, the
 compiled scene and the scene compiler; the rest is its own business.
 
 @o qde/compiler/__init__.py
-@{"""The compiler: a scene's node graph becomes a GLSL map, uniform values, records
+@{# Tangled from chapters/appendix-model.w: edit the chapter, not this file.
+"""The compiler: a scene's node graph becomes a GLSL map, uniform values, records
 and a numpy evaluator."""
 
 from qde.compiler.animation import Film, SceneAnimation

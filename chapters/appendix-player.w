@@ -7,7 +7,8 @@ Its export modules import no Qt; only the window does, through
 OpenGL, so that PyOpenGL is set up for EGL.
 
 @o qde/player/__init__.py
-@{"""QDE's player: a film in a window, or exported headless as frames or video."""@}
+@{# Tangled from chapters/appendix-player.w: edit the chapter, not this file.
+"""QDE's player: a film in a window, or exported headless as frames or video."""@}
 
 @d Imports of the player's timing module
 @{import math

@@ -8,7 +8,8 @@ context can be opened without a window system
 (for instance a Qt program on GLX) keeps its choice.
 
 @o qde/render/__init__.py
-@{"""QDE's renderer: sphere tracing of compiled scenes in GLSL, headless through EGL."""
+@{# Tangled from chapters/appendix-render.w: edit the chapter, not this file.
+"""QDE's renderer: sphere tracing of compiled scenes in GLSL, headless through EGL."""
 
 import os
 

@@ -5,7 +5,8 @@ The benchmarks of \texttt{qde.bench} are modules run with
 \texttt{python -m}; the package itself exports nothing.
 
 @o qde/bench/__init__.py
-@{"""QDE's benchmarks, each run as python -m qde.bench.NAME, writing to build/bench/."""@}
+@{# Tangled from chapters/appendix-speed.w: edit the chapter, not this file.
+"""QDE's benchmarks, each run as python -m qde.bench.NAME, writing to build/bench/."""@}
 
 \section{The speed-against-error benchmark}
 

@@ -41,7 +41,8 @@ the document hands out once per press of the mouse
 (section~\ref{sec:document}).
 
 @o qde/app/history.py
-@{"""Undoable commands and the linear history that runs, undoes and redoes them."""
+@{# Tangled from chapters/application.w: edit the chapter, not this file.
+"""Undoable commands and the linear history that runs, undoes and redoes them."""
 
 @<Imports of the history module@>
 
@@ -167,7 +168,8 @@ was, including the order of its nodes and connections, so that the saved
 file after an undo is the file of before, byte for byte.
 
 @o qde/app/commands.py
-@{"""The undoable commands of the editor: every change of a project is one of
+@{# Tangled from chapters/application.w: edit the chapter, not this file.
+"""The undoable commands of the editor: every change of a project is one of
 these."""
 
 @<Imports of the commands module@>
@@ -375,7 +377,8 @@ is refused with the place of its mistake.  Output nodes are not copied: a
 graph has one, and a pasted second one would be refused.
 
 @o qde/app/clipboard.py
-@{"""Nodes on the clipboard: a part of a scene, as the text of a project file's
+@{# Tangled from chapters/application.w: edit the chapter, not this file.
+"""Nodes on the clipboard: a part of a scene, as the text of a project file's
 scene."""
 
 @<Imports of the clipboard module@>
@@ -623,7 +626,8 @@ user looks at another scene or selects other nodes, and
 Edit menu may have to change.
 
 @o qde/app/document.py
-@{"""The open document: a project with its file, history, current scene and
+@{# Tangled from chapters/application.w: edit the chapter, not this file.
+"""The open document: a project with its file, history, current scene and
 selection."""
 
 @<Imports of the document module@>
@@ -790,7 +794,8 @@ restored document has that path again, and is modified: its changes are
 not in its file yet.
 
 @o qde/app/recovery.py
-@{"""Recovery files: autosaves of the open document, offered again after a crash."""
+@{# Tangled from chapters/application.w: edit the chapter, not this file.
+"""Recovery files: autosaves of the open document, offered again after a crash."""
 
 @<Imports of the recovery module@>
 
@@ -886,7 +891,8 @@ text of the saved file; the third, a long random session of the user, and
 the last, saving and recovery under \texttt{SIGKILL}.
 
 @o tests/test_application.py
-@{"""The application layer of chapter 'The application layer': commands, history,
+@{# Tangled from chapters/application.w: edit the chapter, not this file.
+"""The application layer of chapter 'The application layer': commands, history,
 documents, clipboard and recovery, without a window."""
 
 @<Imports of the application tests@>

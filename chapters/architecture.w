@@ -101,7 +101,8 @@ no code of its own.  Each subpackage is introduced by the chapter that
 defines it.
 
 @o qde/__init__.py
-@{"""QDE: modelling, composing and rendering real-time graphics with distance functions.
+@{# Tangled from chapters/architecture.w: edit the chapter, not this file.
+"""QDE: modelling, composing and rendering real-time graphics with distance functions.
 
 Layers, each using only the layers below it:
 

@@ -43,6 +43,14 @@ the indentation.  QDE's fragments therefore end without a final line break,
 and \texttt{make test} fails when a tangled Python file contains a line of
 blanks only.
 
+A tangled file says where it comes from.  Every Python file, the two
+shaders and \texttt{pyproject.toml} begin with a comment naming the
+chapter whose scrap writes them, and that the chapter, not the file, is
+what to edit; a comment is not a statement, so a module's docstring stays
+its first statement.  JSON has no comments: the node definitions and the
+bundled projects say where they come from only in the index of files at the
+end of this document.
+
 \section{QDE's own nuweb}
 
 The real \texttt{nuweb} is a C program that is not packaged for the systems

@@ -66,7 +66,8 @@ Field & Meaning \\
 \end{center}
 
 @o qde/compiler/compiled.py
-@{"""The compiled scene: what the compiler hands to the renderer."""
+@{# Tangled from chapters/compiler.w: edit the chapter, not this file.
+"""The compiled scene: what the compiler hands to the renderer."""
 
 @<Imports of the compiled scene@>
 
@@ -111,7 +112,8 @@ that keeps changing is compiled again and again is the subject of
 section~\ref{sec:following}.
 
 @o qde/compiler/compilation.py
-@{"""Compiling a scene, once or as it changes."""
+@{# Tangled from chapters/compiler.w: edit the chapter, not this file.
+"""Compiling a scene, once or as it changes."""
 
 @<Imports of the compilation module@>
 
@@ -139,7 +141,8 @@ topology of the last compilation still holds, and only the second half runs
 again (section~\ref{sec:following}).
 
 @o qde/compiler/topology.py
-@{"""The topology of a graph: reached nodes, their order, parameter slots and GLSL."""
+@{# Tangled from chapters/compiler.w: edit the chapter, not this file.
+"""The topology of a graph: reached nodes, their order, parameter slots and GLSL."""
 
 @<Imports of the topology module@>
 
@@ -373,7 +376,8 @@ or a field and stays as it is.  Numbers are tokens of their own so that the
 exponent of \texttt{1e20} is not taken for a name.
 
 @o qde/compiler/glsl.py
-@{"""GLSL generation: generated names substituted into the nodes' forms, and qde_map."""
+@{# Tangled from chapters/compiler.w: edit the chapter, not this file.
+"""GLSL generation: generated names substituted into the nodes' forms, and qde_map."""
 
 @<Imports of the GLSL generator@>
 
@@ -1008,7 +1012,8 @@ $(N, 2)$, and a form whose result cannot be is reported with its node and
 file rather than failing somewhere downstream.
 
 @o qde/compiler/evaluator.py
-@{"""The numpy evaluator: the graph of the GLSL as Python functions of point arrays."""
+@{# Tangled from chapters/compiler.w: edit the chapter, not this file.
+"""The numpy evaluator: the graph of the GLSL as Python functions of point arrays."""
 
 @<Imports of the evaluator@>
 
@@ -1144,7 +1149,8 @@ and one over all of its connections, to index them by the port they enter;
 both are cheap.
 
 @o qde/bench/compile.py
-@{"""python -m qde.bench.compile: compile time and shader size, 10 to 1000 nodes."""
+@{# Tangled from chapters/compiler.w: edit the chapter, not this file.
+"""python -m qde.bench.compile: compile time and shader size, 10 to 1000 nodes."""
 
 @<Imports of the compile benchmark@>
 

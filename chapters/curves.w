@@ -51,7 +51,8 @@ curve that never overshoots is defined for numbers only, and so is made of
 its components anyway.
 
 @o qde/model/curves.py
-@{"""Animation curves: keys in time, the interpolation from each key to the next, and
+@{# Tangled from chapters/curves.w: edit the chapter, not this file.
+"""Animation curves: keys in time, the interpolation from each key to the next, and
 what a curve does before its first and after its last key."""
 
 @<Imports of the curves module@>
@@ -629,7 +630,8 @@ only.  The keys are chosen to show the differences: a rise, two keys of
 equal value, and a fall.
 
 @o qde/bench/curve_plots.py
-@{@<Imports of the figure of the curves@>
+@{# Tangled from chapters/curves.w: edit the chapter, not this file.
+@<Imports of the figure of the curves@>
 
 KEY_TIMES = (1.0, 2.0, 3.0, 4.5)
 KEY_VALUES = (0.0, 2.0, 2.0, 0.5)
@@ -743,7 +745,8 @@ promised, by one-sided difference quotients; the extrapolations; exact
 values at the keys; one message for each refusal; and the edits.
 
 @o tests/test_curves.py
-@{"""The curves of chapter 'Animation curves': each interpolation against values
+@{# Tangled from chapters/curves.w: edit the chapter, not this file.
+"""The curves of chapter 'Animation curves': each interpolation against values
 computed by hand, no overshoot, continuity, extrapolation, refusals and edits."""
 
 @<Imports of the curve tests@>

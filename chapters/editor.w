@@ -43,7 +43,8 @@ A test of the architecture chapter checks that no other module imports
 \texttt{PyQt5}.
 
 @o qde/editor/qt.py
-@{"""The one door through which QDE's user interface imports Qt (PyQt5 today)."""
+@{# Tangled from chapters/editor.w: edit the chapter, not this file.
+"""The one door through which QDE's user interface imports Qt (PyQt5 today)."""
 
 from PyQt5 import QtCore, QtGui, QtTest, QtWidgets
 from PyQt5.QtCore import Qt
@@ -87,7 +88,8 @@ and takes the rest from this small base class: it claims exactly the keys
 it has an action for, and runs the action when the key arrives.
 
 @o qde/editor/keys.py
-@{"""Keys that a panel claims ahead of the window's shortcuts."""
+@{# Tangled from chapters/editor.w: edit the chapter, not this file.
+"""Keys that a panel claims ahead of the window's shortcuts."""
 
 from qde.editor.qt import QtCore
 
@@ -126,7 +128,8 @@ places of its panels, its size and the recently opened files in
 a test can give it its own.
 
 @o qde/editor/window.py
-@{"""The editor's main window: five dockable panels around one open document."""
+@{# Tangled from chapters/editor.w: edit the chapter, not this file.
+"""The editor's main window: five dockable panels around one open document."""
 
 @<Imports of the main window module@>
 
@@ -719,7 +722,8 @@ changes the user's layout, and a project it cannot open ends it with the one
 line and status~1.
 
 @o qde/editor/__main__.py
-@{"""python -m qde.editor [PROJECT.json] [--screenshot PNG]: start QDE's editor."""
+@{# Tangled from chapters/editor.w: edit the chapter, not this file.
+"""python -m qde.editor [PROJECT.json] [--screenshot PNG]: start QDE's editor."""
 
 @<Imports of the editor command@>
 
@@ -835,7 +839,8 @@ which it ends when its last client has gone, so that it cannot outlive the
 program that started it.  The test harness uses the same class.
 
 @o qde/editor/display.py
-@{"""A virtual X server (Xvfb) for a run with no display."""
+@{# Tangled from chapters/editor.w: edit the chapter, not this file.
+"""A virtual X server (Xvfb) for a run with no display."""
 
 @<Imports of the display module@>
 
@@ -927,7 +932,8 @@ blocks the user-interface thread while it runs, which is where the editor
 still falls short of a drag's smoothness.
 
 @o qde/editor/benchmark.py
-@{"""How responsive the editor is: edits to frames on screen, stalls during a drag
+@{# Tangled from chapters/editor.w: edit the chapter, not this file.
+"""How responsive the editor is: edits to frames on screen, stalls during a drag
 (build/bench/editor.csv and editor_numbers.tex)."""
 
 @<Imports of the editor benchmark@>
@@ -1104,7 +1110,8 @@ for the user.  The tests of the panels are in their chapters; this one
 tests the window and a whole session.
 
 @o tests/test_editor.py
-@{"""The editor's window, driven as a user drives it (chapter 'The editor')."""
+@{# Tangled from chapters/editor.w: edit the chapter, not this file.
+"""The editor's window, driven as a user drives it (chapter 'The editor')."""
 
 @<Imports of the editor tests@>
 

@@ -27,7 +27,8 @@ raised by an observer is not swallowed: a failing observer is a bug, and it
 should surface where it happened.
 
 @o qde/foundation/signals.py
-@{"""Signals: the Qt-free observer mechanism by which QDE's objects announce changes."""
+@{# Tangled from chapters/foundation.w: edit the chapter, not this file.
+"""Signals: the Qt-free observer mechanism by which QDE's objects announce changes."""
 
 
 class Signal:
@@ -79,7 +80,8 @@ the Phong model \cite{phong1975}: the strength of the specular
 highlight and its shininess, the exponent that makes it small and sharp.
 
 @o qde/foundation/values.py
-@{"""Small value types that cross the layers: materials, cameras and lights."""
+@{# Tangled from chapters/foundation.w: edit the chapter, not this file.
+"""Small value types that cross the layers: materials, cameras and lights."""
 
 @<Imports of the value types@>
 

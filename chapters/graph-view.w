@@ -92,7 +92,8 @@ The items draw their text in the application's font, at sizes of their own.
     return font@}
 
 @o qde/editor/node_items.py
-@{"""Node graph items: node boxes, their ports and the edges between them."""
+@{# Tangled from chapters/graph-view.w: edit the chapter, not this file.
+"""Node graph items: node boxes, their ports and the edges between them."""
 
 @<Imports of the node items module@>
 
@@ -453,7 +454,8 @@ marking of compile errors (\texttt{mark\_error}, \texttt{clear\_errors}) and
 one Qt signal, \texttt{status\_message}, with a line for the status bar.
 
 @o qde/editor/graph_view.py
-@{"""The node graph view: a scene's graph in QDE's own items, edited by commands."""
+@{# Tangled from chapters/graph-view.w: edit the chapter, not this file.
+"""The node graph view: a scene's graph in QDE's own items, edited by commands."""
 
 @<Imports of the graph view module@>
 
@@ -1218,7 +1220,8 @@ the user clicks elsewhere.  It knows nothing of documents; it emits
 \texttt{chosen} with the id of the node type the user picked.
 
 @o qde/editor/node_search.py
-@{"""The "add node" popup: the node library by category, searched by typing."""
+@{# Tangled from chapters/graph-view.w: edit the chapter, not this file.
+"""The "add node" popup: the node library by category, searched by typing."""
 
 @<Imports of the node search module@>
 

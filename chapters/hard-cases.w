@@ -1661,7 +1661,8 @@ from qde.model.definitions import BUILTIN_FOLDER
 from qde.storage.files import write_csv, write_file@}
 
 @o qde/bench/hard_cases.py
-@{"""The measurements of the chapter "Hard cases": scenes, references, the numbers."""
+@{# Tangled from chapters/hard-cases.w: edit the chapter, not this file.
+"""The measurements of the chapter "Hard cases": scenes, references, the numbers."""
 
 @<Imports of the hard-case measurements@>
 

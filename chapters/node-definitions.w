@@ -304,7 +304,8 @@ swizzles, no imports, no lambdas and no keyword arguments.  Anything else is
 refused when the definition is loaded, with the line.
 
 @o qde/model/formulas.py
-@{"""The numpy form of a node: a language with Python's syntax and GLSL's functions.
+@{# Tangled from chapters/node-definitions.w: edit the chapter, not this file.
+"""The numpy form of a node: a language with Python's syntax and GLSL's functions.
 
 A formula is parsed by Python's ast module, checked against a short list of allowed
 constructs and translated into closures over numpy.  Nothing is run by exec or eval.
@@ -699,7 +700,8 @@ the place.  The class belongs to the storage layer, beside the functions that
 read and write document files; the model uses it, as the layers allow.
 
 @o qde/storage/documents.py
-@{"""Documents: JSON files, read with the place of every value so that errors can name it,
+@{# Tangled from chapters/node-definitions.w: edit the chapter, not this file.
+"""Documents: JSON files, read with the place of every value so that errors can name it,
 and written atomically."""
 
 @<Imports of the documents module@>
@@ -897,7 +899,8 @@ The forms are parsed here too, so that a definition that loads is one the
 compiler can use.
 
 @o qde/model/definitions.py
-@{"""Node definitions: the description of a kind of node, loaded from JSON and checked."""
+@{# Tangled from chapters/node-definitions.w: edit the chapter, not this file.
+"""Node definitions: the description of a kind of node, loaded from JSON and checked."""
 
 @<Imports of the definitions module@>
 

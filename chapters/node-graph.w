@@ -24,7 +24,8 @@ defined once may be moved to three places, and the compiler emits its code
 once (chapter~\ref{chap:compiler}).
 
 @o qde/model/graph.py
-@{"""Node graphs: the nodes of a scene and their connections, kept acyclic."""
+@{# Tangled from chapters/node-graph.w: edit the chapter, not this file.
+"""Node graphs: the nodes of a scene and their connections, kept acyclic."""
 
 @<Imports of the graph module@>
 

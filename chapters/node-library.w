@@ -850,7 +850,8 @@ is drawn from the compiled maps of the repetition and of its one copy (a
 limit of zero), and it writes the two distances it shows for the caption.
 
 @o qde/bench/cells_figure.py
-@{"""python -m qde.bench.cells_figure [PATH]: a repetition of a box off its cell's centre
+@{# Tangled from chapters/node-library.w: edit the chapter, not this file.
+"""python -m qde.bench.cells_figure [PATH]: a repetition of a box off its cell's centre
 and the two distances from one point, as chapter 'The node library' shows them."""
 
 import sys
@@ -1249,7 +1250,8 @@ against its solid: no point where a node's map is negative may lie outside
 its box.
 
 @o tests/test_replication.py
-@{"""The repetitions against the union of their copies placed by hand; every node's box
+@{# Tangled from chapters/node-library.w: edit the chapter, not this file.
+"""The repetitions against the union of their copies placed by hand; every node's box
 against its solid; the warnings of a repetition whose shape reaches too far."""
 
 from qde.render.sampling import sample_map  # first: EGL

@@ -30,7 +30,8 @@ model's \texttt{SceneChange}s keep them in step one change at a time,
 without rebuilding the whole tree and losing what the user has folded.
 
 @o qde/editor/scene_tree.py
-@{"""The scene tree: a project's scenes, which the user changes through commands."""
+@{# Tangled from chapters/panels.w: edit the chapter, not this file.
+"""The scene tree: a project's scenes, which the user changes through commands."""
 
 @<Imports of the scene tree module@>
 
@@ -567,7 +568,8 @@ and only then; a change of a value, from the view itself, from an undo or
 from anywhere else, goes to the one editor that shows it.
 
 @o qde/editor/parameters.py
-@{"""The parameter view: the selected node's parameters as editors made from its type."""
+@{# Tangled from chapters/panels.w: edit the chapter, not this file.
+"""The parameter view: the selected node's parameters as editors made from its type."""
 
 @<Imports of the parameter view module@>
 
@@ -750,7 +752,8 @@ Type & Editor \\
 \end{center}
 
 @o qde/editor/parameter_editors.py
-@{"""Editors of parameter values, one class per parameter type, chosen by one table."""
+@{# Tangled from chapters/panels.w: edit the chapter, not this file.
+"""Editors of parameter values, one class per parameter type, chosen by one table."""
 
 @<Imports of the parameter editors module@>
 

@@ -67,7 +67,8 @@ The module \texttt{qde.player.timing} holds this arithmetic and the parsing
 of the settings that feed it, as plain functions with no GL and no Qt.
 
 @o qde/player/timing.py
-@{"""Frame arithmetic of the player: rates, sizes, ranges and frame times."""
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""Frame arithmetic of the player: rates, sizes, ranges and frame times."""
 
 @<Imports of the player's timing module@>
 
@@ -226,7 +227,8 @@ show the earlier clip.) Its \texttt{compile\_count} is the sum of its
 renderers' counts; the tests check that it does not grow during playback.
 
 @o qde/player/film.py
-@{"""The film drawn by one renderer per scene, every program built before the first
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""The film drawn by one renderer per scene, every program built before the first
 frame."""
 
 @<Imports of the film renderer@>
@@ -421,7 +423,8 @@ encoder. Its messages go to a temporary file, and the last of them becomes
 the one line the player reports when ffmpeg fails.
 
 @o qde/player/video.py
-@{"""H.264 video written by ffmpeg from raw RGB frames."""
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""H.264 video written by ffmpeg from raw RGB frames."""
 
 @<Imports of the video module@>
 
@@ -567,7 +570,8 @@ frame folder must be writable, and for a video the size must be even, the
 video's folder writable, and ffmpeg found.
 
 @o qde/player/export.py
-@{"""Headless export of a film: a PNG sequence, an H.264 video, or both."""
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""Headless export of a film: a PNG sequence, an H.264 video, or both."""
 
 @<Imports of the export module@>
 
@@ -807,7 +811,8 @@ frame it shows and every frame it drops, which is what the tests and the
 benchmark measure.
 
 @o qde/player/window.py
-@{"""The player's window: a film in real time, frames dropped rather than slowed."""
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""The player's window: a film in real time, frames dropped rather than slowed."""
 
 @<Imports of the player window@>
 
@@ -1065,7 +1070,8 @@ one line on the standard error that starts with \texttt{qde.player:}; the
 argument parser's own two-line messages are replaced by such a line too.
 
 @o qde/player/__main__.py
-@{"""python -m qde.player PROJECT.json: play a film, or export it as frames or video."""
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""python -m qde.player PROJECT.json: play a film, or export it as frames or video."""
 
 @<Imports of the player command@>
 
@@ -1205,7 +1211,8 @@ projects and the tracer's GLSL are data files of the package and must be
 installed with it.
 
 @o pyproject.toml
-@{[build-system]
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+[build-system]
 requires = ["setuptools>=61"]
 build-backend = "setuptools.build_meta"
 
@@ -1250,7 +1257,8 @@ missing: make pdf}}
 \end{figure}
 
 @o qde/player/contact.py
-@{"""python -m qde.player.contact OUTPUT.png: twelve exported frames of the demo film,
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""python -m qde.player.contact OUTPUT.png: twelve exported frames of the demo film,
 tiled four by three with their times."""
 
 @<Imports of the contact sheet@>
@@ -1346,7 +1354,8 @@ llvmpipe keeps busy, and most of all across machines, with
 run by tens of percent with the other work on it.
 
 @o qde/player/benchmark.py
-@{"""How fast the player plays and exports the demo film (build/bench/player.csv and
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""How fast the player plays and exports the demo film (build/bench/player.csv and
 player_numbers.tex)."""
 
 @<Imports of the player benchmark@>
@@ -1486,7 +1495,8 @@ test depends on rounding. The frame arithmetic and the
 parsing of the settings are tested as the plain functions they are.
 
 @o tests/test_player_timing.py
-@{"""The player's frame arithmetic: exact frame times, counts, and ranges that join."""
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""The player's frame arithmetic: exact frame times, counts, and ranges that join."""
 
 from fractions import Fraction
 
@@ -1552,7 +1562,8 @@ The export's tests share the film and one export of all its frames, made
 with two processes, so that the pool is what most tests check.
 
 @o tests/test_player_export.py
-@{"""Headless export: frames as qde.render draws them, videos of every frame, ranges
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""Headless export: frames as qde.render draws them, videos of every frame, ranges
 that join, interruptions that lose nothing, and one line for every error."""
 
 @<Imports and helpers of the export tests@>
@@ -1834,7 +1845,8 @@ command's \texttt{main} and drives the window it opens: it plays, Space
 pauses it, Home, → and ← seek, and Esc ends \texttt{main} with status 0.
 
 @o tests/test_player_window.py
-@{"""The player's window under Xvfb: it plays, pauses, seeks and quits on Esc with
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""The player's window under Xvfb: it plays, pauses, seeks and quits on Esc with
 exit status 0, and a scene change stalls no frame."""
 
 @<Imports and helpers of the window tests@>
@@ -1981,7 +1993,8 @@ three commands, which was tried by hand, but takes too long for every run
 of the tests.
 
 @o tests/test_packaging.py
-@{"""pyproject.toml in build/: its commands name functions that exist."""
+@{# Tangled from chapters/player.w: edit the chapter, not this file.
+"""pyproject.toml in build/: its commands name functions that exist."""
 
 import importlib
 import tomllib

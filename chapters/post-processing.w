@@ -37,7 +37,8 @@ The records are small frozen value types of the foundation layer, like
 definition files.
 
 @o qde/foundation/effects.py
-@{"""The post-processing effects as value types: bloom, colour grade, vignette, grain."""
+@{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
+"""The post-processing effects as value types: bloom, colour grade, vignette, grain."""
 
 from dataclasses import dataclass
 
@@ -201,7 +202,8 @@ numbers, a size out of range, the wrong number of lines. The reader is a
 service of the storage layer; the renderer calls it.
 
 @o qde/storage/cube.py
-@{"""Read 3D LUTs from .cube files (Adobe Cube LUT Specification 1.0)."""
+@{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
+"""Read 3D LUTs from .cube files (Adobe Cube LUT Specification 1.0)."""
 
 import math
 from pathlib import Path
@@ -337,7 +339,8 @@ which the numpy reference of Section~\ref{sec:post-reference} repeats
 operation for operation.
 
 @o qde/render/post.py
-@{@<Imports of the post-processing passes@>
+@{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
+@<Imports of the post-processing passes@>
 
 POST_BODY = (Path(__file__).parent / "post.glsl").read_text()
 @<The numbers of the passes@>
@@ -447,7 +450,8 @@ interpolation between the four texels around a point given in texel units,
 texel $i$ having its centre at $i + \frac12$.
 
 @o qde/render/post.glsl
-@{uniform sampler2D post_source;
+@{// Tangled from chapters/post-processing.w: edit the chapter, not this file.
+uniform sampler2D post_source;
 uniform sampler2D post_other;
 uniform int post_pass;
 uniform float post_time;
@@ -823,7 +827,8 @@ coordinates), the reference turns the image upside down first and back at
 the end; in between, every step is the formula of its GL pass in float64.
 
 @o qde/render/post_reference.py
-@{@<Imports of the post-processing reference@>
+@{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
+@<Imports of the post-processing reference@>
 
 BLOOM_LEVELS = 5
 
@@ -990,7 +995,8 @@ LUT matches the reference too, and bad \texttt{.cube} files are refused in
 one line.
 
 @o tests/test_post.py
-@{@<Imports of the post-processing tests@>
+@{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
+@<Imports of the post-processing tests@>
 
 
 @<Build scenes and images for the post-processing tests@>
@@ -1420,7 +1426,8 @@ grade, vignette and grain (right).}
 \end{figure}
 
 @o qde/bench/post_figure.py
-@{"""python -m qde.bench.post_figure OUT.png: the demo before and after its effect chain."""
+@{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
+"""python -m qde.bench.post_figure OUT.png: the demo before and after its effect chain."""
 
 @<Imports of the post-processing figure@>
 
@@ -1509,7 +1516,8 @@ Where a chain costs too much, the bloom is the effect to make smaller
 first: fewer levels, or a smaller radius.
 
 @o qde/bench/post.py
-@{"""python -m qde.bench.post: ms per frame of each post-processing effect at 640x360
+@{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
+"""python -m qde.bench.post: ms per frame of each post-processing effect at 640x360
 and 1280x720 (build/bench/post.csv and post_numbers.tex)."""
 
 @<Imports of the post-processing benchmark@>

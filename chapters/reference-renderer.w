@@ -30,7 +30,8 @@ the rest. The arrays below are therefore indexed by ray, and
 \texttt{active} holds the indices of the rays still walking.
 
 @o qde/render/reference.py
-@{@<Imports of the reference renderer@>
+@{# Tangled from chapters/reference-renderer.w: edit the chapter, not this file.
+@<Imports of the reference renderer@>
 
 
 @<Render a frame with the reference renderer@>

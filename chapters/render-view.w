@@ -188,7 +188,8 @@ reason for the caller to \texttt{start} again; the renderer's own scene is
 set by the caller through \texttt{Renderer.set\_scene}, as before.
 
 @o qde/render/progressive.py
-@{@<Imports of the progressive module@>
+@{# Tangled from chapters/render-view.w: edit the chapter, not this file.
+@<Imports of the progressive module@>
 
 MAX_PREVIEW_DIVISOR = 16
 MIN_BAND_ROWS = 4
@@ -522,7 +523,8 @@ def _tuple(vector):
 The module gathers the four functions and their constants.
 
 @o qde/editor/orbit.py
-@{@<Imports of the orbit module@>
+@{# Tangled from chapters/render-view.w: edit the chapter, not this file.
+@<Imports of the orbit module@>
 
 MAX_ELEVATION = math.radians(89.0)
 NEAREST = 1e-3
@@ -565,7 +567,8 @@ failure, and \texttt{camera\_changed} every move or reset of the editor
 camera.
 
 @o qde/editor/render_view.py
-@{@<Imports of the render view module@>
+@{# Tangled from chapters/render-view.w: edit the chapter, not this file.
+@<Imports of the render view module@>
 
 ORBIT_RADIANS_PER_PIXEL = math.radians(0.4)
 DOLLY_PER_NOTCH = 0.85

@@ -53,7 +53,8 @@ reported as a \texttt{ContextError} that says which step failed, not as a
 raw EGL error.
 
 @o qde/render/context.py
-@{@<Imports of the context module@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the context module@>
 
 # EGL_PLATFORM_SURFACELESS_MESA; PyOpenGL 3.1 has no name for it.
 SURFACELESS_PLATFORM = 0x31DD
@@ -190,7 +191,8 @@ of attachments, grows or shrinks it to the requested size, and reads an
 attachment back into a numpy array.
 
 @o qde/render/target.py
-@{@<Imports of the target module@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the target module@>
 
 
 class FloatTarget:
@@ -444,7 +446,8 @@ _FLOAT_SETTERS = {1: GL.glUniform1fv, 2: GL.glUniform2fv,
 The module puts these pieces together.
 
 @o qde/render/program.py
-@{@<Imports of the program module@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the program module@>
 
 @<The vertex shader that covers the screen@>
 
@@ -505,7 +508,8 @@ topology: sampling the same compiled scene again (with other points or
 other parameter values) only uploads.
 
 @o qde/render/sampling.py
-@{@<Imports of the sampling module@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the sampling module@>
 
 _ROW = 1024
 
@@ -677,7 +681,8 @@ class View:
                          f"expected {expectation}, got {value!r}")@}
 
 @o qde/render/options.py
-@{@<Imports of the options module@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the options module@>
 
 
 @<The options of the sphere tracer@>
@@ -753,7 +758,8 @@ def camera_frame(camera, height):
                        2.0 * tan_half_fov / height)@| CameraFrame camera_frame @}
 
 @o qde/render/camera.py
-@{@<Imports of the camera module@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the camera module@>
 
 
 @<Build the camera frame@>
@@ -778,7 +784,8 @@ Its names begin with \texttt{render\_}; the compiler's begin with
 pieces of this section:
 
 @o qde/render/tracer.glsl
-@{// QDE's sphere tracer, appended to the compiler's qde_map (chapter "Rendering").
+@{// QDE's sphere tracer, appended to the compiler's qde_map; generated from
+// chapters/rendering.w of QDE's literate program.
 @<Uniforms of the tracer@>
 
 @<Evaluate the scene's distance@>
@@ -1013,7 +1020,8 @@ which it is evaluated, and a sample that lies behind the one before it
 marks that one as a step that failed the test.
 
 @o qde/bench/tracing_figure.py
-@{"""python -m qde.bench.tracing_figure [PATH]: one ray traced plainly, with a fixed
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+"""python -m qde.bench.tracing_figure [PATH]: one ray traced plainly, with a fixed
 and with the adaptive relaxation, as chapter 'Rendering' shows it
 (by default build/figures/tracing.pdf)."""
 
@@ -1580,7 +1588,8 @@ as a \texttt{Frame}. It counts the programs it has built in
 change compiles nothing.
 
 @o qde/render/renderer.py
-@{@<Imports of the renderer module@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the renderer module@>
 
 TRACER_BODY = (Path(__file__).parent / "tracer.glsl").read_text()
 @<The prelude that the renderer gives the map@>
@@ -1998,7 +2007,8 @@ def material_table(materials):
     return np.array(colours, np.float64), np.array(highlights, np.float64)@| MAX_LIGHTS MAX_MATERIALS light_vector light_radiance material_table @}
 
 @o qde/render/lighting.py
-@{@<Imports of the lighting module@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the lighting module@>
 
 
 @<Convert lights and materials to the shader's terms@>
@@ -2056,7 +2066,8 @@ class Frame:
     write_file(path, png.getvalue())@}
 
 @o qde/render/frame.py
-@{@<Imports of the frame module@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the frame module@>
 
 
 @<A rendered frame with its raw per-pixel data@>
@@ -2088,7 +2099,8 @@ of the renderer (it may use the compiler and the model, which the renderer
 itself may not).
 
 @o qde/render/__main__.py
-@{@<Imports of the rendering command@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the rendering command@>
 
 
 @<Parse the rendering command's arguments@>
@@ -2485,7 +2497,8 @@ Linux's \texttt{/proc/cpuinfo} where there is one, and from Python's
 \texttt{platform} module elsewhere; the benchmarks share this one function.
 
 @o qde/bench/machine.py
-@{"""The machine a benchmark runs on, in words."""
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+"""The machine a benchmark runs on, in words."""
 
 import platform
 from pathlib import Path
@@ -2500,7 +2513,8 @@ def processor():
     return platform.processor() or platform.machine()@| processor @}
 
 @o qde/bench/render.py
-@{@<Imports of the render benchmark@>
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the render benchmark@>
 
 DEMO_PROJECT = Path(qde.__file__).parent / "projects" / "demo.json"
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "render.csv"

@@ -18,7 +18,8 @@ only through its owner, the scene graph, which checks each change and
 announces it on its \texttt{changed} signal.
 
 @o qde/model/scenes.py
-@{"""Scenes and the scene graph: a project's tree of scenes, each with a node graph."""
+@{# Tangled from chapters/scenes.w: edit the chapter, not this file.
+"""Scenes and the scene graph: a project's tree of scenes, each with a node graph."""
 
 @<Imports of the scenes module@>
 
@@ -251,7 +252,8 @@ are made.  The library is the built-in one unless the caller brings another,
 with user folders added.
 
 @o qde/model/project.py
-@{"""Projects: the scenes and node library of one work, and the file that keeps them."""
+@{# Tangled from chapters/scenes.w: edit the chapter, not this file.
+"""Projects: the scenes and node library of one work, and the file that keeps them."""
 
 @<Imports of the project module@>
 
@@ -461,7 +463,8 @@ the number of the process that writes it; one left behind by a process that
 was killed is removed by the next write beside it.
 
 @o qde/storage/files.py
-@{"""Writing files atomically: the one way in which QDE writes a file."""
+@{# Tangled from chapters/scenes.w: edit the chapter, not this file.
+"""Writing files atomically: the one way in which QDE writes a file."""
 
 import csv
 import errno
@@ -577,7 +580,8 @@ folder, a FIFO, a device, a file-size limit that stops the write half way
 process.
 
 @o tests/test_writing_files.py
-@{"""write_file: links followed, odd targets refused, failures leave the old file."""
+@{# Tangled from chapters/scenes.w: edit the chapter, not this file.
+"""write_file: links followed, odd targets refused, failures leave the old file."""
 
 import os
 import subprocess
@@ -691,7 +695,8 @@ and the loader must give a project or a \texttt{ProjectError} within a
 second for each.
 
 @o tests/test_hostile_files.py
-@{"""Hostile project files: each gives a project or one ProjectError naming the place."""
+@{# Tangled from chapters/scenes.w: edit the chapter, not this file.
+"""Hostile project files: each gives a project or one ProjectError naming the place."""
 
 import copy
 import json
@@ -863,7 +868,8 @@ graph keep, each change of a graph costs time in proportion to what it
 touches, not to the whole graph, and the CSV file has the times.
 
 @o qde/bench/loading.py
-@{"""python -m qde.bench.loading: load and compile times of projects of 10^4 elements."""
+@{# Tangled from chapters/scenes.w: edit the chapter, not this file.
+"""python -m qde.bench.loading: load and compile times of projects of 10^4 elements."""
 
 import json
 import statistics

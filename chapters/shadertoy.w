@@ -145,7 +145,8 @@ The exporter is a function of the application layer: it uses the compiler
 may do.  It calls no GL function; only its tests need a context.
 
 @o qde/app/shadertoy.py
-@{"""A scene of QDE exported as one self-contained Shadertoy "Image" shader."""
+@{# Tangled from chapters/shadertoy.w: edit the chapter, not this file.
+"""A scene of QDE exported as one self-contained Shadertoy "Image" shader."""
 
 @<Imports of the Shadertoy export@>
 
@@ -945,7 +946,8 @@ linear twist, and the camera and the lights the rest.
 would be pasted into Shadertoy.
 
 @o qde/bench/shadertoy_listing.py
-@{"""python -m qde.bench.shadertoy_listing OUT.tex: the Sampler scene exported as a
+@{# Tangled from chapters/shadertoy.w: edit the chapter, not this file.
+"""python -m qde.bench.shadertoy_listing OUT.tex: the Sampler scene exported as a
 Shadertoy shader, as OUT.glsl and wrapped in a verbatim environment as OUT.tex."""
 
 @<Imports of the Shadertoy listing@>
@@ -986,7 +988,8 @@ vertex shader of its own, and drawn with \texttt{iResolution} and
 which lives in the benchmark's module.
 
 @o qde/bench/shadertoy.py
-@{"""python -m qde.bench.shadertoy: the demo's scenes exported and run as Shadertoy
+@{# Tangled from chapters/shadertoy.w: edit the chapter, not this file.
+"""python -m qde.bench.shadertoy: the demo's scenes exported and run as Shadertoy
 runs them, against QDE's renderer: agreement and time per frame
 (build/bench/shadertoy.csv, shadertoy_numbers.tex)."""
 
@@ -1253,7 +1256,8 @@ angle taken from the width instead of the height, and frames that add
 where they should subtract.
 
 @o tests/test_shadertoy.py
-@{"""The Shadertoy export: compiled as Shadertoy compiles it, drawn as QDE draws
+@{# Tangled from chapters/shadertoy.w: edit the chapter, not this file.
+"""The Shadertoy export: compiled as Shadertoy compiles it, drawn as QDE draws
 it."""
 
 @<Imports of the tests of the Shadertoy export@>

@@ -737,7 +737,8 @@ it, and matplotlib's Agg back end, which draws into files and needs no
 window system, before \texttt{pyplot} is imported.
 
 @o qde/bench/plots.py
-@{"""matplotlib for the thesis's plots: files without a window, in the document's type."""
+@{# Tangled from chapters/speed-and-error.w: edit the chapter, not this file.
+"""matplotlib for the thesis's plots: files without a window, in the document's type."""
 
 import matplotlib
 
@@ -1625,7 +1626,8 @@ folder chosen with \texttt{make pdf BUILD=\dots}, where that build's
 \texttt{pdflatex} looks for it.
 
 @o qde/bench/speed_error.py
-@{@<Imports of the speed-against-error benchmark@>
+@{# Tangled from chapters/speed-and-error.w: edit the chapter, not this file.
+@<Imports of the speed-against-error benchmark@>
 
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench"
 @<Sweep the scenes and measure every configuration@>

@@ -579,7 +579,8 @@ The tests of this chapter are one file.
 @<Check that the camera shows right as right and up as up@>@}
 
 @o tests/test_truth.py
-@{@<Imports of the tests against the truth@>
+@{# Tangled from chapters/testing.w: edit the chapter, not this file.
+@<Imports of the tests against the truth@>
 
 
 @<Build a compiled scene from a tree of nodes@>
@@ -1197,7 +1198,8 @@ The table is the bugs of every family, in the order of the chapters.
 @<List the plausible bugs of the time line@>@}
 
 @o qde/bench/mutate.py
-@{@<Imports of the mutation runner@>
+@{# Tangled from chapters/testing.w: edit the chapter, not this file.
+@<Imports of the mutation runner@>
 
 
 @<Name the runner's folders and its error@>

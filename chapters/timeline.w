@@ -37,7 +37,8 @@ the \emph{local time}
 \end{equation}
 
 @o qde/model/timeline.py
-@{"""The time line: clips that show scenes one after another, a tempo, a loop range."""
+@{# Tangled from chapters/timeline.w: edit the chapter, not this file.
+"""The time line: clips that show scenes one after another, a tempo, a loop range."""
 
 @<Imports of the time line of a project@>
 
@@ -608,7 +609,8 @@ equation~(\ref{eq:local-time}), and returns both; in a gap it returns
 \texttt{None}, which a player shows as black.
 
 @o qde/compiler/animation.py
-@{"""Animations: scenes bound at their own times, and films made of them."""
+@{# Tangled from chapters/timeline.w: edit the chapter, not this file.
+"""Animations: scenes bound at their own times, and films made of them."""
 
 from qde.compiler.topology import Topology
 
@@ -696,7 +698,8 @@ graph refuses one channel, those already changed are put back, so that a
 refused command changes nothing.
 
 @o qde/app/animation.py
-@{"""The undoable commands of animation: curves of node inputs and clips on the time
+@{# Tangled from chapters/timeline.w: edit the chapter, not this file.
+"""The undoable commands of animation: curves of node inputs and clips on the time
 line."""
 
 @<Imports of the animation commands@>
@@ -908,7 +911,8 @@ a time and at what local time, at the exact boundaries of clips, in gaps
 and outside the film, and checks that refused changes change nothing.
 
 @o tests/test_timeline.py
-@{"""The time line: clips at times, exact boundaries, gaps, refusals and tempo."""
+@{# Tangled from chapters/timeline.w: edit the chapter, not this file.
+"""The time line: clips at times, exact boundaries, gaps, refusals and tempo."""
 
 import math
 
@@ -994,7 +998,8 @@ The second group animates nodes: values at times, ranges, the file of
 version~2 and its errors, the upgrade of version~1, and the live slots.
 
 @o tests/test_animation.py
-@{"""Animated inputs: values at times, files of version 2, live slots, films."""
+@{# Tangled from chapters/timeline.w: edit the chapter, not this file.
+"""Animated inputs: values at times, files of version 2, live slots, films."""
 
 import dataclasses
 import json
@@ -1196,7 +1201,8 @@ The third group runs the commands through a document, as the editor does,
 and checks that undoing all of them gives back the very file of before.
 
 @o tests/test_animation_commands.py
-@{"""The commands of animation: keys, clips and the time line, undone byte for byte."""
+@{# Tangled from chapters/timeline.w: edit the chapter, not this file.
+"""The commands of animation: keys, clips and the time line, undone byte for byte."""
 
 import json
 
