@@ -491,7 +491,7 @@ uniform float post_intensity;
 uniform float post_vignette_radius;
 uniform float post_softness;
 uniform int post_seed;
-uniform float post_rate;@}
+uniform float post_rate;@| post_threshold post_radius post_direction post_bloom_scale post_exposure post_contrast post_saturation post_lift post_grade_gamma post_gain post_lut post_has_lut post_lut_size post_lut_low post_lut_high post_intensity post_vignette_radius post_softness post_seed post_rate @}
 
 @d Read texels clamped and interpolated
 @{vec3 post_fetch(sampler2D image, ivec2 at)
@@ -509,7 +509,7 @@ vec3 post_bilinear(sampler2D image, vec2 at)
     vec3 high = mix(post_fetch(image, i + ivec2(0, 1)), post_fetch(image, i + ivec2(1, 1)),
                     w.x);
     return mix(low, high, w.y);
-}@}
+}@| post_fetch post_bilinear @}
 
 The fragment's pass is one branch of a chain of tests on the pass number,
 which the compiler resolves. The encoding is the tracer's
@@ -630,7 +630,7 @@ vec3 post_bloom_combine(ivec2 at, bool last)
     vec2 scale = vec2(textureSize(post_other, 0)) / vec2(textureSize(post_source, 0));
     vec3 other = post_bilinear(post_other, gl_FragCoord.xy * scale);
     return post_fetch(post_source, at) + (last ? post_bloom_scale : 1.0) * other;
-}@}
+}@| post_downsample post_blur post_bloom_combine @}
 
 The sizes of the levels are shared with the reference, which must halve the
 same way.
@@ -669,7 +669,7 @@ vec3 post_grade(vec3 c)
     c = post_gain * (c + post_lift * (1.0 - c));
     c = pow(max(c, 0.0), 1.0 / post_grade_gamma);
     return post_has_lut ? post_look_up(c) : c;
-}@}
+}@| post_grade @}
 
 The look-up reads the eight lattice points around the colour with
 \texttt{texelFetch} and interpolates them in the order red, green, blue,
@@ -694,7 +694,7 @@ vec3 post_look_up(vec3 c)
     vec3 c11 = mix(post_lattice(i, 0, 1, 1), post_lattice(i, 1, 1, 1), w.x);
     vec3 looked = mix(mix(c00, c10, w.y), mix(c01, c11, w.y), w.z);
     return pow(max(looked, 0.0), vec3(post_gamma));
-}@}
+}@| post_lattice post_look_up @}
 
 \subsection{Vignette and grain}
 \label{sec:vignette-grain}
@@ -744,7 +744,7 @@ float post_grain(ivec2 at)
                        + post_hash(uint(post_seed) + post_hash(frame))));
     float n = float(h >> 8u) * (2.0 / 16777216.0) - 1.0;
     return max(1.0 + post_intensity * n, 0.0);
-}@}
+}@| post_vignette post_hash post_grain @}
 
 The three single-pass effects differ only in their uniforms; the grade
 also binds its LUT, if it has one, to texture unit 2.

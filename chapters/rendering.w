@@ -777,10 +777,12 @@ one way everywhere:
 @{float render_distance(vec3 p)
 {
     return qde_map(p).x;
-}@}
+}@| render_distance @}
 
 Its names begin with \texttt{render\_}; the compiler's begin with
-\texttt{qde\_}, so the two can never clash. The file is built from the
+\texttt{qde\_}, so the two can never clash.  The shader's fragments declare the
+functions, uniforms and constants they define, so that the index of
+identifiers at the end lists the shader's names as it lists Python's. The file is built from the
 pieces of this section:
 
 @o qde/render/tracer.glsl
@@ -843,7 +845,7 @@ const int RENDER_MAX_MATERIALS = @<Allow this many materials@>;
 @<Uniforms of the shading and of the view@>
 
 layout(location = 0) out vec4 render_colour;
-layout(location = 1) out vec4 render_raw;@}
+layout(location = 1) out vec4 render_raw;@| RENDER_MAX_LIGHTS RENDER_MAX_MATERIALS @}
 
 The camera arrives as its frame: the eye, three unit vectors and the
 tangent of half the vertical field of view; the angle of one pixel sizes
@@ -866,7 +868,7 @@ uniform float render_omega;
 uniform int render_fixed_relaxation;
 uniform int render_best_candidate;
 uniform int render_shadow_steps;
-uniform float render_step_scale;@}
+uniform float render_step_scale;@| render_resolution render_eye render_right render_up render_forward render_tan_half_fov render_pixel_angle render_max_steps render_epsilon render_max_distance render_omega render_fixed_relaxation render_best_candidate render_shadow_steps render_step_scale @}
 
 A light is a flag (point or directional), its vector and its radiance; a
 material is its colour and its highlight, the specular weight and the
@@ -879,7 +881,7 @@ uniform vec3 render_light_vector[RENDER_MAX_LIGHTS];
 uniform vec3 render_light_radiance[RENDER_MAX_LIGHTS];
 uniform int render_material_count;
 uniform vec3 render_material_colour[RENDER_MAX_MATERIALS];
-uniform vec2 render_material_highlight[RENDER_MAX_MATERIALS];@}
+uniform vec2 render_material_highlight[RENDER_MAX_MATERIALS];@| render_light_count render_light_is_point render_light_vector render_light_radiance render_material_count render_material_colour render_material_highlight @}
 
 The shading options follow \texttt{ShadingOptions};
 \texttt{render\_linear} asks for the linear colour instead of the
@@ -901,7 +903,7 @@ uniform int render_linear;
 
 uniform int render_view;
 uniform vec4 render_slice_plane;
-uniform float render_contour_spacing;@}
+uniform float render_contour_spacing;@| render_ambient render_shadow_softness render_occlusion_strength render_occlusion_step render_fog_density render_sky_horizon render_sky_zenith render_gamma render_linear render_slice_plane render_contour_spacing @}
 
 \subsection{The ray through a pixel}
 
@@ -914,7 +916,7 @@ $y$ upwards, exactly the $(x, y)$ of equation~\eqref{eq:camera-ray}.
     vec2 s = (2.0 * pixel_centre - render_resolution) / render_resolution.y;
     vec3 across = s.x * render_right + s.y * render_up;
     return normalize(render_forward + render_tan_half_fov * across);
-}@}
+}@| render_ray_direction @}
 
 \subsection{Sphere tracing with over-relaxation}
 \label{sec:sphere-tracing}
@@ -1001,7 +1003,7 @@ that Chapter~\ref{chap:speed} can measure what the adaptive rule gains.
 
 \begin{figure}[t]
 \centering
-\includegraphics[width=0.8\textwidth]{figures/tracing.pdf}
+\includegraphics[width=0.62\textwidth]{figures/tracing.pdf}
 \caption{One ray of the numpy tracer, the same rule as the shader's, in the
 plane $z = 0$ of a scene of a long box and a sphere, with the sphere of
 every sample (its radius the distance there).  Plain steps creep along
@@ -1193,7 +1195,7 @@ The tracer returns $t$ and the material at the hit, and counts its steps
     }
     @<Resolve a ray that ran out of steps by its candidate@>
     return t;
-}@}
+}@| render_trace @}
 
 A relaxed step is one longer than its radius, so the overlap test needs
 no flag of its own; under the fixed rule a failure also ends relaxation
@@ -1230,7 +1232,7 @@ float render_relaxation(float slope)
     float fit = 2.0 * render_overlap_share
         / max(1.0 - slope, 2.0 * render_overlap_share / render_omega);
     return max(1.0, fit);
-}@}
+}@| render_relaxation render_overlap_share @}
 
 @d Remember the last sample as the candidate
 @{if (t > 0.0) {
@@ -1282,7 +1284,7 @@ NaN; the shader then uses $-d$, the direction back to the eye.
     }
     float length_g = length(g);
     return length_g > 1e-20 ? g / length_g : -direction;
-}@}
+}@| render_normal @}
 
 \subsection{Shading}
 \label{sec:shading}
@@ -1332,7 +1334,7 @@ uniforms' limits; Python refuses more, see Section~\ref{sec:uniforms}.)
         colour += shadow * render_light_radiance[l] * (albedo * diffuse + specular);
     }
     return colour;
-}@}
+}@| render_shade @}
 
 A directional light is infinitely far; its shadow ray may run to the
 escape distance. A point light's shadow ray stops at the light.
@@ -1389,7 +1391,7 @@ as if nothing further along came near it.
     }
     light = clamp(light, 0.0, 1.0);
     return light * light * (3.0 - 2.0 * light);
-}@}
+}@| render_soft_shadow @}
 
 \paragraph{Ambient occlusion.}
 A point in a crease sees less of the sky. Evans~\cite{evans2006} estimates
@@ -1419,7 +1421,7 @@ has $\sum 2^{-i} i \approx 1.78$, so $\kappa \approx 0.6$ makes it black).
     }
     float relative = occluded / render_occlusion_step;
     return clamp(1.0 - render_occlusion_strength * relative, 0.0, 1.0);
-}@}
+}@| render_occlusion @}
 
 \paragraph{Sky, fog and gamma.}
 A ray that misses shows the sky, from the horizon colour at and below the
@@ -1473,7 +1475,7 @@ vec3 render_encode(vec3 linear)
         return linear;
     }
     return pow(clamp(linear, 0.0, 1.0), vec3(1.0 / render_gamma));
-}@}
+}@| render_sky render_fog render_encode @}
 
 \subsection{Debug views}
 \label{sec:debug-views}
@@ -1528,7 +1530,7 @@ vec3 render_shadow_factors(vec3 p, vec3 n, float footprint, inout float shadow_s
         }
     }
     return factors;
-}@}
+}@| render_heat render_slice render_shadow_factors @}
 
 \subsection{One pixel}
 \label{sec:raw-data}
