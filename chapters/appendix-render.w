@@ -5,32 +5,44 @@ The package \texttt{qde.render} re-exports its public names. Before any of
 its modules imports OpenGL it chooses PyOpenGL's EGL platform, so that a
 context can be opened without a window system
 (Section~\ref{sec:headless}); a caller that has already chosen a platform
-(for instance a Qt program on GLX) keeps its choice.
+(for instance a Qt program on GLX) keeps its choice.  The names are
+imported when they are first asked for (Python's module
+\texttt{\_\_getattr\_\_}), not when the package is, so that the reference
+renderer, its camera, options and frames can be imported, and tested,
+where there is no OpenGL at all; a test checks that importing the reference
+loads no OpenGL module.
 
 @o qde/render/__init__.py
 @{# Tangled from chapters/appendix-render.w: edit the chapter, not this file.
 """QDE's renderer: sphere tracing of compiled scenes in GLSL, headless through EGL."""
 
+import importlib
 import os
 
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
-# The imports follow the choice of platform on purpose.
-from qde.render.camera import CameraFrame, camera_frame  # noqa: E402
-from qde.render.context import (ContextError, HeadlessContext,  # noqa: E402
-                                headless_context)
-from qde.render.frame import Frame  # noqa: E402
-from qde.render.post import PostChain  # noqa: E402
-from qde.render.post_reference import apply_effects_reference  # noqa: E402
-from qde.render.options import (VIEW_KINDS, ShadingOptions, TracingOptions,  # noqa: E402
-                                View)
-from qde.render.program import ShaderError, ShaderProgram, build_program  # noqa: E402
-from qde.render.reference import render_reference  # noqa: E402
-from qde.render.renderer import (Renderer, build_tracer_program,  # noqa: E402
-                                 with_constant_parameters)
-from qde.render.sampling import sample_map  # noqa: E402
-from qde.render.target import FloatTarget  # noqa: E402
-@}
+# Each public name and the module that defines it; imported on first use.
+_MODULES = {
+    "CameraFrame": "camera", "camera_frame": "camera",
+    "ContextError": "context", "HeadlessContext": "context",
+    "headless_context": "context", "Frame": "frame", "PostChain": "post",
+    "apply_effects_reference": "post_reference", "VIEW_KINDS": "options",
+    "ShadingOptions": "options", "TracingOptions": "options", "View": "options",
+    "ShaderError": "program", "ShaderProgram": "program", "build_program": "program",
+    "render_reference": "reference", "Renderer": "renderer",
+    "build_tracer_program": "renderer", "with_constant_parameters": "renderer",
+    "sample_map": "sampling", "FloatTarget": "target",
+}
+__all__ = sorted(_MODULES)
+
+
+def __getattr__(name):
+    if name not in _MODULES:
+        raise AttributeError(f"module 'qde.render' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"qde.render.{_MODULES[name]}"), name)
+    globals()[name] = value
+    return value@}
+
 
 \subsection{Imports}
 

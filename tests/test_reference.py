@@ -60,3 +60,26 @@ def test_the_shading_options_reach_both_renderers(renderer):
     gl, reference = renderer.render(WIDTH, HEIGHT, shading=shading), render_reference(scene, WIDTH, HEIGHT, shading=shading)
     assert agreement(gl, reference)[0] >= 0.995 and mean_error(gl, reference) < 0.1 / 255.0
     assert np.abs(gl.colour - renderer.render(WIDTH, HEIGHT).colour).max() > 0.1
+
+
+def test_the_reference_renders_where_there_is_no_opengl():
+    """A fresh interpreter imports the reference renderer and draws a frame with it, and
+    no module of OpenGL is loaded on the way."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    build = Path(__file__).resolve().parent.parent / "build"
+    script = ("import sys\n"
+              "from qde.compiler import compile_scene\n"
+              "from qde.model import load_project\n"
+              "from qde.render.reference import render_reference\n"
+              f"project = load_project({str(build / 'qde/projects/demo.json')!r})\n"
+              "frame = render_reference(compile_scene(project.scenes.root), 8, 6)\n"
+              "assert frame.hit.any()\n"
+              "print(sorted(m for m in sys.modules if m.split('.')[0] == 'OpenGL'))\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          env={"PYTHONPATH": str(build), "PATH": "/usr/bin:/bin"},
+                          timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]"
