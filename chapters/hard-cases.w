@@ -1048,8 +1048,9 @@ def grazing_light_shadow(draw, elevation, shadow_steps,
 
 \paragraph{What it tests.} The limited repetition of
 Section~\ref{sec:repetition} evaluates the shape in as many cells around
-the point's own as the shape's box requires, here the own cell alone, and
-bounds the distance to every copy it leaves out, because a shape off its
+the point's own as the shape's box requires, here the own cell and its
+neighbours on the point's side, eight in all, and bounds the distance to
+every copy it leaves out, because a shape off its
 cell's centre may be nearer in a neighbouring cell. The test makes
 $3\times1\times3$ copies of a box of half-size $(0.4, 0.3, 0.5)$ moved by
 $(0.45, 0, -0.3)$ from the centre of cells 2 wide, and looks at them from
