@@ -481,7 +481,7 @@ and edits the time line.
     @<Show the playhead's time and the units the time line offers@>@| TimelinePanel @}
 
 @d Draw the track and turn the mouse on it into commands
-@{class TrackView(ClaimedKeys, QtWidgets.QWidget):
+@{class TrackView(SaysOnce, ClaimedKeys, QtWidgets.QWidget):
     """The ruler, the loop range, the clips and the playhead of the time line."""
 
     status_message = Signal(str)
@@ -672,12 +672,8 @@ it is destroyed.
 @d Follow the playhead and the time line in the transport
 @{timeline = document.project.timeline
 self._clip_at_playhead = timeline.clip_at(document.time)
-self._followed = [(document.time_changed, self._follow_playhead),
-                  (timeline.changed, self._show_time)]
-for signal, observer in self._followed:
-    signal.connect(observer)
-self.destroyed.connect(lambda *_, followed=self._followed: [
-    signal.disconnect(observer) for signal, observer in followed])
+self._followed = follow(self, [(document.time_changed, self._follow_playhead),
+                               (timeline.changed, self._show_time)])
 self._show_time()@}
 
 @d Show the playhead's time and the units the time line offers
@@ -719,12 +715,8 @@ follows the time line, whose changes it draws, and the playhead.
     self.setAcceptDrops(True)
     self.setMouseTracking(True)
     timeline = document.project.timeline
-    followed = [(timeline.changed, self._timeline_changed),
-                (document.time_changed, self._time_moved)]
-    for signal, observer in followed:
-        signal.connect(observer)
-    self.destroyed.connect(lambda *_: [signal.disconnect(observer)
-                                       for signal, observer in followed])
+    follow(self, [(timeline.changed, self._timeline_changed),
+                  (document.time_changed, self._time_moved)])
 
 @<Follow the time line and the playhead on the track@>@}
 
@@ -1143,12 +1135,7 @@ message only when it changes.
         self._say(f"Refused: {error}")
         return None
     self._say("")
-    return done
-
-def _say(self, message):
-    if message != self._message:
-        self._message = message
-        self.status_message.emit(message)@}
+    return done@}
 
 \section{Keys in the parameter view}
 \label{sec:key-buttons}
@@ -1355,12 +1342,8 @@ and the key buttons again.
 
 @d Follow the playhead in the parameter view
 @{timeline = document.project.timeline
-followed = [(document.time_changed, self._show_time),
-            (timeline.changed, self._show_time)]
-for signal, observer in followed:
-    signal.connect(observer)
-self.destroyed.connect(lambda *_: [signal.disconnect(observer)
-                                   for signal, observer in followed])@}
+follow(self, [(document.time_changed, self._show_time),
+              (timeline.changed, self._show_time)])@}
 
 @d Show the values and keys at the playhead
 @{def _graph_changed(self, change):
@@ -1456,7 +1439,7 @@ vertical axis, in where they draw their keys, and in a few gestures of
 their own.
 
 @d Show, select and edit the keys of the selected node
-@{class KeyView(ClaimedKeys, QtWidgets.QWidget):
+@{class KeyView(SaysOnce, ClaimedKeys, QtWidgets.QWidget):
     """What the dope sheet and the curve view share: the selected node's keys on
     a time axis, selected, moved, retimed and copied through SetCurves."""
 
@@ -1502,15 +1485,11 @@ without a key.
     self.setMinimumSize(240, 190)
     self.setContextMenuPolicy(Qt.ContextMenuPolicy.PreventContextMenu)
     timeline = document.project.timeline
-    followed = [(document.changed, self._model_changed),
-                (document.selection_changed, self._model_changed),
-                (document.scene_changed, self._model_changed),
-                (document.time_changed, self._model_changed),
-                (timeline.changed, self._model_changed)]
-    for signal, observer in followed:
-        signal.connect(observer)
-    self.destroyed.connect(lambda *_: [signal.disconnect(observer)
-                                       for signal, observer in followed])
+    follow(self, [(document.changed, self._model_changed),
+                  (document.selection_changed, self._model_changed),
+                  (document.scene_changed, self._model_changed),
+                  (document.time_changed, self._model_changed),
+                  (timeline.changed, self._model_changed)])
     self._model_changed()
 
 def set_unit(self, unit):
@@ -1924,12 +1903,7 @@ status bar, and changes nothing.
         self._say(str(error))
         return None
     self._say("")
-    return done
-
-def _say(self, message):
-    if message != self._message:
-        self._message = message
-        self.status_message.emit(message)@}
+    return done@}
 
 \subsection{The dope sheet}
 

@@ -17,6 +17,7 @@ from qde.model import Tempo@}
 @{import dataclasses
 
 from qde.app import animation
+from qde.editor.following import SaysOnce, follow
 from qde.editor.keys import ClaimedKeys
 from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.editor.scene_tree import dragged_scene
@@ -30,6 +31,7 @@ from qde.model.timeline import Clip, TimelineError@}
 @{import functools
 
 from qde.app import animation
+from qde.editor.following import follow
 from qde.editor.parameters import ParameterView
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets
 from qde.editor.timing import key_state, time_in_scene
@@ -45,6 +47,7 @@ import math
 
 from qde.app import animation
 from qde.editor.key_buttons import diamond_polygon
+from qde.editor.following import SaysOnce, follow
 from qde.editor.keys import ClaimedKeys
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.editor.timeline import RULER_HEIGHT, draw_playhead, draw_ticks

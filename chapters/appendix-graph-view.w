@@ -17,6 +17,7 @@ errors that a refused command raises.
 from qde.app import NODES_MIME_TYPE, commands, copy_nodes
 from qde.editor.node_items import (HEADER_HEIGHT, NODE_WIDTH, EdgeItem, NodeItem,
                                    PortItem)
+from qde.editor.following import SaysOnce
 from qde.editor.keys import ClaimedKeys
 from qde.editor.node_search import NodeSearch
 from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt, Signal

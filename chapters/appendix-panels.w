@@ -6,6 +6,7 @@ application layer.
 
 @d Imports of the scene tree module
 @{from qde.app import commands
+from qde.editor.following import follow
 from qde.editor.keys import ClaimedKeys
 from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.model import SceneError@}
@@ -15,6 +16,7 @@ from qde.model import SceneError@}
 import html
 
 from qde.app import commands
+from qde.editor.following import follow
 from qde.editor.parameter_editors import make_editor, parameter_label, parameter_tip
 from qde.editor.qt import Qt, QtWidgets, Signal
 from qde.model import GraphError@}

@@ -114,6 +114,42 @@ class ClaimedKeys:
         else:
             action()@| ClaimedKeys @}
 
+\section{What a panel follows and what it says}
+\label{sec:following}
+
+A panel watches the signals of its document: the selection, the graph,
+the time line, the playhead.  It connects its observers when it is made
+and must disconnect them when Qt destroys it, or a signal of the document
+would call into a dead widget.  \texttt{follow} does both for a list of
+(signal, observer) pairs and returns the list, so that a panel whose graph
+changes can replace a pair in it.  A panel that reports refusals in the
+status bar emits a message only when it differs from the last, so that a
+drag refused at every step says so once.
+
+@o qde/editor/following.py
+@{# Tangled from chapters/editor.w: edit the chapter, not this file.
+"""The signals a panel follows for its life, and the messages it says once."""
+
+
+def follow(widget, followed):
+    """Connect every (signal, observer) pair of the list followed, and disconnect
+    the pairs it holds then when widget is destroyed; returns followed."""
+    for signal, observer in followed:
+        signal.connect(observer)
+    widget.destroyed.connect(lambda *_: [signal.disconnect(observer)
+                                         for signal, observer in followed])
+    return followed
+
+
+class SaysOnce:
+    """A widget base with a signal status_message and a str _message: _say emits a
+    message only when it differs from the last one."""
+
+    def _say(self, message):
+        if message != self._message:
+            self._message = message
+            self.status_message.emit(message)@| follow SaysOnce @}
+
 \section{The main window}
 \label{sec:main-window}
 

@@ -468,7 +468,7 @@ one Qt signal, \texttt{status\_message}, with a line for the status bar.
 @<Name the ends of a connection@>
 
 
-class GraphView(ClaimedKeys, QtWidgets.QGraphicsView):
+class GraphView(SaysOnce, ClaimedKeys, QtWidgets.QGraphicsView):
     """The node graph of a document's current scene; every edit is a command."""
 
     status_message = Signal(str)
@@ -1080,12 +1080,7 @@ status bar of the reason a drag gave.
         self._say(str(error))
         return None
     self._say("")
-    return command
-
-def _say(self, message):
-    if message != self._message:
-        self._message = message
-        self.status_message.emit(message)@}
+    return command@}
 
 A connection is compared with the ends a drag would give it by the three
 names that make it.

@@ -118,13 +118,9 @@ signals hold their observers, so when the widget is destroyed it lets go of
 them; otherwise a closed panel would be called for the next change.
 
 @d Follow the document and its scene graph
-@{followed = [(document.project.scenes.changed, self._scenes_changed),
-            (document.scene_changed, self._show_current),
-            (document.changed, self._show_counts)]
-for signal, observer in followed:
-    signal.connect(observer)
-self.destroyed.connect(lambda *_: [signal.disconnect(observer)
-                                   for signal, observer in followed])@}
+@{follow(self, [(document.project.scenes.changed, self._scenes_changed),
+              (document.scene_changed, self._show_current),
+              (document.changed, self._show_counts)])@}
 
 \subsection{Keeping the items in step with the scene graph}
 
@@ -604,13 +600,9 @@ it is destroyed.
 
 @d Follow the selection, the current scene and its graph
 @{self._graph = document.scene.graph
-self._followed = [(document.selection_changed, self._show_selection),
-                  (document.scene_changed, self._show_selection),
-                  (self._graph.changed, self._graph_changed)]
-for signal, observer in self._followed:
-    signal.connect(observer)
-self.destroyed.connect(lambda *_, followed=self._followed: [
-    signal.disconnect(observer) for signal, observer in followed])@}
+self._followed = follow(self, [(document.selection_changed, self._show_selection),
+                               (document.scene_changed, self._show_selection),
+                               (self._graph.changed, self._graph_changed)])@}
 
 A page is a fresh widget: the title, a form of rows and a stretch below
 them.  Setting it as the scroll area's widget deletes the old page with its
