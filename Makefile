@@ -61,7 +61,7 @@ check-tangle: tangle
 
 # What the thesis shows: the demo picture and the measurements of the benchmarks it quotes.
 THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor.png \
-	$(BUILD)/bench/render.csv \
+	$(BUILD)/bench/render.csv $(BUILD)/bench/compile.csv \
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
 	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png \
 	$(BUILD)/figures/tracing.pdf $(BUILD)/figures/cells.pdf \

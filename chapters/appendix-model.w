@@ -167,11 +167,15 @@ the model and, to time the driver, the renderer.
 @d Imports of the compile benchmark
 @{import os
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
 from pathlib import Path
 
+import qde
 from qde.bench.machine import processor
 from qde.compiler import compile_scene
-from qde.model import NodeLibrary, SceneGraph
+from qde.model import NodeLibrary, SceneGraph, load_project
 from qde.render import Renderer, headless_context
-from qde.storage.files import write_csv@}
+from qde.storage.files import write_csv, write_file@}

@@ -1126,20 +1126,57 @@ The compiler runs on every change of a graph's shape, while the user works,
 so its cost matters, and so does the cost of what it makes: the driver must
 compile the generated text before the first frame.  The benchmark
 \texttt{python -m qde.bench.compile} (run by \texttt{make bench}) builds scenes
-of 10, 100 and 1000 nodes.  In each, half of the nodes form a chain of moved
+of 10, 100, 1000 and 5000 nodes.  In each, half of the nodes form a chain of moved
 primitives joined by unions that feeds the output, and the other half an
 equal chain that feeds nothing.  It measures the median time of
 \texttt{compile\_scene} over five runs, the length of the generated GLSL, and
-the median time over three runs that the driver needs to turn the text into
+the median time over three runs (one at 5000 nodes, where a run takes many
+seconds) that the driver needs to turn the text into
 a program that has drawn: a new \texttt{Renderer}
 (chapter~\ref{chap:rendering}) is given the compiled scene, which compiles
 and links the sphere tracer around the map, and draws one frame of a single
-pixel.  The frame is part of the measurement because llvmpipe generates the
+pixel, once with the parameters as uniforms (the editor's path) and once with
+them compiled in as constants (the player's and the command line's).
+The frame is part of the measurement because llvmpipe generates the
 machine code of a shader only when it is first used, and that is the larger
-part of the cost.  Mesa keeps compiled shaders in a cache on disk; the
-benchmark switches it off, so that every run compiles.  It writes
-\texttt{build/bench/compile.csv} with the columns
-\texttt{nodes,reachable,python\_ms,glsl\_chars,gl\_compile\_ms}.
+part of the cost.  Mesa's cache of compiled shaders on disk is switched off
+for these runs, so that every run compiles.
+
+Two more measurements follow what a user feels.  The \emph{topology edit}
+inserts a translation by nothing between the demo's output and the shape it
+shows, which changes the program and not the picture, and times the
+compilation, the new program and its first frame of $640\times360$ pixels
+read back, in the player's renderer; the median of five edits, each a
+topology of its own, is compared with one more frame of the same program.
+The \emph{disk cache} is measured across processes, because a process
+keeps what it built anyway.
+
+\input{bench/compile_numbers.tex}
+
+On \compileMachine{} the run that made this document measured (times in
+milliseconds):
+\begin{center}
+\begin{tabular}{rrrr}
+nodes & \texttt{compile\_scene} & driver, uniforms & driver, constants \\
+\hline
+10 & \compileAt{10}{python} & \compileAt{10}{uniform} & \compileAt{10}{constant} \\
+100 & \compileAt{100}{python} & \compileAt{100}{uniform} & \compileAt{100}{constant} \\
+1000 & \compileAt{1000}{python} & \compileAt{1000}{uniform} & \compileAt{1000}{constant} \\
+5000 & \compileAt{5000}{python} & \compileAt{5000}{uniform} & \compileAt{5000}{constant} \\
+\end{tabular}
+\end{center}
+The compiler itself is never what the user waits for; the driver is, and
+it grows a little faster than the reached nodes
+(Section~\ref{sec:compile-map-once} says where its time goes).  A topology
+edit of the demo reaches its first frame in
+\compileAt{edit}{topology_edit_demo_ms}~ms, where a frame alone takes
+\compileAt{edit}{demo_frame_ms}~ms.  With Mesa's disk cache, the program of
+the 500-node scene took \compileAt{edit}{disk_cache_first_ms}~ms in a
+process that found the cache empty and \compileAt{edit}{disk_cache_second_ms}~ms
+in the next one, which found it there: the cache pays whenever a program
+comes back in a new process, after a restart of the editor or in the
+player, and costs nothing to keep on, as it is by default.  Within one
+process it cannot help, since a new topology is a new text.
 
 The unreached half is there to show that it costs nothing in the shader: the
 benchmark also compiles each scene without it and checks that the text is the
@@ -1150,13 +1187,20 @@ both are cheap.
 
 @o qde/bench/compile.py
 @{# Tangled from chapters/compiler.w: edit the chapter, not this file.
-"""python -m qde.bench.compile: compile time and shader size, 10 to 1000 nodes."""
+"""python -m qde.bench.compile: compile time and shader size, 10 to 5000 nodes, the
+demo's topology edit and Mesa's disk cache."""
 
 @<Imports of the compile benchmark@>
 
-SIZES = (10, 100, 1000)
+SIZES = (10, 100, 1000, 5000)
+DRIVER_RUNS = {10: 3, 100: 3, 1000: 3, 5000: 1}
 OUTPUT = Path("build") / "bench" / "compile.csv"
+EDIT_OUTPUT = OUTPUT.with_name("compile_edit.csv")
+NUMBERS = OUTPUT.with_name("compile_numbers.tex")
 PRIMITIVES = ("sphere", "box", "torus", "cylinder", "capsule", "cone", "rounded_box")
+DEMO_PROJECT = Path(qde.__file__).parent / "projects" / "demo.json"
+EDIT_SIZE = (640, 360)
+EDITS = 5
 
 
 @<Build a benchmark scene whose output reaches half of its nodes@>
@@ -1165,7 +1209,16 @@ PRIMITIVES = ("sphere", "box", "torus", "cylinder", "capsule", "cone", "rounded_
 @<Time the compiler and the driver on one scene@>
 
 
+@<Time a topology edit of the demo to its first frame@>
+
+
+@<Time the driver with Mesa's disk cache, cold and warm@>
+
+
 @<Run the compile benchmark@>
+
+
+@<Write the rows and the numbers of the compile benchmark@>
 
 
 if __name__ == "__main__":
@@ -1221,19 +1274,89 @@ def _chain(graph, library, count, sink):
     return statistics.median(times), result
 
 
-def gl_compile_milliseconds(compiled, runs=3):
+def gl_compile_milliseconds(compiled, runs=3, constant_parameters=False):
     """The median time for a new renderer to build a program and draw one pixel."""
     headless_context()
 
     def build():
-        renderer = Renderer()
+        renderer = Renderer(constant_parameters=constant_parameters)
         renderer.set_scene(compiled)
         renderer.render(1, 1)
         renderer.delete()
     return median_milliseconds(build, runs)[0]@}
 
+@d Time a topology edit of the demo to its first frame
+@{def topology_edit_milliseconds(edits=EDITS):
+    """(median ms from a topology edit of the demo's scene Main to its first frame at
+    EDIT_SIZE read back, median ms of one more frame of the same program), with the
+    player's renderer (constant parameters)."""
+    headless_context()
+    scene = load_project(DEMO_PROJECT).scenes.root
+    translate = NodeLibrary.load()["translate"]
+    renderer = Renderer(constant_parameters=True)
+    renderer.set_scene(compile_scene(scene))
+    renderer.render(*EDIT_SIZE)
+    frame_ms = median_milliseconds(lambda: renderer.render(*EDIT_SIZE), 3)[0]
+    times = []
+    for _ in range(edits):
+        _insert_translation(scene.graph, translate)
+        start = time.perf_counter()
+        need = renderer.set_scene(compile_scene(scene))
+        renderer.render(*EDIT_SIZE)
+        times.append((time.perf_counter() - start) * 1000.0)
+        if need != "program":
+            raise SystemExit("compile benchmark: an edit of the demo built no program")
+    renderer.delete()
+    return statistics.median(times), frame_ms
+
+
+def _insert_translation(graph, translate):
+    """Put a translation by nothing between the output and the shape it shows."""
+    shown = graph.connections_into(graph.sink().id, "shape")[0]
+    moved = graph.add_node(translate)
+    graph.disconnect(shown)
+    graph.connect(shown.source, moved.id, "shape")
+    graph.connect(moved.id, shown.target, "shape")@| topology_edit_milliseconds @}
+
+Mesa keeps what it compiled in a cache on disk, keyed by a digest of the
+shader's text and the driver's build, unless
+\texttt{MESA\_SHADER\_CACHE\_DISABLE} is true~\cite{mesa-envvars}.  The cache
+lives in \texttt{MESA\_SHADER\_CACHE\_DIR}, by default
+\texttt{\$XDG\_CACHE\_HOME/mesa\_shader\_cache} or
+\texttt{\textasciitilde/.cache/mesa\_shader\_cache}, and holds at most
+\texttt{MESA\_SHADER\_CACHE\_MAX\_SIZE} (by default a gigabyte).  Whether it
+pays shows only across processes: the benchmark starts itself twice on an
+empty cache folder of its own, and each process builds and draws the program
+of the 500-node scene once and prints the time.
+
+@d Time the driver with Mesa's disk cache, cold and warm
+@{def disk_cache_milliseconds(size):
+    """(first, second): the driver's ms for the benchmark scene of size nodes in two
+    new processes that share one new, empty shader cache."""
+    with tempfile.TemporaryDirectory() as folder:
+        environment = dict(os.environ, MESA_SHADER_CACHE_DIR=folder,
+                           MESA_SHADER_CACHE_DISABLE="false")
+        times = []
+        for _ in range(2):
+            done = subprocess.run(
+                [sys.executable, "-m", "qde.bench.compile", "--driver-once", str(size)],
+                env=environment, capture_output=True, text=True, check=False)
+            if done.returncode != 0:
+                last = (done.stderr.strip().splitlines() or ["no message"])[-1]
+                raise SystemExit(f"compile benchmark: the cache probe failed: {last}")
+            times.append(float(done.stdout.split()[-1]))
+    return tuple(times)
+
+
+def driver_once(size):
+    """What one probe process prints: the driver's ms for one build of size nodes."""
+    compiled = compile_scene(benchmark_scene(NodeLibrary.load(), size))
+    print(f"{gl_compile_milliseconds(compiled, runs=1):.1f}")@| disk_cache_milliseconds driver_once @}
+
 @d Run the compile benchmark
 @{def main():
+    if sys.argv[1:2] == ["--driver-once"]:
+        return driver_once(int(sys.argv[2]))
     os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"
     library = NodeLibrary.load()
     rows = []
@@ -1243,15 +1366,77 @@ def gl_compile_milliseconds(compiled, runs=3):
         alone = compile_scene(benchmark_scene(library, size, unreached=False))
         if alone.glsl != compiled.glsl:
             raise SystemExit(f"{size} nodes: the unreached half changed the GLSL")
+        runs = DRIVER_RUNS[size]
         rows.append((size, size // 2, python_ms, len(compiled.glsl),
-                     gl_compile_milliseconds(compiled)))
+                     gl_compile_milliseconds(compiled, runs),
+                     gl_compile_milliseconds(compiled, runs, constant_parameters=True)))
+    edit_ms, frame_ms = topology_edit_milliseconds()
+    first_ms, second_ms = disk_cache_milliseconds(1000)
+    at_500 = next(row for row in rows if row[1] == 500)
+    edit = [("topology_edit_demo_ms", edit_ms), ("demo_frame_ms", frame_ms),
+            ("topology_edit_demo_program_ms", edit_ms - frame_ms),
+            ("compile_500_reachable_ms", at_500[4]),
+            ("compile_500_reachable_constant_ms", at_500[5]),
+            ("disk_cache_first_ms", first_ms), ("disk_cache_second_ms", second_ms)]
+    write_results(rows, edit)@}
+
+The benchmark writes three files into \texttt{build/bench/}:
+\texttt{compile.csv}, one row per size with the columns
+\texttt{nodes,reachable,python\_ms,glsl\_chars,gl\_compile\_ms,}\linebreak[0]
+\texttt{gl\_compile\_constant\_ms}; \texttt{compile\_edit.csv}, one row
+\texttt{name,value,unit} per figure of the edit and the cache (the form the
+targets of the speed chapters read); and \texttt{compile\_numbers.tex}, the
+macros through which this document quotes them.
+
+@d Write the rows and the numbers of the compile benchmark
+@{def write_results(rows, edit):
     OUTPUT.parent.mkdir(parents=True, exist_ok=True)
-    write_csv(OUTPUT, [["nodes", "reachable", "python_ms", "glsl_chars", "gl_compile_ms"],
-                       *[(n, r, f"{p:.3f}", c, f"{g:.1f}") for n, r, p, c, g in rows]])
-    print(f"compile benchmark on {processor()} ({os.cpu_count()} cores), medians; "
-          f"written to {OUTPUT}")
-    print("nodes reachable python_ms glsl_chars gl_compile_ms chars/reached us/node")
-    for n, r, p, c, g in rows:
-        print(f"{n:5d} {r:9d} {p:9.2f} {c:10d} {g:13.1f} {c / r:13.1f}"
-              f" {1000 * p / n:7.1f}")
-    print("the unreached half leaves the GLSL unchanged at every size")@}
+    write_csv(OUTPUT, [["nodes", "reachable", "python_ms", "glsl_chars", "gl_compile_ms",
+                        "gl_compile_constant_ms"],
+                       *[(n, r, f"{p:.3f}", c, f"{g:.1f}", f"{k:.1f}")
+                         for n, r, p, c, g, k in rows]])
+    write_csv(EDIT_OUTPUT, [["name", "value", "unit"],
+                            *[(name, f"{value:.1f}", "ms") for name, value in edit]])
+    machine = f"{processor()}, {os.cpu_count()} cores"
+    lines = [f"\\newcommand{{\\compileMachine}}{{{machine}}}",
+             "\\newcommand{\\compileAt}[2]{\\ifcsname compile:#1:#2\\endcsname"
+             "\\csname compile:#1:#2\\endcsname\\else\\textbf{??}\\fi}"]
+    for n, _, p, c, g, k in rows:
+        for field, value in (("python", p), ("chars", c), ("uniform", g), ("constant", k)):
+            lines.append(f"\\expandafter\\def\\csname compile:{n}:{field}\\endcsname"
+                         f"{{{value:,.0f}}}")
+    for name, value in edit:
+        lines.append(f"\\expandafter\\def\\csname compile:edit:{name}\\endcsname"
+                     f"{{{value:,.0f}}}")
+    write_file(NUMBERS, "\n".join(lines) + "\n")
+    print(f"compile benchmark on {machine}, medians; written to {OUTPUT}, "
+          f"{EDIT_OUTPUT} and {NUMBERS}")
+    print("nodes reachable python_ms glsl_chars gl_compile_ms gl_compile_constant_ms")
+    for n, r, p, c, g, k in rows:
+        print(f"{n:5d} {r:9d} {p:9.2f} {c:10d} {g:13.1f} {k:22.1f}")
+    for name, value in edit:
+        print(f"{name} {value:.1f} ms")@| write_results @}
+
+The edit of the benchmark must be a topology edit that leaves the picture
+alone, or it would time something else; a test checks both on the demo,
+with the numpy form of the map.
+
+@o tests/test_compile_bench.py
+@{# Tangled from chapters/compiler.w: edit the chapter, not this file.
+"""The compile benchmark's edit changes the demo's program and not its distances."""
+
+import numpy as np
+
+from qde.bench.compile import DEMO_PROJECT, _insert_translation
+from qde.compiler import compile_scene
+from qde.model import NodeLibrary, load_project
+
+
+def test_the_benchmarks_edit_changes_the_program_and_not_the_distances():
+    scene = load_project(DEMO_PROJECT).scenes.root
+    before = compile_scene(scene)
+    _insert_translation(scene.graph, NodeLibrary.load()["translate"])
+    after = compile_scene(scene)
+    assert after.topology_key != before.topology_key
+    points = np.random.default_rng(1).uniform(-4.0, 4.0, (200, 3))
+    assert np.array_equal(before.evaluate(points), after.evaluate(points))@}
