@@ -173,9 +173,13 @@ import tempfile
 import time
 from pathlib import Path
 
+from qde.render import (FloatTarget, Renderer, build_program,  # first: EGL
+                        headless_context, with_constant_parameters)
+
+from OpenGL import GL
+
 import qde
 from qde.bench.machine import processor
 from qde.compiler import compile_scene
 from qde.model import NodeLibrary, SceneGraph, load_project
-from qde.render import Renderer, headless_context
 from qde.storage.files import write_csv, write_file@}

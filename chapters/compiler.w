@@ -1153,16 +1153,21 @@ keeps what it built anyway.
 
 \input{bench/compile_numbers.tex}
 
-On \compileMachine{} the run that made this document measured (times in
-milliseconds):
+On \compileMachine{} the run that made this document measured (medians
+in milliseconds; the driver's columns are the tracer and the map alone,
+each with uniform and with constant parameters):
 \begin{center}
-\begin{tabular}{rrrr}
-nodes & \texttt{compile\_scene} & driver, uniforms & driver, constants \\
+\begin{tabular}{rrrrrr}
+nodes & \texttt{compile\_scene} & tracer, uniform & tracer, const. & map, uniform & map, const. \\
 \hline
-10 & \compileAt{10}{python} & \compileAt{10}{uniform} & \compileAt{10}{constant} \\
-100 & \compileAt{100}{python} & \compileAt{100}{uniform} & \compileAt{100}{constant} \\
-1000 & \compileAt{1000}{python} & \compileAt{1000}{uniform} & \compileAt{1000}{constant} \\
-5000 & \compileAt{5000}{python} & \compileAt{5000}{uniform} & \compileAt{5000}{constant} \\
+10 & \compileAt{10}{python} & \compileAt{10}{uniform} & \compileAt{10}{constant}
+   & \compileAt{10}{mapuniform} & \compileAt{10}{mapconstant} \\
+100 & \compileAt{100}{python} & \compileAt{100}{uniform} & \compileAt{100}{constant}
+   & \compileAt{100}{mapuniform} & \compileAt{100}{mapconstant} \\
+1000 & \compileAt{1000}{python} & \compileAt{1000}{uniform} & \compileAt{1000}{constant}
+   & \compileAt{1000}{mapuniform} & \compileAt{1000}{mapconstant} \\
+5000 & \compileAt{5000}{python} & \compileAt{5000}{uniform} & \compileAt{5000}{constant}
+   & \compileAt{5000}{mapuniform} & \compileAt{5000}{mapconstant} \\
 \end{tabular}
 \end{center}
 The compiler itself is never what the user waits for; the driver is, and
@@ -1173,10 +1178,11 @@ edit of the demo reaches its first frame in
 \compileAt{edit}{demo_frame_ms}~ms.  With Mesa's disk cache, the program of
 the 500-node scene took \compileAt{edit}{disk_cache_first_ms}~ms in a
 process that found the cache empty and \compileAt{edit}{disk_cache_second_ms}~ms
-in the next one, which found it there: the cache pays whenever a program
+in the next one, which found it there.  The cache helps whenever a program
 comes back in a new process, after a restart of the editor or in the
-player, and costs nothing to keep on, as it is by default.  Within one
-process it cannot help, since a new topology is a new text.
+player, and QDE leaves it on, as Mesa has it by default; the benchmarks
+switch it off only to measure the compilation itself.  Within one process
+it cannot help an edit, since a new topology is a new text.
 
 The unreached half is there to show that it costs nothing in the shader: the
 benchmark also compiles each scene without it and checks that the text is the
@@ -1194,6 +1200,7 @@ demo's topology edit and Mesa's disk cache."""
 
 SIZES = (10, 100, 1000, 5000)
 DRIVER_RUNS = {10: 3, 100: 3, 1000: 3, 5000: 1}
+ONLY_CONSTANT_FROM = 5000
 OUTPUT = Path("build") / "bench" / "compile.csv"
 EDIT_OUTPUT = OUTPUT.with_name("compile_edit.csv")
 NUMBERS = OUTPUT.with_name("compile_numbers.tex")
@@ -1209,6 +1216,9 @@ EDITS = 5
 @<Time the compiler and the driver on one scene@>
 
 
+@<Time the driver on the map alone@>
+
+
 @<Time a topology edit of the demo to its first frame@>
 
 
@@ -1216,6 +1226,9 @@ EDITS = 5
 
 
 @<Run the compile benchmark@>
+
+
+@<Time the driver four ways on one scene@>
 
 
 @<Write the rows and the numbers of the compile benchmark@>
@@ -1283,7 +1296,41 @@ def gl_compile_milliseconds(compiled, runs=3, constant_parameters=False):
         renderer.set_scene(compiled)
         renderer.render(1, 1)
         renderer.delete()
-    return median_milliseconds(build, runs)[0]@}
+    return median_milliseconds(build, runs)[0]@| median_milliseconds gl_compile_milliseconds @}
+
+The map alone is drawn by a program of its own, which calls the map once,
+at a point that depends on the pixel, so that the driver cannot fold the
+call away.
+
+@d Time the driver on the map alone
+@{MAP_ALONE = """layout(location = 0) out vec4 map_value;
+void main()
+{
+    map_value = vec4(qde_map(vec3(gl_FragCoord.xy, 0.0)), 0.0, 1.0);
+}
+"""
+
+
+def map_alone_milliseconds(compiled, runs=3, constant_parameters=False):
+    """The same for a program that calls the map once and does nothing else."""
+    headless_context()
+    glsl = with_constant_parameters(compiled) if constant_parameters else compiled.glsl
+    target, vertices = FloatTarget(1), GL.glGenVertexArrays(1)
+
+    def build():
+        program = build_program("", glsl, compiled.source_map, MAP_ALONE)
+        target.bind(1, 1)
+        program.use()
+        if not constant_parameters:
+            program.set("qde_params", "float", compiled.parameters)
+        GL.glBindVertexArray(vertices)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+        target.read(0)
+        program.delete()
+    milliseconds = median_milliseconds(build, runs)[0]
+    target.delete()
+    GL.glDeleteVertexArrays(1, [vertices])
+    return milliseconds@| map_alone_milliseconds MAP_ALONE @}
 
 @d Time a topology edit of the demo to its first frame
 @{def topology_edit_milliseconds(edits=EDITS):
@@ -1366,19 +1413,41 @@ def driver_once(size):
         alone = compile_scene(benchmark_scene(library, size, unreached=False))
         if alone.glsl != compiled.glsl:
             raise SystemExit(f"{size} nodes: the unreached half changed the GLSL")
-        runs = DRIVER_RUNS[size]
         rows.append((size, size // 2, python_ms, len(compiled.glsl),
-                     gl_compile_milliseconds(compiled, runs),
-                     gl_compile_milliseconds(compiled, runs, constant_parameters=True)))
+                     driver_milliseconds(compiled, size)))
     edit_ms, frame_ms = topology_edit_milliseconds()
     first_ms, second_ms = disk_cache_milliseconds(1000)
     at_500 = next(row for row in rows if row[1] == 500)
     edit = [("topology_edit_demo_ms", edit_ms), ("demo_frame_ms", frame_ms),
             ("topology_edit_demo_program_ms", edit_ms - frame_ms),
-            ("compile_500_reachable_ms", at_500[4]),
-            ("compile_500_reachable_constant_ms", at_500[5]),
+            ("compile_500_reachable_ms", at_500[4]["uniform"]),
+            ("compile_500_reachable_constant_ms", at_500[4]["constant"]),
             ("disk_cache_first_ms", first_ms), ("disk_cache_second_ms", second_ms)]
-    write_results(rows, edit)@}
+    write_results(rows, edit)@| main @}
+
+The driver is timed four ways on each scene: the tracer and the map alone,
+each with uniform and with constant parameters.  At 5000 nodes a single
+build takes tens of seconds, so there the benchmark times only the path of
+the player, once.
+
+@d Time the driver four ways on one scene
+@{def driver_milliseconds(compiled, size):
+    """{field: ms or None} of the driver's four measurements of one scene; from
+    ONLY_CONSTANT_FROM nodes on, the tracer with constants alone, once."""
+    runs = DRIVER_RUNS[size]
+    times = {}
+    for field, measure, constant in DRIVER_FIELDS:
+        if size < ONLY_CONSTANT_FROM or field == "constant":
+            times[field] = measure(compiled, runs, constant_parameters=constant)
+        else:
+            times[field] = None
+    return times
+
+
+DRIVER_FIELDS = (("uniform", gl_compile_milliseconds, False),
+                 ("constant", gl_compile_milliseconds, True),
+                 ("mapuniform", map_alone_milliseconds, False),
+                 ("mapconstant", map_alone_milliseconds, True))@| driver_milliseconds DRIVER_FIELDS @}
 
 The benchmark writes three files into \texttt{build/bench/}:
 \texttt{compile.csv}, one row per size with the columns
@@ -1389,31 +1458,38 @@ targets of the speed chapters read); and \texttt{compile\_numbers.tex}, the
 macros through which this document quotes them.
 
 @d Write the rows and the numbers of the compile benchmark
-@{def write_results(rows, edit):
+@{COLUMNS = ("nodes", "reachable", "python_ms", "glsl_chars", "gl_compile_ms",
+           "gl_compile_constant_ms", "map_alone_ms", "map_alone_constant_ms")
+
+
+def _shown(value):
+    return "" if value is None else f"{value:.1f}"
+
+
+def write_results(rows, edit):
     OUTPUT.parent.mkdir(parents=True, exist_ok=True)
-    write_csv(OUTPUT, [["nodes", "reachable", "python_ms", "glsl_chars", "gl_compile_ms",
-                        "gl_compile_constant_ms"],
-                       *[(n, r, f"{p:.3f}", c, f"{g:.1f}", f"{k:.1f}")
-                         for n, r, p, c, g, k in rows]])
+    write_csv(OUTPUT, [COLUMNS, *[(n, r, f"{p:.3f}", c, *map(_shown, times.values()))
+                                  for n, r, p, c, times in rows]])
     write_csv(EDIT_OUTPUT, [["name", "value", "unit"],
                             *[(name, f"{value:.1f}", "ms") for name, value in edit]])
     machine = f"{processor()}, {os.cpu_count()} cores"
     lines = [f"\\newcommand{{\\compileMachine}}{{{machine}}}",
              "\\newcommand{\\compileAt}[2]{\\ifcsname compile:#1:#2\\endcsname"
              "\\csname compile:#1:#2\\endcsname\\else\\textbf{??}\\fi}"]
-    for n, _, p, c, g, k in rows:
-        for field, value in (("python", p), ("chars", c), ("uniform", g), ("constant", k)):
+    for n, _, p, c, times in rows:
+        for field, value in (("python", p), ("chars", c), *times.items()):
+            text = "---" if value is None else f"{value:,.0f}"
             lines.append(f"\\expandafter\\def\\csname compile:{n}:{field}\\endcsname"
-                         f"{{{value:,.0f}}}")
+                         f"{{{text}}}")
     for name, value in edit:
         lines.append(f"\\expandafter\\def\\csname compile:edit:{name}\\endcsname"
                      f"{{{value:,.0f}}}")
     write_file(NUMBERS, "\n".join(lines) + "\n")
-    print(f"compile benchmark on {machine}, medians; written to {OUTPUT}, "
+    print(f"compile benchmark on {machine}, medians in ms; written to {OUTPUT}, "
           f"{EDIT_OUTPUT} and {NUMBERS}")
-    print("nodes reachable python_ms glsl_chars gl_compile_ms gl_compile_constant_ms")
-    for n, r, p, c, g, k in rows:
-        print(f"{n:5d} {r:9d} {p:9.2f} {c:10d} {g:13.1f} {k:22.1f}")
+    print(" ".join(COLUMNS))
+    for n, r, p, c, times in rows:
+        print(n, r, f"{p:.1f}", c, *map(_shown, times.values()))
     for name, value in edit:
         print(f"{name} {value:.1f} ms")@| write_results @}
 
