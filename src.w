@@ -54,6 +54,7 @@ This appendix gathers what a reader of the story does not need at first:
 the files that make folders into Python packages, the imports at the top of
 each module, and other code that says nothing new about QDE.
 
+@i chapters/appendix-architecture.w
 @i chapters/appendix-model.w
 @i chapters/appendix-render.w
 @i chapters/appendix-speed.w

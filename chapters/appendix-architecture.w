@@ -1,0 +1,12 @@
+\section{The layer figure}
+
+The figure of the layers reads Python's syntax trees and draws with the
+thesis's plotting set-up.
+
+@d Imports of the layer figure
+@{import ast
+import sys
+from pathlib import Path
+
+import qde
+from qde.bench.plots import plt@}
