@@ -65,6 +65,7 @@ THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor
 	$(BUILD)/bench/speed_error.csv $(BUILD)/bench/hard_cases.csv $(BUILD)/bench/editor.csv \
 	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png \
 	$(BUILD)/figures/tracing.pdf $(BUILD)/figures/cells.pdf $(BUILD)/figures/layers.pdf \
+	$(BUILD)/figures/demo-graph.pdf \
 	$(BUILD)/bench/post.csv $(BUILD)/figures/post.png \
 	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv
 
@@ -143,6 +144,9 @@ $(BUILD)/figures/tracing.pdf: $(PACKAGE_FILES)
 
 $(BUILD)/figures/layers.pdf: $(PACKAGE_FILES)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.layers $@
+
+$(BUILD)/figures/demo-graph.pdf: $(PACKAGE_FILES)
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.graph_figure $@
 
 $(BUILD)/figures/cells.pdf: $(PACKAGE_FILES)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.cells_figure $@

@@ -29,6 +29,93 @@ below the main one (Section~\ref{sec:demo-more-scenes}) show the node
 types that the main scene does not use, so that the comparison of the two
 renderers covers every node of the library.
 
+\begin{figure}[t]
+\centering
+\includegraphics[width=\textwidth]{figures/demo-graph.pdf}
+\caption{The node graph of the demo's scene \texttt{Main}, each node where
+its \texttt{position} puts it in the editor's graph view, with its id above
+its type; every connection runs from a node's output on the right to an
+input on the left of the node it feeds.  Primitives stand in the left
+column, their moves and materials to the right of them, the joins and the
+output at the right.  Drawn from the project file by \texttt{make pdf}
+(\texttt{qde.bench.graph\_figure}).}
+\label{fig:demo-graph}
+\end{figure}
+
+Figure~\ref{fig:demo-graph} shows the graph that the sections below build
+piece by piece.  It is drawn from the loaded project, not from a copy of
+it: the module reads the demo through the project format and draws every
+node at its position and every connection between the nodes' sides.
+
+@o qde/bench/graph_figure.py
+@{# Tangled from chapters/demo-project.w: edit the chapter, not this file.
+"""python -m qde.bench.graph_figure [PATH]: the node graph of the demo's scene Main as
+the editor places it (by default build/figures/demo-graph.pdf)."""
+
+import sys
+from pathlib import Path
+
+import qde
+from qde.bench.plots import plt
+from qde.model.project import load_project
+
+DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
+WIDTH, HEIGHT = 128.0, 40.0
+
+
+@<Draw a scene's nodes where the editor places them, joined by their connections@>
+
+
+def main(arguments=None):
+    arguments = sys.argv[1:] if arguments is None else arguments
+    path = Path(arguments[0] if arguments else Path(qde.__file__).parent.parent
+                / "figures" / "demo-graph.pdf")
+    figure, axes = plt.subplots(figsize=(6.3, 4.3))
+    draw_graph(axes, load_project(DEMO).scenes.find("Main").graph)
+    figure.tight_layout(pad=0.2)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+@}
+
+A node's position is the top left corner of its box in the graph view,
+whose $y$ axis points down; the figure turns it upright.  A connection
+leaves the middle of its source's right side and enters the left side of
+its target, at the height of the input it feeds among the target's
+inputs, so that the two shapes of a union arrive one above the other.
+
+@d Draw a scene's nodes where the editor places them, joined by their connections
+@{def draw_graph(axes, graph):
+    """Draw graph's nodes as boxes at their positions and its connections as arrows."""
+    corner = {node.id: node.position for node in graph.nodes}
+    for node in graph.nodes:
+        x, y = node.position
+        axes.add_patch(plt.Rectangle((x, -y - HEIGHT), WIDTH, HEIGHT, zorder=2,
+                                     facecolor="0.95", edgecolor="0.3", linewidth=0.5))
+        axes.text(x + WIDTH / 2, -y - 0.36 * HEIGHT, node.id, ha="center", va="center",
+                  fontsize=5.2, family="monospace", zorder=3)
+        axes.text(x + WIDTH / 2, -y - 0.74 * HEIGHT, node.definition.name, ha="center",
+                  va="center", fontsize=4.5, style="italic", color="0.35", zorder=3)
+    for connection in graph.connections:
+        ports = [port.name for port in graph.node(connection.target).definition.ports]
+        share = (ports.index(connection.input) + 1) / (len(ports) + 1)
+        (x0, y0), (x1, y1) = corner[connection.source], corner[connection.target]
+        axes.annotate("", xy=(x1, -y1 - share * HEIGHT),
+                      xytext=(x0 + WIDTH, -y0 - HEIGHT / 2),
+                      arrowprops={"arrowstyle": "-|>", "color": "0.4", "linewidth": 0.5,
+                                  "shrinkA": 0, "shrinkB": 0, "mutation_scale": 5})
+    xs = [x for x, _ in corner.values()]
+    ys = [y for _, y in corner.values()]
+    axes.set_xlim(min(xs) - 10, max(xs) + WIDTH + 10)
+    axes.set_ylim(-max(ys) - HEIGHT - 10, -min(ys) + 10)
+    axes.set_aspect("equal")
+    axes.axis("off")@| draw_graph @}
+
+
 @o qde/projects/demo.json
 @{{
   "version": 2,
