@@ -9,4 +9,4 @@ import sys
 from pathlib import Path
 
 import qde
-from qde.bench.plots import plt@}
+from qde.bench.plots import figure_path, plt, save_figure@}

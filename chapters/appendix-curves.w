@@ -43,5 +43,5 @@ import numpy as np
 
 import qde
 from qde.model import INTERPOLATIONS, Curve, Key
-from qde.bench.plots import plt
+from qde.bench.plots import plt, save_figure
 from qde.model.curves import _bezier_handles, _hermite@}

@@ -183,12 +183,10 @@ with the plots' module.
 
 @d Imports of the tracing figure
 @{import sys
-from pathlib import Path
 
 import numpy as np
 
-import qde
-from qde.bench.plots import plt
+from qde.bench.plots import figure_path, plt, save_figure
 from qde.compiler import compile_scene
 from qde.model import NodeLibrary, SceneGraph
 from qde.render.options import TracingOptions

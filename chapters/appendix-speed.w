@@ -37,7 +37,7 @@ from PIL import Image
 
 import qde
 from qde.bench.machine import processor
-from qde.bench.plots import plt
+from qde.bench.plots import plt, save_figure
 from qde.storage.files import write_csv, write_file
 from qde.bench.render import measure
 from qde.compiler import compile_scene

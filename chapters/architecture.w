@@ -213,8 +213,6 @@ def place(box):
 
 
 def main(arguments=None):
-    arguments = sys.argv[1:] if arguments is None else arguments
-    path = Path(arguments[0] if arguments else PACKAGE.parent / "figures" / "layers.pdf")
     figure, axes = plt.subplots(figsize=(5.6, 3.6))
     for layer, name in enumerate(LAYER_NAMES):
         axes.text(-0.6, 1.4 * layer, name, ha="right", va="center", style="italic")
@@ -234,9 +232,7 @@ def main(arguments=None):
     axes.set_xlim(-2.6, 10.2)
     axes.set_ylim(-0.7, 1.4 * 4 + 0.7)
     axes.axis("off")
-    figure.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(path)
+    save_figure(figure, figure_path(arguments, "layers.pdf"))
     return 0@| PLACES place main @}
 
 \section{The tests of the layers}

@@ -690,10 +690,7 @@ and the Bézier panel the handles as the evaluation uses them.
         axes.set_xlabel("time (s)", fontsize=8)
     for axes in panels[:, 0]:
         axes.set_ylabel("value", fontsize=8)
-    figure.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(path)
-    plt.close(figure)@| plot_curves @}
+    save_figure(figure, path)@| plot_curves @}
 
 @d Draw what lies outside the keys
 @{def _draw_outside(axes, curve):

@@ -56,7 +56,7 @@ import sys
 from pathlib import Path
 
 import qde
-from qde.bench.plots import plt
+from qde.bench.plots import figure_path, plt, save_figure
 from qde.model.project import load_project
 
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
@@ -67,14 +67,9 @@ WIDTH, HEIGHT = 128.0, 40.0
 
 
 def main(arguments=None):
-    arguments = sys.argv[1:] if arguments is None else arguments
-    path = Path(arguments[0] if arguments else Path(qde.__file__).parent.parent
-                / "figures" / "demo-graph.pdf")
     figure, axes = plt.subplots(figsize=(6.3, 4.3))
     draw_graph(axes, load_project(DEMO).scenes.find("Main").graph)
-    figure.tight_layout(pad=0.2)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(path)
+    save_figure(figure, figure_path(arguments, "demo-graph.pdf"), pad=0.2)
     return 0
 
 

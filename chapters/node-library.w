@@ -860,7 +860,7 @@ from pathlib import Path
 import numpy as np
 
 import qde
-from qde.bench.plots import plt
+from qde.bench.plots import plt, save_figure
 from qde.compiler import compile_scene
 from qde.model import NodeLibrary, SceneGraph
 from qde.storage.files import write_file
@@ -921,8 +921,7 @@ if __name__ == "__main__":
     axes.plot(*POINT[:2], ".", color="k", ms=4)
     axes.set_aspect("equal")
     axes.set(xlim=(-5.0, 5.0), ylim=(-2.4, 2.4), xticks=[], yticks=[])
-    figure.tight_layout()
-    figure.savefig(path)
+    save_figure(figure, path)
     return own, true@}
 
 \subsection{Infinite repetition}

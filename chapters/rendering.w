@@ -1051,16 +1051,11 @@ if __name__ == "__main__":
 
 @d Draw the three rules into the figure's file
 @{def main(arguments=None):
-    arguments = sys.argv[1:] if arguments is None else arguments
-    path = Path(arguments[0] if arguments else Path(qde.__file__).parent.parent
-                / "figures" / "tracing.pdf")
     compiled = box_and_sphere()
     figure, axes = plt.subplots(len(RULES), 1, figsize=(5.0, 5.2))
     for panel, (title, options) in zip(axes, RULES):
         draw_ray(panel, compiled, title, options)
-    figure.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(path)
+    save_figure(figure, figure_path(arguments, "tracing.pdf"))
     return 0@}
 
 @d Build the scene of the tracing figure

@@ -740,6 +740,10 @@ window system, before \texttt{pyplot} is imported.
 @{# Tangled from chapters/speed-and-error.w: edit the chapter, not this file.
 """matplotlib for the thesis's plots: files without a window, in the document's type."""
 
+import io
+import sys
+from pathlib import Path
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -749,8 +753,37 @@ matplotlib.rcParams.update({
     "font.size": 8})
 import matplotlib.pyplot as plt  # noqa: E402  (after the choice of back end)
 
-__all__ = ["plt"]@}
+from qde.storage.files import write_file  # noqa: E402
 
+@<Find where a figure goes and write it there whole@>@}
+
+
+Every module that draws a figure of this document takes the file to write
+as its one argument, with a default under \texttt{build/figures}, and
+writes the figure the way QDE writes every file: whole or not at all
+(section~\ref{sec:atomic-writes}), so that an interrupted \texttt{make pdf}
+leaves no half-drawn figure that looks up to date.
+
+@d Find where a figure goes and write it there whole
+@{FIGURES = Path(__file__).resolve().parent.parent.parent / "figures"
+
+
+def figure_path(arguments, name):
+    """The file a figure module draws: its first argument, else build/figures/name."""
+    arguments = sys.argv[1:] if arguments is None else arguments
+    return Path(arguments[0]) if arguments else FIGURES / name
+
+
+def save_figure(figure, path, **layout):
+    """Lay figure out tightly, write it to path atomically, in the format of path's
+    suffix, and close it."""
+    figure.tight_layout(**layout)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    drawn = io.BytesIO()
+    figure.savefig(drawn, format=path.suffix[1:])
+    write_file(path, drawn.getvalue())
+    plt.close(figure)@| FIGURES figure_path save_figure @}
 
 @d Plot error against steps with the front
 @{def plot_scene(sweep, path):
@@ -772,9 +805,7 @@ __all__ = ["plt"]@}
         axes.axhline(TARGETS["psnr"], color="0.5", linestyle="--", linewidth=0.8)
     left.set_ylabel("PSNR against the reference (dB)")
     figure.suptitle(f"scene {sweep.scene}", fontsize=10)
-    figure.tight_layout(rect=(0.0, 0.12, 1.0, 1.0))
-    figure.savefig(path)
-    plt.close(figure)
+    save_figure(figure, path, rect=(0.0, 0.12, 1.0, 1.0))
 
 
 def _at_reference_shadows(tracing):
