@@ -1426,22 +1426,25 @@ def driver_once(size):
     write_results(rows, edit)@| main @}
 
 The driver is timed four ways on each scene: the tracer and the map alone,
-each with uniform and with constant parameters.  At 5000 nodes a single
+each with uniform and with constant parameters, one after the other in
+each run, so that a change of the machine's load falls on all four alike.
+At 5000 nodes a single
 build takes tens of seconds, so there the benchmark times only the path of
 the player, once.
 
 @d Time the driver four ways on one scene
 @{def driver_milliseconds(compiled, size):
-    """{field: ms or None} of the driver's four measurements of one scene; from
-    ONLY_CONSTANT_FROM nodes on, the tracer with constants alone, once."""
-    runs = DRIVER_RUNS[size]
-    times = {}
-    for field, measure, constant in DRIVER_FIELDS:
-        if size < ONLY_CONSTANT_FROM or field == "constant":
-            times[field] = measure(compiled, runs, constant_parameters=constant)
-        else:
-            times[field] = None
-    return times
+    """{field: median ms or None} of the driver's four measurements of one scene,
+    interleaved run by run; from ONLY_CONSTANT_FROM nodes on, the tracer with
+    constants alone, once."""
+    measured = [(field, measure, constant) for field, measure, constant in DRIVER_FIELDS
+                if size < ONLY_CONSTANT_FROM or field == "constant"]
+    times = {field: [] for field, _, _ in DRIVER_FIELDS}
+    for _ in range(DRIVER_RUNS[size]):
+        for field, measure, constant in measured:
+            times[field].append(measure(compiled, 1, constant_parameters=constant))
+    return {field: statistics.median(values) if values else None
+            for field, values in times.items()}
 
 
 DRIVER_FIELDS = (("uniform", gl_compile_milliseconds, False),
