@@ -1158,7 +1158,8 @@ in milliseconds; the driver's columns are the tracer and the map alone,
 each with uniform and with constant parameters):
 \begin{center}
 \begin{tabular}{rrrrrr}
-nodes & \texttt{compile\_scene} & tracer, uniform & tracer, const. & map, uniform & map, const. \\
+nodes & \texttt{compile\_scene} & tracer, uniform & tracer, const.
+      & map, uniform & map, const. \\
 \hline
 10 & \compileAt{10}{python} & \compileAt{10}{uniform} & \compileAt{10}{constant}
    & \compileAt{10}{mapuniform} & \compileAt{10}{mapconstant} \\
@@ -1314,7 +1315,9 @@ void main()
 def map_alone_milliseconds(compiled, runs=3, constant_parameters=False):
     """The same for a program that calls the map once and does nothing else."""
     headless_context()
-    glsl = with_constant_parameters(compiled) if constant_parameters else compiled.glsl
+    glsl = compiled.glsl
+    if constant_parameters:
+        glsl = with_constant_parameters(compiled)
     target, vertices = FloatTarget(1), GL.glGenVertexArrays(1)
 
     def build():
@@ -1352,7 +1355,7 @@ def map_alone_milliseconds(compiled, runs=3, constant_parameters=False):
         renderer.render(*EDIT_SIZE)
         times.append((time.perf_counter() - start) * 1000.0)
         if need != "program":
-            raise SystemExit("compile benchmark: an edit of the demo built no program")
+            raise SystemExit("compile benchmark: a demo edit built no program")
     renderer.delete()
     return statistics.median(times), frame_ms
 
@@ -1386,7 +1389,8 @@ of the 500-node scene once and prints the time.
         times = []
         for _ in range(2):
             done = subprocess.run(
-                [sys.executable, "-m", "qde.bench.compile", "--driver-once", str(size)],
+                [sys.executable, "-m", "qde.bench.compile", "--driver-once",
+                 str(size)],
                 env=environment, capture_output=True, text=True, check=False)
             if done.returncode != 0:
                 last = (done.stderr.strip().splitlines() or ["no message"])[-1]
@@ -1437,8 +1441,8 @@ the player, once.
     """{field: median ms or None} of the driver's four measurements of one scene,
     interleaved run by run; from ONLY_CONSTANT_FROM nodes on, the tracer with
     constants alone, once."""
-    measured = [(field, measure, constant) for field, measure, constant in DRIVER_FIELDS
-                if size < ONLY_CONSTANT_FROM or field == "constant"]
+    measured = [entry for entry in DRIVER_FIELDS
+                if size < ONLY_CONSTANT_FROM or entry[0] == "constant"]
     times = {field: [] for field, _, _ in DRIVER_FIELDS}
     for _ in range(DRIVER_RUNS[size]):
         for field, measure, constant in measured:
@@ -1453,9 +1457,11 @@ DRIVER_FIELDS = (("uniform", gl_compile_milliseconds, False),
                  ("mapconstant", map_alone_milliseconds, True))@| driver_milliseconds DRIVER_FIELDS @}
 
 The benchmark writes three files into \texttt{build/bench/}:
-\texttt{compile.csv}, one row per size with the columns
-\texttt{nodes,reachable,python\_ms,glsl\_chars,gl\_compile\_ms,}\linebreak[0]
-\texttt{gl\_compile\_constant\_ms}; \texttt{compile\_edit.csv}, one row
+\texttt{compile.csv}, one row per size with the columns \texttt{nodes},
+\texttt{reachable}, \texttt{python\_ms}, \texttt{glsl\_chars},
+\texttt{gl\_compile\_ms}, \texttt{gl\_compile\_constant\_ms},
+\texttt{map\_alone\_ms} and \texttt{map\_alone\_constant\_ms} (empty where
+not measured); \texttt{compile\_edit.csv}, one row
 \texttt{name,value,unit} per figure of the edit and the cache (the form the
 targets of the speed chapters read); and \texttt{compile\_numbers.tex}, the
 macros through which this document quotes them.

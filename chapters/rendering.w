@@ -1575,8 +1575,10 @@ parallel to it or meets it behind the eye or beyond the escape distance.
 float footprint = max(render_pixel_angle * t, 1e-4);
 int count = hit ? (render_view == 0 && render_occlusion_strength > 0.0 ? 9 : 4) : 0;
 float facing = dot(render_slice_plane.xyz, direction);
-float slice_t = (render_slice_plane.w - dot(render_slice_plane.xyz, render_eye)) / facing;
-bool on_slice = !(abs(facing) < 1e-6 || slice_t < 0.0 || slice_t > render_max_distance);
+float slice_t = (render_slice_plane.w - dot(render_slice_plane.xyz, render_eye))
+    / facing;
+bool on_slice = !(abs(facing) < 1e-6 || slice_t < 0.0
+                  || slice_t > render_max_distance);
 if (render_view == 1) {
     count = 0;
 } else if (render_view == 2) {
