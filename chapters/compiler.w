@@ -1171,8 +1171,7 @@ nodes & \texttt{compile\_scene} & tracer, uniform & tracer, const.
    & \compileAt{5000}{mapuniform} & \compileAt{5000}{mapconstant} \\
 \end{tabular}
 \end{center}
-The compiler itself is never what the user waits for; the driver is, and
-it grows a little faster than the reached nodes
+The compiler itself is never what the user waits for; the driver is
 (Section~\ref{sec:compile-map-once} says where its time goes).  A topology
 edit of the demo reaches its first frame in
 \compileAt{edit}{topology_edit_demo_ms}~ms, where a frame alone takes
@@ -1456,15 +1455,18 @@ DRIVER_FIELDS = (("uniform", gl_compile_milliseconds, False),
                  ("mapuniform", map_alone_milliseconds, False),
                  ("mapconstant", map_alone_milliseconds, True))@| driver_milliseconds DRIVER_FIELDS @}
 
-The benchmark writes three files into \texttt{build/bench/}:
-\texttt{compile.csv}, one row per size with the columns \texttt{nodes},
+\begin{sloppypar}
+The benchmark writes three files into \texttt{build/bench/}.
+\texttt{compile.csv} has one row per size, with the columns \texttt{nodes},
 \texttt{reachable}, \texttt{python\_ms}, \texttt{glsl\_chars},
 \texttt{gl\_compile\_ms}, \texttt{gl\_compile\_constant\_ms},
-\texttt{map\_alone\_ms} and \texttt{map\_alone\_constant\_ms} (empty where
-not measured); \texttt{compile\_edit.csv}, one row
-\texttt{name,value,unit} per figure of the edit and the cache (the form the
-targets of the speed chapters read); and \texttt{compile\_numbers.tex}, the
-macros through which this document quotes them.
+\texttt{map\_alone\_ms} and \texttt{map\_alone\_constant\_ms}; a cell is
+empty where that size was not measured that way.
+\texttt{compile\_edit.csv} has one row \texttt{name,value,unit} per figure
+of the edit and the cache, the form that the targets of the speed chapters
+read.  \texttt{compile\_numbers.tex} holds the macros through which this
+document quotes them.
+\end{sloppypar}
 
 @d Write the rows and the numbers of the compile benchmark
 @{COLUMNS = ("nodes", "reachable", "python_ms", "glsl_chars", "gl_compile_ms",

@@ -1640,8 +1640,8 @@ side by side, interleaved, on the benchmark's scenes; the old forms are
 gone, so no benchmark repeats them, and they are given without figures:
 \begin{itemize}
 \item \emph{Three calls instead of six} made the program with constant
-  parameters clearly faster to build, and kept the frame rate and the
-  images.  With uniform parameters it made it slower.  The measurements do
+  parameters clearly faster to build, and kept the images, and the frame
+  rate within the noise of the shared machine.  With uniform parameters it made it slower.  The measurements do
   not say why; a likely reason is that the map's code is then dominated by
   its loads from \texttt{qde\_params}, which the unrolled copies of the
   corners and steps could share and the copies in loops cannot.  Constants
