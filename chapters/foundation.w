@@ -138,3 +138,111 @@ class Light:
     def __post_init__(self):
         if self.kind not in ("point", "directional"):
             raise ValueError(f"a light is 'point' or 'directional', not {self.kind!r}")@| Material Camera Light @}
+
+\section{The tests of the foundation}
+
+Every layer above relies on the promises of this chapter without looking
+again: that an observer hears every change, in the order it connected,
+and that a camera or a light cannot change behind the back of whoever
+holds it.  The tests check these promises one by one, with no window, no
+GL context and no project, since the foundation needs none of them.
+
+@o tests/test_foundation.py
+@{# Tangled from chapters/foundation.w: edit the chapter, not this file.
+"""The foundation: signals call their observers in order, and the value types are
+frozen and checked."""
+
+import dataclasses
+
+import pytest
+
+from qde.foundation import Camera, Light, Material, Signal
+
+
+@<Test that a signal calls its observers in order and once each@>
+
+
+@<Test that an emission survives changes to its observers and passes on errors@>
+
+
+@<Test that the value types are frozen and a light has one of two kinds@>@}
+
+The first tests hold the signal to its contract: observers are called in
+the order in which they connected, with the arguments of the emission;
+one that disconnected is not called again, and disconnecting it twice is
+an error, as is connecting it twice.  An editor panel that was closed
+and still heard the model would draw into a dead widget; one connected
+twice would do each piece of work twice.
+
+@d Test that a signal calls its observers in order and once each
+@{def test_a_signal_calls_its_observers_in_order_with_the_arguments():
+    signal, calls = Signal(), []
+    signal.connect(lambda *args: calls.append(("first", args)))
+    signal.connect(lambda *args: calls.append(("second", args)))
+    signal.emit(1, "two")
+    assert calls == [("first", (1, "two")), ("second", (1, "two"))]
+
+
+def test_a_disconnected_observer_is_no_longer_called():
+    signal, calls = Signal(), []
+    observer = signal.connect(calls.append)
+    signal.emit(1)
+    signal.disconnect(observer)
+    signal.emit(2)
+    assert calls == [1]
+    with pytest.raises(ValueError):
+        signal.disconnect(observer)
+
+
+def test_connecting_an_observer_twice_is_refused():
+    signal = Signal()
+    observer = signal.connect(print)
+    with pytest.raises(ValueError, match="already connected"):
+        signal.connect(observer)@}
+
+The two details of the emission are tested next.  An observer that
+disconnects itself while the signal is being emitted does not disturb
+the others (the emission works from a snapshot of the list), and an
+exception in an observer reaches the code that emitted the signal
+instead of vanishing, so that a failing observer is seen where it fails.
+
+@d Test that an emission survives changes to its observers and passes on errors
+@{def test_an_observer_may_disconnect_itself_while_the_signal_is_emitted():
+    signal, calls = Signal(), []
+
+    def once(value):
+        calls.append(("once", value))
+        signal.disconnect(once)
+    signal.connect(once)
+    signal.connect(lambda value: calls.append(("always", value)))
+    signal.emit(1)
+    signal.emit(2)
+    assert calls == [("once", 1), ("always", 1), ("always", 2)]
+
+
+def test_an_exception_in_an_observer_is_not_swallowed():
+    signal = Signal()
+    signal.connect(lambda: 1 / 0)
+    with pytest.raises(ZeroDivisionError):
+        signal.emit()@}
+
+The value types are frozen: assigning to a field of a camera raises,
+so a camera handed to the renderer is the camera it draws.  Their
+defaults are the ones the prose above gives, and a light is a point
+light or a directional one and nothing else: a misspelt kind is refused
+when the light is made, not when the renderer meets it.
+
+@d Test that the value types are frozen and a light has one of two kinds
+@{def test_value_types_are_frozen_and_have_useful_defaults():
+    camera = Camera()
+    assert camera.target == (0.0, 0.0, 0.0) and camera.fov_degrees == 45.0
+    assert Material().colour == (0.8, 0.8, 0.8)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        camera.fov_degrees = 60.0
+    assert Light("directional", direction=(0.0, -1.0, 0.0)) == Light("directional")
+
+
+def test_a_light_is_either_a_point_or_a_directional_light():
+    assert Light("point", position=(1.0, 2.0, 3.0)).position == (1.0, 2.0, 3.0)
+    with pytest.raises(ValueError, match="'point' or 'directional'"):
+        Light("spot")@}
