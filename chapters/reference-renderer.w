@@ -436,3 +436,183 @@ def shadow_factors(compiled, points, normals, footprint, tracing, shading):
                                            far[lit], footprint[lit], tracing, shading,
                                            steps, np.flatnonzero(lit))
     return factors, steps@| heat distance_slice shadow_factors @}
+
+\section{The tests of the reference renderer}
+\label{sec:reference-tests}
+
+The tests hold the two renderers to the agreement promised at the start
+of the chapter: within $2/255$ on at least $99.5\,\%$ of the pixels, hit
+masks that differ on at most $0.2\,\%$, at $160\times90$.  They draw the
+scene written by hand in the tests of the GL renderer (a sphere over a
+box on a ground plane, with its GLSL map and its numpy evaluator side by
+side), so that a disagreement is a fault of a renderer and not of the
+compiler.
+
+@o tests/test_reference.py
+@{# Tangled from chapters/reference-renderer.w: edit the chapter, not this file.
+"""The GL renderer against the numpy reference renderer: same camera, same options,
+same shading."""
+
+import numpy as np
+import pytest
+
+from qde.render import (Renderer, ShadingOptions, TracingOptions, View,
+                        headless_context, render_reference)
+from test_render import hand_scene
+
+WIDTH, HEIGHT = 160, 90
+
+
+@<Give the tests one GL renderer on the headless context@>
+
+
+@<Measure how far a GL frame lies from the reference frame@>
+
+
+@<Test that both renderers agree under every kind of tracing options@>
+
+
+@<Test that the debug views and the shading options agree@>
+
+
+@<Test that the reference draws a frame without loading OpenGL@>@}
+
+The tests draw with one GL renderer for the whole module, on the
+headless context, and release it after the last test.
+
+@d Give the tests one GL renderer on the headless context
+@{@@pytest.fixture(scope="module")
+def renderer():
+    """A GL renderer on the shared headless context, released after the tests."""
+    headless_context()
+    made = Renderer()
+    yield made
+    made.delete()@| renderer @}
+
+Agreement is measured in two numbers: the share of pixels within $2/255$
+in every channel, and the share whose hit flags differ.  The mean error
+is the third, stricter, measure: many small differences that each pass
+the first test would still show in it.
+
+@d Measure how far a GL frame lies from the reference frame
+@{def agreement(gl, reference):
+    """(fraction of pixels within 2/255 in every channel, fraction of pixels whose hit
+    flags differ)."""
+    error = np.abs(gl.colour - reference.colour).max(axis=2)
+    return (error <= 2.0 / 255.0).mean(), (gl.hit != reference.hit).mean()
+
+
+def mean_error(gl, reference):
+    return np.abs(gl.colour - reference.colour).mean()@| agreement mean_error @}
+
+The options of the tracer change which rays hit and how many steps they
+take, so the comparison runs under each kind of option set that
+Chapter~\ref{chap:rendering} describes: the defaults; plain sphere
+tracing; a strong relaxation with a small budget, where the overlap test
+and its fall-back do the work; a tight $\varepsilon$; budgets so small
+that the best candidate decides most pixels; half steps; and a fixed
+relaxation.  For each, colours, hit masks, step counts and shadow step
+counts must agree: a user who turns one knob of the tracer must see in
+the GL picture what the text says that knob does.
+
+@d Test that both renderers agree under every kind of tracing options
+@{TRACINGS = {
+    "defaults": TracingOptions(),
+    "plain": TracingOptions(omega=1.0, best_candidate=False),
+    "strong relaxation, small budget": TracingOptions(
+        omega=1.6, max_steps=24, shadow_steps=8
+    ),
+    "tight epsilon": TracingOptions(epsilon=1e-5, max_steps=256),
+    "budget runs out, candidates decide": TracingOptions(max_steps=10, omega=1.5),
+    "half steps, candidates decide": TracingOptions(max_steps=16, step_scale=0.5),
+    "fixed relaxation, small budget": TracingOptions(
+        relaxation="fixed", max_steps=24
+    ),
+}
+
+
+@@pytest.mark.parametrize("name", TRACINGS)
+def test_the_hand_scene_matches_the_reference(renderer, name):
+    scene = hand_scene()
+    renderer.set_scene(scene)
+    gl = renderer.render(WIDTH, HEIGHT, tracing=TRACINGS[name])
+    reference = render_reference(scene, WIDTH, HEIGHT, tracing=TRACINGS[name])
+    close, mask = agreement(gl, reference)
+    assert close >= 0.995 and mask <= 0.002
+    assert mean_error(gl, reference) < 0.1 / 255.0
+    assert np.abs(gl.steps - reference.steps).mean() < 0.05
+    assert np.abs(gl.shadow_steps - reference.shadow_steps).mean() < 0.05@| TRACINGS @}
+
+The debug views and the shading options are compared too.  The shading
+test also checks that the options change the picture at all (by more
+than $0.1$ in some channel), so that options that neither renderer reads
+cannot pass as agreement.
+
+@d Test that the debug views and the shading options agree
+@{@@pytest.mark.parametrize("kind", ["normals", "steps", "slice"])
+def test_the_debug_views_match_the_reference(renderer, kind):
+    scene = hand_scene()
+    renderer.set_scene(scene)
+    view = View(kind=kind, slice_normal=(0.0, 0.0, 1.0), slice_offset=0.1)
+    close, _ = agreement(
+        renderer.render(WIDTH, HEIGHT, view=view),
+        render_reference(scene, WIDTH, HEIGHT, view=view),
+    )
+    assert close >= 0.995
+
+
+def test_the_shading_options_reach_both_renderers(renderer):
+    scene = hand_scene()
+    renderer.set_scene(scene)
+    shading = ShadingOptions(
+        ambient=0.6,
+        shadow_softness=3.0,
+        occlusion_strength=2.0,
+        fog_density=0.2,
+        sky_zenith=(0.1, 0.1, 0.3),
+        gamma=1.8,
+    )
+    gl = renderer.render(WIDTH, HEIGHT, shading=shading)
+    reference = render_reference(scene, WIDTH, HEIGHT, shading=shading)
+    assert (
+        agreement(gl, reference)[0] >= 0.995
+        and mean_error(gl, reference) < 0.1 / 255.0
+    )
+    assert np.abs(gl.colour - renderer.render(WIDTH, HEIGHT).colour).max() > 0.1@}
+
+The reference renderer must work where OpenGL does not, since the player
+and the tests of the domain may run on a machine without it.  A fresh
+interpreter, with no path to the tests' set-up, loads the demo project,
+draws an $8\times6$ frame with the reference, and lists the modules of
+OpenGL it has loaded: none.
+
+@d Test that the reference draws a frame without loading OpenGL
+@{def test_the_reference_renders_where_there_is_no_opengl():
+    """A fresh interpreter imports the reference renderer and draws a frame with it,
+    and no module of OpenGL is loaded on the way."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import qde
+
+    build = Path(qde.__file__).resolve().parent.parent
+    script = (
+        "import sys\n"
+        "from qde.compiler import compile_scene\n"
+        "from qde.model import load_project\n"
+        "from qde.render.reference import render_reference\n"
+        f"project = load_project({str(build / 'qde/projects/demo.json')!r})\n"
+        "frame = render_reference(compile_scene(project.scenes.root), 8, 6)\n"
+        "assert frame.hit.any()\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] == 'OpenGL'))\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script],
+        capture_output=True,
+        text=True,
+        env={"PYTHONPATH": str(build), "PATH": "/usr/bin:/bin"},
+        timeout=300,
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]"@}

@@ -661,7 +661,8 @@ to, which is where the test is then added.
 @{TRUTH_TESTS = "build/tests/test_truth.py"
 NODE_TESTS = (TRUTH_TESTS, "tests/test_library.py")
 COMPILER_TESTS = ("tests/test_compiler.py", TRUTH_TESTS)
-SHADING_TESTS = (TRUTH_TESTS, "tests/test_render.py", "tests/test_reference.py")
+SHADING_TESTS = (TRUTH_TESTS, "tests/test_render.py",
+                 "build/tests/test_reference.py")
 GRAPH_TESTS = ("tests/test_graph.py", "tests/test_scenes.py")
 STORAGE_TESTS = ("build/tests/test_writing_files.py",
                  "build/tests/test_hostile_files.py", "tests/test_scenes.py")
