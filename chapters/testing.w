@@ -663,9 +663,9 @@ NODE_TESTS = (TRUTH_TESTS, "tests/test_library.py")
 COMPILER_TESTS = ("tests/test_compiler.py", TRUTH_TESTS)
 SHADING_TESTS = (TRUTH_TESTS, "tests/test_render.py",
                  "build/tests/test_reference.py")
-GRAPH_TESTS = ("tests/test_graph.py", "tests/test_scenes.py")
+GRAPH_TESTS = ("build/tests/test_graph.py", "build/tests/test_scenes.py")
 STORAGE_TESTS = ("build/tests/test_writing_files.py",
-                 "build/tests/test_hostile_files.py", "tests/test_scenes.py")
+                 "build/tests/test_hostile_files.py", "build/tests/test_scenes.py")
 NUWEB_TESTS = ("tests/test_nuweb.py",)
 COMMAND_TESTS = ("build/tests/test_application.py",
                  "build/tests/test_animation_commands.py",
