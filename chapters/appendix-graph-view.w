@@ -42,3 +42,23 @@ def node_items(self):
 def edge_items(self):
     """The edge items by connection (a copy)."""
     return dict(self._edges)@| node_item edge_item node_items edge_items @}
+
+The tests of the view (section~\ref{sec:graph-view-tests}) skip themselves
+where PyQt is missing, before any module of the editor is imported; the
+mouse of the user comes from the test harness.
+
+@d Imports of the tests of the graph view
+@{from pathlib import Path
+
+import pytest
+
+pytest.importorskip("PyQt5")
+
+
+import qde  # noqa: E402
+from qde.app import NODES_MIME_TYPE, Document, commands  # noqa: E402
+from qde.editor.graph_view import MAX_ZOOM, MIN_ZOOM, GraphView  # noqa: E402
+from qde.editor.node_items import ERROR_COLOUR, PORT_COLOURS, NodeItem  # noqa: E402
+from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt  # noqa: E402
+from harness import (at, drag, empty_spot, move_mouse, port_point,  # noqa: E402
+                     qtest, title_point)@}
