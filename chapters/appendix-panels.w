@@ -31,3 +31,22 @@ import re
 
 from qde.editor.qt import Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.render.options import ShadingOptions@}
+
+The tests of the panels (section~\ref{sec:panels-tests}) import the widgets
+they drive and the model's types of a definition, for a node type of their
+own.
+
+@d Imports of the tests of the panels
+@{from pathlib import Path
+
+import pytest
+
+import qde
+from qde.app import Document, commands
+from qde.editor.parameter_editors import (PARAMETER_EDITORS, FileEditor, NumberEditor,
+                                          SwitchEditor, VectorEditor,
+                                          WholeNumberEditor, slider_span)
+from qde.editor.parameters import ParameterView
+from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets
+from qde.editor.scene_tree import SCENE_MIME_TYPE, SceneTree, free_scene_name
+from qde.model import Input, NodeDefinition@}
