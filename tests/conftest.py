@@ -1,3 +1,4 @@
+# Not in the book: set-up for the tests (the tangled tree on the path, a GL renderer).
 """Shared test set-up: the tangled package under build/ is what the tests import."""
 
 import sys

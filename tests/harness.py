@@ -1,3 +1,4 @@
+# Not in the book: the harness of the tests (an X server, a user's mouse), not a test of QDE.
 """The test harness, kept out of the book: a virtual X server for the tests that open windows,
 started once per test session when there is no display (pytest -p harness), and the mouse of
 a user, for the tests of the node graph and the editor."""
