@@ -174,7 +174,10 @@ A new part of QDE is a new chapter:
 \item Write prose first, then short fragments (rarely more than 25 lines) whose
   names are sentences.  State the formula a fragment implements above it.
   Put imports and other boilerplate into the appendix, not into the story.
-\item Add the tests, in a file \texttt{tests/test\_NAME.py}.  Each source the
+\item End the chapter with a section ``The tests of \ldots'' that writes
+  them as \verb|@@o tests/test_NAME.py|, in fragments named for what each
+  checks; they are tangled into \texttt{build/tests}, which
+  \texttt{make test} runs.  Each source the
   chapter cites gets a bibliography entry in one of the files
   \texttt{chapters/bib-*.tex}.
 \item Run \texttt{make test} and \texttt{make pdf}, and read the chapter in the
