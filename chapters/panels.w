@@ -1253,7 +1253,15 @@ DEMO = Path(qde.__file__).resolve().parent / "projects" / "demo.json"
 EDITING = QtWidgets.QAbstractItemView.State.EditingState
 
 
-@<Show a panel of the demo project in an active window@>
+@<Test the scene tree as a user drives it@>
+
+
+@<Test the parameter view as a user drives it@>@}
+
+The tests of the scene tree come first, with the helpers that show a panel.
+
+@d Test the scene tree as a user drives it
+@{@<Show a panel of the demo project in an active window@>
 
 
 @<Compare the scene tree's items with the scene graph@>
@@ -1286,10 +1294,12 @@ EDITING = QtWidgets.QAbstractItemView.State.EditingState
 @<Open a scene's context menu and choose one of its actions@>
 
 
-@<Test that the tree's actions have their keys and keep them from the window@>
+@<Test that the tree's actions have their keys and keep them from the window@>@}
 
+The tests of the parameter view follow, with a node type of their own.
 
-@<Make a node type with a parameter of every type and read its editors@>
+@d Test the parameter view as a user drives it
+@{@<Make a node type with a parameter of every type and read its editors@>
 
 
 @<Select a node and type into its fields@>
