@@ -1623,7 +1623,7 @@ def view(qtbot, document):
     qtbot.waitExposed(made)
     made.setFocus()
     yield made
-    made.detach()@| document view @}
+    made.detach()@}
 
 The helpers work on the model's side, through commands and the
 document's selection, so that what they set up is not what is tested.
@@ -1662,7 +1662,7 @@ def snapshot(view):
 
 def frame_on(view, *node_ids):
     view.document.select_nodes(node_ids)
-    view.frame_selection()@| add graph assert_items_match snapshot frame_on @}
+    view.frame_selection()@}
 
 The items show the demo's graph with ports for the shapes and none for
 the parameters, which the parameter panel edits; each port type has its
@@ -1772,7 +1772,7 @@ def test_dragging_an_input_onto_an_output_connects(view, document, free_pair):
     sphere, move = free_pair
     drag(view, port_point(view, move, "shape"), port_point(view, sphere))
     assert graph(view).connections_into(move, "shape")[0].source == sphere
-    assert_items_match(view)@| free_pair @}
+    assert_items_match(view)@}
 
 A drag that the graph refuses, for a type mismatch, a cycle or an input
 that is taken, shows the port and the rubber curve in the error colour
@@ -1819,7 +1819,7 @@ def test_a_refused_drag_changes_nothing_and_says_why(view, document, qtbot, case
     assert graph(view).connections == connections
     assert document.history.undo_text == undo_text
     assert_items_match(view)
-    assert view.node_item(target).inputs["shape"].state is None@| _refused_case @}
+    assert view.node_item(target).inputs["shape"].state is None@}
 
 An output dropped on an output is refused too, and Esc during a drag
 ends it with no change.
@@ -1976,7 +1976,7 @@ def test_the_wheel_zooms_around_the_cursor_within_limits(view):
     assert view.transform().m11() == pytest.approx(MAX_ZOOM)
     for _ in range(80):
         wheel(view, point, -3)
-    assert view.transform().m11() == pytest.approx(MIN_ZOOM)@| wheel @}
+    assert view.transform().m11() == pytest.approx(MIN_ZOOM)@}
 
 A new view shows the whole graph and goes on doing so as it is resized,
 until the user zooms; the middle button pans by the distance the mouse
@@ -2009,7 +2009,7 @@ def test_the_middle_button_pans(view, document):
     zoom = view.transform().m11()
     assert shift.x() == pytest.approx(-100 / zoom, abs=2)
     assert shift.y() == pytest.approx(-50 / zoom, abs=2)
-    assert {node.id: node.position for node in graph(view).nodes} == positions@| all_shown @}
+    assert {node.id: node.position for node in graph(view).nodes} == positions@}
 
 Del and Backspace delete the selection, and undo brings back the nodes
 with every connection they had; Ctrl+D duplicates two connected nodes
@@ -2154,4 +2154,4 @@ def test_an_error_mark_survives_undoing_the_removal_of_its_node(view, document,
     document.select_nodes(["ring_place"])
     qtbot.keyClick(view, Qt.Key.Key_Delete)
     document.undo()
-    assert view.node_item("ring_place").error == "broken"@| red_pixels @}
+    assert view.node_item("ring_place").error == "broken"@}

@@ -1439,7 +1439,7 @@ into a folder of their own.
 def write(folder, name, document):
     path = Path(folder) / f"{name}.json"
     path.write_text(document if isinstance(document, str) else json.dumps(document))
-    return path@| sphere_document write @}
+    return path@}
 
 The built-in library holds exactly the nodes of the library chapter;
 every shape says whether its distance is exact or a bound and has both
@@ -1499,7 +1499,7 @@ a path of keys, or the key deleted.
         else:
             target[last] = value
         return document
-    return apply@| change @}
+    return apply@}
 
 The mistakes are listed in two parts, each mistake with the message that
 it must give.
@@ -1508,7 +1508,7 @@ it must give.
 @{BAD_FILES = [
     @<List the mistakes in the fields and inputs of a definition@>
     @<List the mistakes in the forms of a definition@>
-]@| BAD_FILES @}
+]@}
 
 The mistakes in the fields and the inputs are names that are missing,
 unknown or malformed, values of the wrong type or range, and reserved

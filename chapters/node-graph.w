@@ -464,7 +464,7 @@ def snapshot(graph):
 
 
 def add(graph, type_id, **values):
-    return graph.add_node(LIBRARY[type_id], values).id@| watched_graph snapshot add @}
+    return graph.add_node(LIBRARY[type_id], values).id@}
 
 A new node gets the next free id and the default values of its
 definition, given values are converted to the parameter's type, and an
@@ -582,7 +582,7 @@ def test_a_refused_connection_changes_nothing_and_announces_nothing(
     graph.changed.connect(changes.append)
     with pytest.raises(GraphError, match=message):
         graph.connect(ids[source], ids[target], port)
-    assert snapshot(graph) == before and changes == []@| REFUSED @}
+    assert snapshot(graph) == before and changes == []@}
 
 A cycle through four nodes is found as well as one through one, and the
 same chain still accepts a shape at its head.  A port marked as taking

@@ -1368,7 +1368,7 @@ def tree(qtbot, document):
 
 @@pytest.fixture
 def view(qtbot, document):
-    return shown(ParameterView(document), qtbot)@| document shown tree view @}
+    return shown(ParameterView(document), qtbot)@}
 
 The tree is compared with the model, not with what the test expects: a
 walk over the items must give the names, order and node counts of a walk
@@ -1407,7 +1407,7 @@ def item_of(tree, name):
     found = tree.findItems(name,
                            Qt.MatchFlag.MatchExactly | Qt.MatchFlag.MatchRecursive, 0)
     assert len(found) == 1, name
-    return found[0]@| undo_steps model_shape tree_shape in_step item_of @}
+    return found[0]@}
 
 A click lands in the middle of a scene's item; a name is typed into the
 open editor of the tree, whose text is selected, and confirmed with
@@ -1444,7 +1444,7 @@ def type_name(qtbot, tree, name):
     editor.selectAll()
     qtbot.keyClicks(editor, name)
     qtbot.keyClick(editor, Qt.Key.Key_Return)
-    qtbot.waitUntil(lambda: tree.state() != EDITING)@| click editing name_editor type_name @}
+    qtbot.waitUntil(lambda: tree.state() != EDITING)@}
 
 The tree shows the three scenes of the demo with their node counts, a
 click makes a scene the current one and a scene made current elsewhere
@@ -1650,7 +1650,7 @@ def test_dragging_a_scene_moves_it_through_the_history(tree, document):
     assert undo_steps(document) == 4
     assert [scene.name for scene in scenes.root.children] == ["Operations",
                                                               "Replication"]
-    assert tree_shape(tree.topLevelItem(0)) == model_shape(scenes.root)@| drop @}
+    assert tree_shape(tree.topLevelItem(0)) == model_shape(scenes.root)@}
 
 A scene dropped onto itself, or onto a scene below it, is refused while
 dragging and on the drop, with a message, and makes no command.
@@ -1691,7 +1691,7 @@ user would.
     QtWidgets.QApplication.sendEvent(tree.viewport(), QtGui.QContextMenuEvent(
         QtGui.QContextMenuEvent.Reason.Mouse, centre,
         tree.viewport().mapToGlobal(centre)))
-    return offered@| context_menu @}
+    return offered@}
 
 The menu offers its three actions with their keys, Delete only below the
 root, and a new child scene is left open for typing.  In a main window
@@ -1769,7 +1769,7 @@ def value_in(editor):
         return editor.box.isChecked()
     if isinstance(editor, FileEditor):
         return editor.line.text()
-    return editor.box.currentText()@| EVERY_TYPE value_in @}
+    return editor.box.currentText()@}
 
 A node is selected through the document, and a value is typed into a
 field as a user types it: focus, select all, the keys, Enter.
@@ -1798,7 +1798,7 @@ def type_into(qtbot, field, text):
     field.setFocus()
     field.selectAll()
     qtbot.keyClicks(field, text)
-    qtbot.keyClick(field, Qt.Key.Key_Return)@| select node_value field_of type_into @}
+    qtbot.keyClick(field, Qt.Key.Key_Return)@}
 
 Every parameter of every node gets the editor that the table of
 section~\ref{sec:parameter-editors} names, showing the node's value,
@@ -1918,7 +1918,7 @@ def handle_centre(slider):
                                          option,
                                          QtWidgets.QStyle.SubControl.SC_SliderHandle,
                                          slider)
-    return rect.center()@| drag_to handle_centre @}
+    return rect.center()@}
 
 A drag of a slider's handle in twenty steps changes the value at every
 step and is exactly one undo step, which takes the value back to where
@@ -2072,7 +2072,7 @@ def test_the_wheel_is_left_to_the_scroll_area_unless_an_editor_has_the_focus(
     assert node_value(document, "camera", "position") == (4.4, 2.7, 5.6)
     field.setFocus()
     assert wheel(field, 1)
-    assert node_value(document, "camera", "position")[0] == pytest.approx(5.4)@| wheel @}
+    assert node_value(document, "camera", "position")[0] == pytest.approx(5.4)@}
 
 Last, the labels are made from the parameters' names and the tool tips
 carry the range.

@@ -487,7 +487,7 @@ def renderer():
     headless_context()
     made = Renderer()
     yield made
-    made.delete()@| renderer @}
+    made.delete()@}
 
 Agreement is measured in two numbers: the share of pixels within $2/255$
 in every channel, and the share whose hit flags differ.  The mean error
@@ -503,7 +503,7 @@ the first test would still show in it.
 
 
 def mean_error(gl, reference):
-    return np.abs(gl.colour - reference.colour).mean()@| agreement mean_error @}
+    return np.abs(gl.colour - reference.colour).mean()@}
 
 The options of the tracer change which rays hit and how many steps they
 take, so the comparison runs under each kind of option set that
@@ -541,7 +541,7 @@ def test_the_hand_scene_matches_the_reference(renderer, name):
     assert close >= 0.995 and mask <= 0.002
     assert mean_error(gl, reference) < 0.1 / 255.0
     assert np.abs(gl.steps - reference.steps).mean() < 0.05
-    assert np.abs(gl.shadow_steps - reference.shadow_steps).mean() < 0.05@| TRACINGS @}
+    assert np.abs(gl.shadow_steps - reference.shadow_steps).mean() < 0.05@}
 
 The debug views and the shading options are compared too.  The shading
 test also checks that the options change the picture at all (by more

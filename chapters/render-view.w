@@ -1098,7 +1098,7 @@ measures, since an orbit must keep it.
 
 @d Measure the distance from a camera's eye to its target
 @{def distance(camera):
-    return float(np.linalg.norm(np.subtract(camera.position, camera.target)))@| distance @}
+    return float(np.linalg.norm(np.subtract(camera.position, camera.target)))@}
 
 A quarter turn about the up axis takes the eye from the front of the
 target to its side, and a half turn behind it, with target, up vector

@@ -991,7 +991,7 @@ their parents, in the order of the tree.
 @{def tree(scenes):
     """The scene graph as (name, parent name) pairs in the order of the tree."""
     return [(scene.name, scene.parent.name if scene.parent else None)
-            for scene in scenes]@| tree @}
+            for scene in scenes]@}
 
 Scenes are created, renamed, moved before others and below others, and
 deleted with the scenes below them; each change is announced once, in
@@ -1067,7 +1067,7 @@ def test_a_refused_change_of_the_scene_graph_changes_nothing(action, message):
     scenes.changed.connect(changes.append)
     with pytest.raises(SceneError, match=message):
         action(scenes)
-    assert tree(scenes) == before and changes == []@| REFUSED @}
+    assert tree(scenes) == before and changes == []@}
 
 A project made in code, with a repetition, a mirror, two lights and
 three scenes, is the material of the file tests.  Its content is
@@ -1097,7 +1097,7 @@ def content(project):
     return [(scene.name, scene.parent.name if scene.parent else None,
              [(n.id, n.definition.id, n.values, n.position)
               for n in scene.graph.nodes],
-             scene.graph.connections) for scene in project.scenes]@| demo_project content @}
+             scene.graph.connections) for scene in project.scenes]@}
 
 A saved project loads with the same content, its file holds every value
 in the form of the example above, and saving the loaded project gives
@@ -1138,7 +1138,7 @@ QDE does not know, and no scenes.
 BAD_PROJECTS = [
     @<List the mistakes in the nodes of a project file@>
     @<List the mistakes in the connections and scenes of a project file@>
-]@| spoiled BAD_PROJECTS @}
+]@}
 
 The mistakes in the nodes are those of their values, their types and
 their ids; each message names the node by its index in the file.
