@@ -31,7 +31,7 @@ renderers covers every node of the library.
 
 \begin{figure}[t]
 \centering
-\includegraphics[width=\textwidth]{figures/demo-graph.pdf}
+\includegraphics[width=0.92\textwidth]{figures/demo-graph.pdf}
 \caption{The node graph of the demo's scene \texttt{Main}, each node where
 its \texttt{position} puts it in the editor's graph view, with its id above
 its type; every connection runs from a node's output on the right to an
@@ -67,7 +67,7 @@ WIDTH, HEIGHT = 128.0, 40.0
 
 
 def main(arguments=None):
-    figure, axes = plt.subplots(figsize=(6.3, 4.3))
+    figure, axes = plt.subplots(figsize=(6.3, 3.9))
     draw_graph(axes, load_project(DEMO).scenes.find("Main").graph)
     save_figure(figure, figure_path(arguments, "demo-graph.pdf"), pad=0.2)
     return 0

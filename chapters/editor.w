@@ -115,7 +115,7 @@ class ClaimedKeys:
             action()@| ClaimedKeys @}
 
 \section{What a panel follows and what it says}
-\label{sec:following}
+\label{sec:panel-following}
 
 A panel watches the signals of its document: the selection, the graph,
 the time line, the playhead.  It connects its observers when it is made
