@@ -110,6 +110,8 @@ from qde.storage.files import write_file@}
 @d Imports of the renderer module
 @{"""The sphere-tracing renderer: one full-screen pass around a compiled map."""
 
+import collections
+import math
 import re
 from pathlib import Path
 

@@ -649,9 +649,10 @@ the camera's position unless the caller names another
 (section~\ref{sec:origin}).
 
 @d Bind the values of a graph to its topology
-@{def bind(self, graph, origin=None, time=0.0):
+@{def bind(self, graph, origin=None, time=0.0, editing=frozenset()):
     """The compiled scene of this topology with the values of graph at scene time
-    time; its GLSL map works relative to origin (by default the camera's position)."""
+    time; its GLSL map works relative to origin (by default the camera's position).
+    The inputs of the nodes in `editing` are live, as if animated."""
     parameters = numpy.zeros(self.parameter_count, dtype=numpy.float32)
     environments, boxes, warnings = {}, {EMPTY: EMPTY_BOX}, []
     for reached in self.nodes:
@@ -679,11 +680,11 @@ the camera's position unless the caller names another
     camera = cameras[0] if cameras else Camera()
     origin = numpy.array(camera.position if origin is None else origin, dtype=float)
     @<Write the frame origins of the folded nodes into the parameters@>
-    moving = origin is None and any(n.curves for n in makers
+    moving = origin is None and any(n.curves or n.id in editing for n in makers
                                     if n.definition.record == "camera")
     return CompiledScene(self.glsl, parameters, self.key, (Material(), *materials),
                          camera, tuple(lights), self.source_map, tuple(origin.tolist()),
-                         self.live_slots(graph, moving),
+                         self.live_slots(graph, moving, editing),
                          build_evaluator(self, environments), tuple(warnings),
                          tuple(corner.tolist() for corner in boxes[self.root]),
                          tuple(effects))
@@ -1086,7 +1087,7 @@ renderer that keeps its programs by key finds the old one.
 
     def __init__(self, scene):
         self._graph = scene.graph
-        self._time = 0.0
+        self._time, self._editing = 0.0, frozenset()
         self._topology = Topology.of(self._graph)
         self.compiled = self._topology.bind(self._graph)
         self.updated = Signal()
@@ -1098,13 +1099,16 @@ renderer that keeps its programs by key finds the old one.
 
     @<Follow the playhead of the editor@>
 
+    @<Follow the nodes that the editor edits@>
+
     def _follow(self, change):
         if change.is_topology:
             self._topology = Topology.of(self._graph)
         self._bind()
 
     def _bind(self):
-        compiled = self._topology.bind(self._graph, time=self._time)
+        compiled = self._topology.bind(self._graph, time=self._time,
+                                       editing=self._editing)
         need = _what_changed(self.compiled, compiled)
         self.compiled = compiled
         if need is not None:
@@ -1116,7 +1120,8 @@ def _what_changed(old, new):
         return "program"
     def records(compiled):
         return compiled.materials, compiled.camera, compiled.lights, compiled.effects
-    same_values = numpy.array_equal(old.parameters, new.parameters)
+    same_values = (numpy.array_equal(old.parameters, new.parameters)
+                   and old.live == new.live)
     return None if same_values and records(old) == records(new) else "uniforms"@| SceneCompiler @}
 
 \section{How fast the compiler is}

@@ -287,12 +287,17 @@ editor are joined as section~\ref{sec:animation-window} says.
     self._join_animation_panels()
     document.state_changed.connect(self._show_state)
     document.scene_changed.connect(self.render_view.show_scene)
+    document.selection_changed.connect(self._edit_selection)
     for changed in (document.scene_changed, document.time_changed,
                     document.project.timeline.changed):
         changed.connect(self._show_time)
     self.render_view.show_scene(document.scene)
+    self._edit_selection()
     self._show_time()
     self._show_state()
+
+def _edit_selection(self):
+    self.render_view.set_editing(self.document.selection)
 
 def say(self, message, seconds=8):
     """Show message in the status bar for seconds (0: until the next message)."""
@@ -960,8 +965,12 @@ longest stall in a drag & \editorAt{drag_longest_stall}{median} &
 \end{tabular}
 \end{center}
 
-A value edit recompiles nothing: the render view uploads the new uniforms
-and draws a preview.  A topology edit compiles a new GLSL program, and on
+The benchmark edits the blend node with the node selected, as a user
+edits a node in the parameter panel: the render view keeps the values of
+the selected nodes uniforms and compiles all others in
+(section~\ref{sec:specialise}), so a value edit recompiles nothing: the
+render view uploads the new uniforms and draws a preview.  Selecting the
+node built one program before the first edit.  A topology edit compiles a new GLSL program, and on
 llvmpipe that compilation, not QDE's Python, is most of its time
 (chapter~\ref{chap:compiler} measures the driver's compile times); it
 blocks the user-interface thread while it runs, which is where the editor
@@ -1024,6 +1033,7 @@ running the event loop, as the editor does when it waits for the user.
     view = window.render_view
     _wait(application, lambda: view.is_refined)
     document, scene = window.document, window.document.scene
+    document.select_nodes({"blend"})
     value = [_edit_to_frame(application, view, lambda i=i: document.do(
         commands.SetValue(scene, "blend", "k", 0.25 + 0.05 * (i % 2))))
         for i in range(EDITS)]

@@ -592,7 +592,7 @@ class RenderView(QOpenGLWidget):
         self._compiler = self._pending = self._good = None
         self._broken_key, self._failing, self._warned = None, False, ()
         self._camera, self._drag = None, None
-        self._view, self._time = View(), 0.0
+        self._view, self._time, self._editing = View(), 0.0, frozenset()
         self._stale, self._reported = True, None
         @<Set up the timers that take scenes and refine@>
         self.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
@@ -642,11 +642,19 @@ rather than another scene.
         self._fail(getattr(error, "node_id", None) or "", str(error))
         return
     self._compiler.updated.connect(self._follow)
+    self._compiler.set_editing(self._editing)
     self._compiler.set_time(self._time)
     self._offer(self._compiler.compiled)
 
 def _follow(self, compiled, need):
-    self._offer(compiled)@| show_scene @}
+    self._offer(compiled)
+
+def set_editing(self, node_ids):
+    """Keep the values of the nodes node_ids (the selected ones) uniforms, so that
+    editing them compiles nothing; all other values are constants of the program."""
+    self._editing = frozenset(node_ids)
+    if self._compiler is not None:
+        self._compiler.set_editing(self._editing)@| show_scene set_editing @}
 
 A compiled scene is offered to the renderer, in the widget's context.
 Before that its frame is checked in Python (\texttt{frame\_uniforms} refuses
@@ -704,7 +712,7 @@ def _take(self):
         self._fail("", str(error))
         return
     self._broken_key, self._good = None, compiled
-    compiled_anew = need == "program" or self._failing
+    compiled_anew = need != "uniforms" or self._failing
     if compiled_anew:
         self._failing = False
         self.compile_succeeded.emit()
@@ -816,7 +824,7 @@ the new context, builds the program anew.
 
 @d Make and free the GL objects with the context
 @{def initializeGL(self):
-    self.renderer = Renderer()
+    self.renderer = Renderer(constant_parameters=True)
     self._progressive = ProgressiveRenderer(self.renderer, self.budget,
                                             self.preview_divisor)
     self.context().aboutToBeDestroyed.connect(self._release)

@@ -1603,21 +1603,37 @@ TRACER_BODY = (Path(__file__).parent / "tracer.glsl").read_text()
 @<Compile the parameter values into the map as constants@>
 
 
+@<Compile the options of a frame into the tracer as constants@>
+
+
+@<Keep the programs of the latest keys@>
+
+
 class Renderer:
     """Draws compiled scenes by sphere tracing in the current GL context. With
-    constant_parameters, parameter values are compiled into the program (faster frames;
-    a value change recompiles)."""
+    constant_parameters, parameter values other than the live slots are compiled into
+    the program (faster frames; a change of such a value needs another program); with
+    constant_options, so are the uniforms of CONSTANT_OPTIONS (options, view, count
+    and kinds of the lights), or those it names when it is a set of names."""
 
-    def __init__(self, constant_parameters=False):
+    def __init__(self, constant_parameters=False, constant_options=True,
+                 cache_size=PROGRAM_CACHE_SIZE):
         self.constant_parameters = constant_parameters
+        self.constant_options = bool(constant_options)
+        self._constant_names = (CONSTANT_OPTIONS if constant_options is True
+                                else frozenset(constant_options or ()))
         self.compile_count = 0
-        self._program = None
+        self._programs = ProgramCache(cache_size)
+        self._program = self._key = None
+        self._options = (TracingOptions(), ShadingOptions(), View())
         self._scene = None
         self._vertex_array = GL.glGenVertexArrays(1)
         self._target = None
         self._post = self._output = None
 
     @<Show a compiled scene, recompiling only when its topology changed@>
+
+    @<Find or build the program of a scene and its constants@>
 
     @<Draw a frame into the bound framebuffer@>
 
@@ -1651,25 +1667,27 @@ last good image instead of a black window.
 
 @d Show a compiled scene, recompiling only when its topology changed
 @{def set_scene(self, compiled):
-    """Draw `compiled` from the next frame on. Returns 'uniforms' when it has the
-    topology of the current scene (nothing is compiled), 'program' when a new program
-    was built. Raises ShaderError when the new program does not compile, CubeError
-    when a LUT of its effects cannot be read; the last good scene and program then
-    stay in place."""
+    """Draw `compiled` from the next frame on. Returns 'uniforms' when the current
+    program draws it (nothing is compiled), 'cached' when a program kept from before
+    does, 'program' when a new one was built. Raises ShaderError when the new program
+    does not compile, CubeError when a LUT of its effects cannot be read; the last
+    good scene and program then stay in place."""
     if compiled.effects:
         self._post_chain().prepare(compiled.effects)
-    current = self._scene
-    if current is not None and self._program_key(compiled) == self._program_key(current):
+    constants = ()
+    if self.constant_options:
+        constants = option_constants(option_uniforms(compiled, *self._options),
+                                     self._constant_names)
+    key = (self._scene_key(compiled), constants)
+    if self._scene is not None and key == self._key:
         self._scene = compiled
         return "uniforms"
-    program = build_tracer_program(compiled, self.constant_parameters)
-    self.compile_count += 1
-    if self._program is not None:
-        self._program.delete()
-    self._program, self._scene = program, compiled
-    return "program"
+    built_before = self.compile_count
+    self._program = self._program_for(key, compiled)
+    self._key, self._scene = key, compiled
+    return "program" if self.compile_count > built_before else "cached"
 
-def _program_key(self, compiled):
+def _scene_key(self, compiled):
     if self.constant_parameters:
         constants = constant_values(compiled)
         return compiled.topology_key, constants.tobytes(), compiled.live
@@ -1685,11 +1703,13 @@ which animated nodes may read.
 @{TRACER_PRELUDE = "uniform float render_time;"@| TRACER_PRELUDE @}
 
 @d Build the tracing program for a compiled scene
-@{def build_tracer_program(compiled, constant_parameters=False):
+@{def build_tracer_program(compiled, constant_parameters=False, constants=()):
     """Compile and link the sphere tracer around `compiled`'s map (raises ShaderError);
-    with constant_parameters the current parameter values are compiled in as constants."""
+    with constant_parameters the current parameter values are compiled in as constants,
+    and so are the tracer's uniforms in `constants` (see option_constants)."""
     glsl = with_constant_parameters(compiled) if constant_parameters else compiled.glsl
-    return build_program(TRACER_PRELUDE, glsl, compiled.source_map, TRACER_BODY)@| build_tracer_program @}
+    body = with_constant_options(TRACER_BODY, constants) if constants else TRACER_BODY
+    return build_program(TRACER_PRELUDE, glsl, compiled.source_map, body)@| build_tracer_program @}
 
 \subsection{Parameters as constants}
 \label{sec:constant-parameters}
@@ -1743,6 +1763,317 @@ def with_constant_parameters(compiled):
 
 
 @<Keep the live slots of a constant map as uniforms@>@| with_constant_parameters @}
+
+\subsection{Options as constants}
+\label{sec:constant-options}
+
+The same reasoning holds, more strongly, for the options of a frame. The
+step budget, the threshold $\varepsilon$, the relaxation factor $\omega$,
+the shadow budget, the shading constants, the kind of view and the lights
+do not change while a frame is drawn, and mostly not for many frames; yet
+as uniforms they are read at every step of every ray, and the loops they
+bound (the steps, the lights, the shadow steps) cannot be unrolled or
+specialised. With \texttt{constant\_options}, the default, the renderer
+compiles them in: the declaration of each such uniform in the tracer's
+body, say \texttt{uniform int render\_max\_steps;}, becomes a constant of
+the frame's value, \texttt{const int render\_max\_steps = 128;}, and an
+array such as \texttt{render\_light\_vector} becomes a constant array,
+padded with zeros to its declared size. The functions of the tracer are
+not touched, nor are the names, so a program built either way is the same
+text apart from these declarations. What stays a uniform is what changes
+from frame to frame of one view: the camera, the resolution (a preview and
+its bands differ in it), the scene time, \texttt{render\_linear} (one
+branch per pixel) and the materials, whose table is indexed by the map's
+material number, where a constant array gains nothing (section~\ref{sec:specialise}
+measures it).
+
+@d Compile the options of a frame into the tracer as constants
+@{CONSTANT_OPTIONS = frozenset((
+    "render_max_steps", "render_epsilon", "render_max_distance", "render_omega",
+    "render_fixed_relaxation", "render_best_candidate", "render_shadow_steps",
+    "render_step_scale", "render_ambient", "render_shadow_softness",
+    "render_occlusion_strength", "render_occlusion_step", "render_fog_density",
+    "render_sky_horizon", "render_sky_zenith", "render_gamma", "render_view",
+    "render_slice_plane", "render_contour_spacing", "render_light_count",
+    "render_light_is_point"))
+
+
+def option_constants(uniforms, names=CONSTANT_OPTIONS):
+    """((name, GLSL type, numbers), ...) of the uniforms named in `names`, numbers
+    rounded to what the shader holds (int32, float32): a key and a program's text."""
+    constants = []
+    for name, kind, value in uniforms:
+        if name in names:
+            numbers = np.asarray(value, np.int32 if kind == "int" else np.float32)
+            constants.append((name, kind, tuple(numbers.reshape(-1).tolist())))
+    return tuple(constants)
+
+
+@<Declare the constant options in the tracer@>@| CONSTANT_OPTIONS option_constants @}
+
+A declaration is rewritten by a regular expression over the body's lines;
+a constant whose uniform the body does not declare, one per line, is an
+error, so that a change of the tracer's declarations cannot silently turn
+the constants off. Floats are written as in section~\ref{sec:constant-parameters},
+the \texttt{repr} of the float32 value, which reads back as exactly that value.
+
+@d Declare the constant options in the tracer
+@{_OPTION_DECLARATION = re.compile(
+    r"^uniform (int|float|vec[234]) (render_\w+)(?:\[(\w+)\])?;$", re.MULTILINE)
+_ARRAY_SIZES = {"RENDER_MAX_LIGHTS": MAX_LIGHTS, "RENDER_MAX_MATERIALS": MAX_MATERIALS}
+_WIDTHS = {"int": 1, "float": 1, "vec2": 2, "vec3": 3, "vec4": 4}
+
+
+def with_constant_options(body, constants):
+    """The tracer's `body` with the uniform of each of `constants` (as option_constants
+    gives them) declared as a constant of its numbers instead."""
+    wanted = {name: (kind, numbers) for name, kind, numbers in constants}
+
+    def declare(found):
+        kind, name, size = found.groups()
+        if name not in wanted:
+            return found[0]
+        count = 1 if size is None else _ARRAY_SIZES[size]
+        value = _constant_value(name, kind, wanted.pop(name)[1], count)
+        dimension = "" if size is None else f"[{size}]"
+        return f"const {kind} {name}{dimension} = {value};"
+    text = _OPTION_DECLARATION.sub(declare, body)
+    if wanted:
+        raise ValueError(f"the tracer declares no uniform {', '.join(sorted(wanted))}")
+    return text
+
+
+@<Write the value of a constant option in GLSL@>@| with_constant_options @}
+
+@d Write the value of a constant option in GLSL
+@{def _constant_value(name, kind, numbers, count):
+    width = _WIDTHS[kind]
+    if not all(math.isfinite(number) for number in numbers):
+        raise ValueError(f"{name}: a value is not finite; it cannot be a constant")
+    if len(numbers) > width * count:
+        raise ValueError(f"{name}: {len(numbers) // width} values for {count}")
+    numbers = list(numbers) + [0] * (width * count - len(numbers))
+    literals = [str(int(n)) if kind == "int" else repr(float(n)) for n in numbers]
+    elements = [", ".join(literals[i:i + width]) for i in range(0, len(literals), width)]
+    if width > 1:
+        elements = [f"{kind}({element})" for element in elements]
+    if count == 1:
+        return elements[0]
+    return f"{kind}[{count}]({', '.join(elements)})"@}
+
+A renderer therefore holds several programs for one scene: one for each
+set of options it has drawn with, and, with constant parameters, one for
+each set of parameter values. Building one costs far more than a frame
+(section~\ref{sec:specialise}), so the renderer keeps the latest ones in a
+small cache keyed by everything that goes into the text: the topology
+key, the constant parameter values and the live slots, and the constant
+options. It is bounded, least recently used first out, because every
+program holds llvmpipe's machine code; \texttt{PROGRAM\_CACHE\_SIZE} = 8
+holds what an editing session returns to (the program of each of a few
+recent selections, of the scene without one, of a debug view and of the
+topology before an edit that is undone) without growing with the session.
+\texttt{compile\_count} counts the programs built, not those found.
+
+@d Keep the programs of the latest keys
+@{PROGRAM_CACHE_SIZE = 8
+
+
+class ProgramCache:
+    """At most `size` programs by key; the least recently used one is deleted when a
+    program more is put."""
+
+    def __init__(self, size):
+        if size < 1:
+            raise ValueError(f"cache_size: at least 1, got {size}")
+        self.size, self._programs = size, collections.OrderedDict()
+
+    def get(self, key):
+        """The program of key (now the most recently used), or None."""
+        program = self._programs.get(key)
+        if program is not None:
+            self._programs.move_to_end(key)
+        return program
+
+    def put(self, key, program):
+        """Keep program for key, deleting the least recently used beyond the size."""
+        self._programs[key] = program
+        while len(self._programs) > self.size:
+            self._programs.popitem(last=False)[1].delete()
+
+    def __len__(self):
+        return len(self._programs)
+
+    def delete(self):
+        """Delete every program."""
+        for program in self._programs.values():
+            program.delete()
+        self._programs.clear()@| ProgramCache PROGRAM_CACHE_SIZE @}
+
+The renderer asks its cache first, and builds only what it does not find.
+When a program fails to build, nothing has changed: the cache has not
+taken it, and the current program stays.
+
+@d Find or build the program of a scene and its constants
+@{def _program_for(self, key, compiled):
+    program = self._programs.get(key)
+    if program is None:
+        program = build_tracer_program(compiled, self.constant_parameters, key[1])
+        self.compile_count += 1
+        self._programs.put(key, program)
+    return program@}
+
+The tests of this section are in \texttt{tests/test\_specialise.py}. They
+compare the pictures of the specialised programs with those of the uniform
+one, and count the programs that are built: an option change builds one, a
+return to options drawn before builds none, the cache forgets the least
+recently used program first, and a value edit of a node being edited
+builds none while any other value edit builds one.
+
+@o tests/test_specialise.py
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+"""Specialised programs: options and values as constants, the cache of programs."""
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from qde.render import (Renderer, ShadingOptions, TracingOptions, View,  # first: EGL
+                        headless_context)
+from qde.compiler import SceneCompiler, compile_scene
+from qde.model import load_project
+from qde.render.renderer import TRACER_BODY, with_constant_options
+
+DEMO = Path(__file__).resolve().parent.parent / "qde" / "projects" / "demo.json"
+WIDTH, HEIGHT = 80, 45
+
+
+@@pytest.fixture(autouse=True)
+def context():
+    headless_context()
+
+
+@<Test that constant options draw what uniform options draw@>
+
+
+@<Test that the programs of options are built once and kept@>
+
+
+@<Test that the values of the edited nodes stay uniforms@>@}
+
+Every view kind is drawn three ways: today's uniform program, the player's
+constant parameters with uniform options, and everything constant. The
+tolerance is that of constant parameters (section~\ref{sec:constant-parameters}):
+folding may round an expression differently in the last bit, which moves a
+colour by less than one step of eight bits and may flip a pixel at a
+silhouette.
+
+@d Test that constant options draw what uniform options draw
+@{@@pytest.mark.parametrize("kind", ["shaded", "steps", "slice", "normals", "shadows"])
+def test_constant_options_draw_what_uniform_options_draw(kind):
+    compiled = compile_scene(load_project(DEMO).scenes.root)
+    view = View(kind=kind)
+    tracing = TracingOptions(max_steps=96, omega=1.4)
+    frames = []
+    for parameters, options in ((False, False), (True, False), (True, True)):
+        renderer = Renderer(constant_parameters=parameters, constant_options=options)
+        renderer.set_scene(compiled)
+        frames.append(renderer.render(WIDTH, HEIGHT, tracing, view=view))
+        declared = renderer._program.declared
+        assert ("render_max_steps" in declared) == (not options)
+        renderer.delete()
+    uniform = frames[0]
+    for frame in frames[1:]:
+        close = np.abs(frame.colour - uniform.colour).max(axis=2) <= 1.0 / 255.0
+        assert close.mean() >= 0.998
+        assert (frame.hit != uniform.hit).mean() <= 0.002
+
+
+def test_a_declaration_the_tracer_lacks_is_refused():
+    with pytest.raises(ValueError, match="render_nothing"):
+        with_constant_options(TRACER_BODY, (("render_nothing", "int", (1,)),))
+    text = with_constant_options(TRACER_BODY, (("render_light_count", "int", (2,)),))
+    assert "const int render_light_count = 2;" in text
+    assert "uniform int render_light_count;" not in text@}
+
+@d Test that the programs of options are built once and kept
+@{def test_an_option_change_builds_a_program_and_a_return_builds_none():
+    compiled = compile_scene(load_project(DEMO).scenes.root)
+    renderer = Renderer(constant_parameters=True)
+    renderer.set_scene(compiled)
+    first = renderer.render(WIDTH, HEIGHT)
+    fewer = TracingOptions(max_steps=48)
+    coarse = renderer.render(WIDTH, HEIGHT, fewer)
+    assert renderer.compile_count == 2 and (coarse.steps <= 48).all()
+    assert np.array_equal(renderer.render(WIDTH, HEIGHT).colour, first.colour)
+    moved = dataclasses.replace(compiled, camera=dataclasses.replace(
+        compiled.camera, position=(4.0, 3.0, 6.0)))
+    assert renderer.set_scene(moved) == "uniforms"
+    renderer.render(WIDTH, HEIGHT, shading=ShadingOptions())
+    assert renderer.compile_count == 2
+    renderer.delete()
+
+
+def test_the_cache_forgets_the_least_recently_used_program_first():
+    compiled = compile_scene(load_project(DEMO).scenes.root)
+    renderer = Renderer(constant_parameters=True, cache_size=2)
+    renderer.set_scene(compiled)
+    budgets = [TracingOptions(max_steps=steps) for steps in (128, 50, 60)]
+    assert budgets[0] == TracingOptions()  # the options of set_scene's program
+    for tracing in budgets:
+        renderer.render(8, 8, tracing)
+    assert renderer.compile_count == 3
+    renderer.render(8, 8, budgets[2])
+    renderer.render(8, 8, budgets[1])
+    assert renderer.compile_count == 3
+    renderer.render(8, 8, budgets[0])
+    assert renderer.compile_count == 4
+    renderer.delete()
+
+
+def test_without_constant_options_an_option_change_builds_nothing():
+    renderer = Renderer(constant_options=False)
+    renderer.set_scene(compile_scene(load_project(DEMO).scenes.root))
+    renderer.render(8, 8)
+    renderer.render(8, 8, TracingOptions(max_steps=48), view=View(kind="steps"))
+    assert renderer.compile_count == 1
+    renderer.delete()@}
+
+The editor's path is tested here without a window, through the compiler
+that the render view follows; the tests of the render view
+(chapter~\ref{chap:render-view}) do the same through the selection of an
+editor.  (The dome's radius and the pill's angle are animated in the demo, and
+therefore live anyway.)  The ring is placed by a translation that the compiler folds into
+the frame of the ring's function (section~\ref{sec:origin}): its offset lives in the
+slots of another node, and an edit of it must still build nothing.
+
+@d Test that the values of the edited nodes stay uniforms
+@{def test_a_value_edit_of_an_edited_node_builds_nothing_any_other_builds_one():
+    scene = load_project(DEMO).scenes.root
+    follower, renderer = SceneCompiler(scene), Renderer(constant_parameters=True)
+    follower.set_editing({"ring_place", "blend"})
+    renderer.set_scene(follower.compiled)
+    renderer.render(WIDTH, HEIGHT)
+    scene.graph.set_value("ring_place", "offset", (1.5, 0.4, 0.9))
+    scene.graph.set_value("blend", "k", 0.45)
+    assert renderer.set_scene(follower.compiled) == "uniforms"
+    edited = renderer.render(WIDTH, HEIGHT)
+    assert renderer.compile_count == 1
+    expected = Renderer(constant_parameters=True)
+    expected.set_scene(compile_scene(scene))
+    difference = np.abs(edited.colour - expected.render(WIDTH, HEIGHT).colour)
+    assert (difference.max(axis=2) <= 1.0 / 255.0).mean() >= 0.998
+    scene.graph.set_value("column", "radius", 0.35)
+    assert renderer.set_scene(follower.compiled) == "program"
+    follower.set_editing({"column"})
+    assert renderer.set_scene(follower.compiled) == "program"
+    follower.set_editing({"ring_place", "blend"})
+    assert renderer.set_scene(follower.compiled) == "cached"
+    assert renderer.compile_count == 3
+    for made in (renderer, expected):
+        made.delete()
+    follower.close()@}
 
 \subsection{Drawing}
 
@@ -1801,11 +2132,17 @@ the program declares of the two, and every other name strictly.
     linear, the shaded colour is linear and unclamped rather than display encoded."""
     if self._program is None:
         raise RuntimeError("Renderer.trace: no scene; call set_scene first")
-    self._program.use()
     uniforms = frame_uniforms(self._scene, width, height, tracing, shading, view, time,
                               linear)
+    if self.constant_options:
+        self._options = (tracing, shading, view)
+        key = (self._key[0], option_constants(uniforms, self._constant_names))
+        if key != self._key:
+            self._program, self._key = self._program_for(key, self._scene), key
+    self._program.use()
     for name, kind, value in uniforms:
-        if name in PARAMETER_ARRAYS and name not in self._program.declared:
+        constant = name in PARAMETER_ARRAYS or name in self._constant_names
+        if constant and name not in self._program.declared:
             continue
         self._program.set(name, kind, value)
     GL.glBindVertexArray(self._vertex_array)
@@ -1853,9 +2190,9 @@ before each paint.
 
 @d Release the renderer's GL objects
 @{def delete(self):
-    """Free the program, the targets, the effect chain and the vertex array."""
-    if self._program is not None:
-        self._program.delete()
+    """Free the programs, the targets, the effect chain and the vertex array."""
+    self._programs.delete()
+    self._program = None
     for owned in (self._target, self._output, self._post):
         if owned is not None:
             owned.delete()
@@ -1888,7 +2225,7 @@ def frame_uniforms(compiled, width, height, tracing, shading, view, time, linear
     linear, the shaded colour is left linear for post-processing."""
     camera = camera_frame(compiled.camera, height)
     origin = np.asarray(compiled.origin, np.float64)
-    uniforms = [
+    return [
         ("qde_params", "float", compiled.parameters),
         ("qde_live", "float", compiled.parameters[list(compiled.live)]),
         ("render_time", "float", time),
@@ -1900,11 +2237,18 @@ def frame_uniforms(compiled, width, height, tracing, shading, view, time, linear
         ("render_tan_half_fov", "float", camera.tan_half_fov),
         ("render_pixel_angle", "float", camera.pixel_angle),
         ("render_linear", "int", int(linear)),
-    ]
+    ] + option_uniforms(compiled, tracing, shading, view)
+
+
+def option_uniforms(compiled, tracing, shading, view):
+    """The part of frame_uniforms that no frame of one scene and one set of options
+    changes: the tracing and shading options, the view, the lights, the materials."""
+    origin = np.asarray(compiled.origin, np.float64)
+    uniforms = []
     @<Add the tracing and shading options to the uniforms@>
     @<Add the lights to the uniforms@>
     @<Add the materials to the uniforms@>
-    return uniforms@| frame_uniforms @}
+    return uniforms@| frame_uniforms option_uniforms PARAMETER_ARRAYS @}
 
 @d Add the tracing and shading options to the uniforms
 @{uniforms += [

@@ -554,12 +554,15 @@ not their values, so the answer is the same at every time, and the program
 that keeps the live slots as uniforms serves the whole film.
 
 @d Find the parameter slots that an animation changes
-@{def live_slots(self, graph, moving_origin=False):
+@{def live_slots(self, graph, moving_origin=False, editing=frozenset()):
     """The parameter slots whose values may change with time: those of animated
-    inputs and those derived from them (with moving_origin, from the origin too)."""
+    inputs and those derived from them (with moving_origin, from the origin too); all
+    inputs of the nodes in `editing` count as animated."""
     live, below = set(), {}
     for reached in self.nodes:
         animated = graph.node(reached.node_id).curves
+        if reached.node_id in editing:
+            animated = set(reached.slots)
         below[reached.function] = bool(animated) or any(
             below.get(function, False) for function in reached.calls.values())
         for name, (first, entry) in reached.slots.items():
@@ -575,7 +578,8 @@ that keeps the live slots as uniforms serves the whole film.
     for fold in self.folds:
         frames[fold.node_id] = frames[fold.caller] or moves.get(fold.caller, False)
         if fold.move is not None:
-            moves[fold.node_id] = fold.move in graph.node(fold.node_id).curves
+            moves[fold.node_id] = (fold.node_id in editing
+                                   or fold.move in graph.node(fold.node_id).curves)
             if not fold.carries and (frames[fold.node_id] or moves[fold.node_id]):
                 live.update(range(fold.slot, fold.slot + 3))
     for unfolding in self.unfoldings:
@@ -593,6 +597,27 @@ change of a value, new uniforms.
     if time != self._time:
         self._time = time
         self._bind()@| set_time @}
+
+The editor edits values as the playhead animates them: while the user drags
+a slider of the selected node, its values change from frame to frame.  A
+renderer with constant parameters (section~\ref{sec:constant-parameters})
+would need a program per frame; the live slots are the way out for animated
+values, and they are the way out for edited ones too.  The editor names the
+nodes it edits, the selected ones, and the compiler binds their inputs as
+live, with what derives from them, as if each input had a curve: a value
+edit of a selected node then changes only live slots, and the renderer
+keeps its program.  The set changes the live slots and nothing else, so a
+change of it is reported as a change of values, and the renderer finds the
+program of the new slots (section~\ref{sec:specialise}).
+
+@d Follow the nodes that the editor edits
+@{def set_editing(self, node_ids):
+    """Bind the inputs of the nodes node_ids as live slots from now on (the nodes
+    the editor edits); ids the scene does not reach are ignored."""
+    editing = frozenset(node_ids)
+    if editing != self._editing:
+        self._editing = editing
+        self._bind()@| set_editing @}
 
 A player needs more than one scene.  \texttt{SceneAnimation} compiles a
 scene once and binds it at any of its times.  It fixes the origin of the
@@ -1193,8 +1218,9 @@ def test_a_program_with_live_uniforms_draws_what_a_constant_one_draws():
         assert live.set_scene(frame) == "uniforms"
         still = dataclasses.replace(frame, live=())
         constant.set_scene(still)
-        assert numpy.array_equal(live.render(48, 27).colour,
-                                 constant.render(48, 27).colour)
+        drawn, expected = live.render(48, 27), constant.render(48, 27)
+        assert numpy.array_equal(drawn.raw, expected.raw)
+        assert numpy.abs(drawn.colour - expected.colour).max() <= 1e-6
     assert live.compile_count == 1@}
 
 The third group runs the commands through a document, as the editor does,

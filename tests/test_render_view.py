@@ -173,7 +173,7 @@ def test_the_scene_camera_set_from_the_view_shows_what_the_view_showed(qtbot, vi
     assert np.array_equal(refined_image(qtbot, view), original)
 
 
-def test_a_debug_view_and_the_time_draw_again_without_a_compile(qtbot, view, project):
+def test_a_debug_view_compiles_once_and_the_time_not_at_all(qtbot, view, project):
     view.show_scene(project.scenes.root)
     shaded = refined_image(qtbot, view)
     compiles = view.renderer.compile_count
@@ -181,9 +181,12 @@ def test_a_debug_view_and_the_time_draw_again_without_a_compile(qtbot, view, pro
     normals = refined_image(qtbot, view)
     assert view.view_kind == "normals" and (normals != shaded).any(axis=2).mean() > 0.5
     assert np.abs(normals.astype(int) - offscreen(view, View(kind="normals"))).max() <= 1
+    assert view.renderer.compile_count == compiles + 1
     view.set_time(2.0)
     refined_image(qtbot, view)
-    assert view.renderer.compile_count == compiles
+    view.set_view_kind("shaded")
+    refined_image(qtbot, view)
+    assert view.renderer.compile_count == compiles + 1
     with pytest.raises(ValueError, match="kind"):
         view.set_view_kind("x-ray")
 
