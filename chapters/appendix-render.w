@@ -111,6 +111,7 @@ from qde.storage.files import write_file@}
 @{"""The sphere-tracing renderer: one full-screen pass around a compiled map."""
 
 import collections
+import dataclasses
 import math
 import re
 from pathlib import Path
@@ -195,3 +196,27 @@ from qde.compiler import compile_scene
 from qde.model import NodeLibrary, SceneGraph
 from qde.render.options import TracingOptions
 from qde.render.reference import trace_rays@}
+
+@d Imports of the specialisation benchmark
+@{"""python -m qde.bench.specialise: the demo's frame rate on the specialised paths.
+
+Writes build/bench/specialise.csv and the numbers of the thesis, specialise_numbers.tex."""
+
+import functools
+import itertools
+import os
+import time
+from pathlib import Path
+
+from qde.render import FloatTarget, Renderer, headless_context  # first: EGL
+
+import numpy as np
+from OpenGL import GL
+
+import qde
+from qde.bench.machine import processor
+from qde.bench.render import DEMO_PROJECT
+from qde.compiler import SceneCompiler, compile_scene
+from qde.model import load_project
+from qde.render.renderer import CONSTANT_OPTIONS
+from qde.storage.files import write_csv, write_file@}

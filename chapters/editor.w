@@ -1177,6 +1177,9 @@ tests the window and a whole session.
 @<Test that a warning marks its node and stays in the status bar@>
 
 
+@<Test that an edit of the selected node builds no program@>
+
+
 @<Test recovery, recent files and the layout across runs@>
 
 
@@ -1490,6 +1493,35 @@ both away.
     assert window.statusBar().currentMessage().startswith("Warning: Limited repetition")
     qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
     qtbot.waitUntil(lambda: item.error is None)@}
+
+The render view compiles every value in but those of the selected nodes
+(section~\ref{sec:specialise}).  Selecting a node builds nothing; its first
+edit builds the program in which its values are uniforms, and further edits
+build nothing.  An edit of another node, which is not selected, builds a
+program and shows; its undo finds the program of before.
+
+@d Test that an edit of the selected node builds no program
+@{def test_an_edit_of_the_selected_node_builds_no_program(qtbot, window, project):
+    window.open_file(project)
+    document, view = window.document, window.render_view
+    shown(qtbot, window)
+    compiles = view.renderer.compile_count
+    document.select_nodes({"blend"})
+    shown(qtbot, window)
+    assert view.renderer.compile_count == compiles
+
+    def edit(node_id, name, value, built):
+        document.do(commands.SetValue(document.scene, node_id, name, value))
+        picture = shown(qtbot, window)
+        assert view.renderer.compile_count == compiles + built, (node_id, value)
+        return picture
+    first = edit("blend", "k", 0.45, 1)
+    second = edit("blend", "k", 0.6, 1)
+    other = edit("column", "radius", 0.45, 2)
+    assert (first != second).any() and (other != second).any()
+    document.undo()
+    assert np.array_equal(shown(qtbot, window), second)
+    assert view.renderer.compile_count == compiles + 2@}
 
 The Shadertoy export of the menu is the command line's too, with the
 shader's time starting at the playhead's scene time; a file that cannot be

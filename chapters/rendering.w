@@ -1682,16 +1682,38 @@ last good image instead of a black window.
     if self._scene is not None and key == self._key:
         self._scene = compiled
         return "uniforms"
+    @<Keep drawing with the current live slots while the values allow it@>
     built_before = self.compile_count
     self._program = self._program_for(key, compiled)
     self._key, self._scene = key, compiled
     return "program" if self.compile_count > built_before else "cached"
 
 def _scene_key(self, compiled):
+    """The part of a program's key that the scene gives."""
     if self.constant_parameters:
         constants = constant_values(compiled)
         return compiled.topology_key, constants.tobytes(), compiled.live
     return compiled.topology_key@}
+
+With constant parameters the live slots are part of the key, and the
+editor changes them whenever the user selects other nodes
+(section~\ref{sec:specialise}). Building the program of the new slots at
+once would freeze the editor at every click on a node, for the time of a
+compile, and for nothing: the current program draws the new scene exactly,
+with its own live slots, as long as the values at the slots it holds as
+constants are the new scene's. The renderer then keeps it, and the scene
+is kept with the program's live slots, which are the ones the frame's
+uniforms fill. Only an edit of a value that the program holds as a constant, the first
+edit of a newly selected node, needs the program of the new slots, which
+from then on takes every further edit of the node as uniforms. Selecting
+and deselecting nodes thus builds nothing by itself.
+
+@d Keep drawing with the current live slots while the values allow it
+@{if self._scene is not None and compiled.live != self._scene.live:
+    kept = dataclasses.replace(compiled, live=self._scene.live)
+    if (self._scene_key(kept), constants) == self._key:
+        self._scene = kept
+        return "uniforms"@}
 
 The tracing program is the generic \texttt{build\_program} with the
 tracer's prelude and body. It is also what the compiler's benchmark times
@@ -1927,7 +1949,8 @@ compare the pictures of the specialised programs with those of the uniform
 one, and count the programs that are built: an option change builds one, a
 return to options drawn before builds none, the cache forgets the least
 recently used program first, and a value edit of a node being edited
-builds none while any other value edit builds one.
+builds none while any other value edit builds one; a change of the
+selection builds nothing until the first edit of a newly selected node.
 
 @o tests/test_specialise.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
@@ -2064,12 +2087,19 @@ slots of another node, and an edit of it must still build nothing.
     expected.set_scene(compile_scene(scene))
     difference = np.abs(edited.colour - expected.render(WIDTH, HEIGHT).colour)
     assert (difference.max(axis=2) <= 1.0 / 255.0).mean() >= 0.998
-    scene.graph.set_value("column", "radius", 0.35)
-    assert renderer.set_scene(follower.compiled) == "program"
-    follower.set_editing({"column"})
-    assert renderer.set_scene(follower.compiled) == "program"
-    follower.set_editing({"ring_place", "blend"})
-    assert renderer.set_scene(follower.compiled) == "cached"
+    def edit(node_id, name, value):
+        scene.graph.set_value(node_id, name, value)
+        return renderer.set_scene(follower.compiled)
+
+    def select(node_ids):
+        follower.set_editing(node_ids)
+        return renderer.set_scene(follower.compiled)
+    assert edit("column", "radius", 0.35) == "program"  # not being edited: built
+    assert select({"column"}) == "uniforms"  # a selection alone builds nothing
+    assert edit("column", "radius", 0.3) == "program"  # its first edit builds one
+    assert edit("column", "radius", 0.35) == "uniforms"
+    assert select({"ring_place", "blend"}) == "uniforms"
+    assert edit("blend", "k", 0.4) == "cached"  # the program of the first edit
     assert renderer.compile_count == 3
     for made in (renderer, expected):
         made.delete()
@@ -2880,6 +2910,268 @@ TARGET_FPS = 25.0
 if __name__ == "__main__":
     main()
 @}
+
+\subsection{Specialise the program}
+\label{sec:specialise}
+
+\input{bench/specialise_numbers.tex}
+
+What does not change within a frame can be a constant of the program
+rather than a uniform, and the GLSL compiler then folds it into the code:
+the parameters of the map (section~\ref{sec:constant-parameters}), the
+options, the view and the count and kinds of the lights
+(section~\ref{sec:constant-options}). A constant costs a program per value,
+so where values change every frame, as in an editor, only what the user is
+not changing can be one. The editor's render view therefore draws with
+constant parameters and constant options, and keeps as uniforms the live
+slots: those of animated inputs (section~\ref{sec:live-slots}) and those of
+the nodes being edited, the selected ones (\texttt{SceneCompiler.set\_editing},
+chapter~\ref{chap:timeline}). A value edit of a selected node uploads uniforms; an edit of any
+other value, the undo of an edit of another node for instance, builds the
+program of the new constants, and the picture shows it.
+
+\paragraph{How many programs.} A renderer builds one program per
+combination it draws of topology, constant values, live slots and
+constant options, and keeps the latest \texttt{PROGRAM\_CACHE\_SIZE} = 8.
+In the player and on the command line that is one program per scene of a
+film (the live slots keep an animation in one program), and one more per
+set of options asked for. In the editor a session builds a program when a
+scene is shown, at each change of the selection to a set of nodes not
+selected recently, at each topology edit, at each debug view first shown,
+and at each value edit of a node that is not selected; returning to any of
+the last eight (the previous selection, the view shown before, the
+topology before an undo) builds nothing. The progressive renderer draws
+its preview and its bands with the same options, so a view's refinement
+uses one program; the preview's smaller size is a uniform, the
+resolution.
+
+\paragraph{The benchmark.} \texttt{python -m qde.bench.specialise} (run
+by \texttt{make bench}) draws the demo at $640\times360$ in
+\texttt{RUNS}~=~\specialiseRuns{} interleaved rounds, one frame of each path
+per round, each between two \texttt{glFinish} calls, and writes
+\texttt{build/bench/specialise.csv} with the columns
+\texttt{path,\allowbreak width,\allowbreak height,\allowbreak fps\_median,\allowbreak programs}, the last
+the number of programs the path's renderer built. The paths are
+\texttt{uniform}, uniform parameters and options (the editor before this
+section); \texttt{constant}, constant parameters and uniform options (the
+player before it); \texttt{player}, both constant; \texttt{editor}, the
+editor's path with the blend node selected, whose radius $k$ changes before
+every frame (the frame's time includes binding the new value and handing
+the compiled scene to the renderer); and, to measure what did not pay,
+\texttt{player+lights}, with also the vectors and radiances of the lights
+constant, and \texttt{player+materials}, with also the material table
+constant. The row \texttt{selection\_ms} is the time from a change of the
+selection to the end of the first frame drawn with it: the compiler binds
+the new live slots, the renderer builds the program, and the first frame
+is drawn at $160\times90$, the size of the render view's first preview
+(a quarter of each side), which is where llvmpipe translates the program;
+its \texttt{fps\_median} column holds the median in milliseconds over
+\specialiseSelections{} selections of different nodes, each a new
+program, with Mesa's cache of shaders on disk switched off as in the
+compiler's benchmark, and its \texttt{programs} column their number.
+
+\begin{center}
+\begin{tabular}{lrrr}
+\toprule
+path & frames per second & against \texttt{player} & programs built \\
+\midrule
+\texttt{uniform} & \specialiseAt{uniform}{fps} & \specialiseAt{uniform}{ratio} &
+  \specialiseAt{uniform}{programs} \\
+\texttt{constant} & \specialiseAt{constant}{fps} & \specialiseAt{constant}{ratio} &
+  \specialiseAt{constant}{programs} \\
+\texttt{player} & \specialiseAt{player}{fps} & \specialiseAt{player}{ratio} &
+  \specialiseAt{player}{programs} \\
+\texttt{editor} & \specialiseAt{editor}{fps} & \specialiseAt{editor}{ratio} &
+  \specialiseAt{editor}{programs} \\
+\texttt{player+lights} & \specialiseAt{player+lights}{fps} &
+  \specialiseAt{player+lights}{ratio} & \specialiseAt{player+lights}{programs} \\
+\texttt{player+materials} & \specialiseAt{player+materials}{fps} &
+  \specialiseAt{player+materials}{ratio} & \specialiseAt{player+materials}{programs} \\
+\bottomrule
+\end{tabular}
+\end{center}
+
+On \specialiseMachine{}, the editor's path ran at
+\specialiseAt{editor}{ratio} times the player's frame rate (the target of
+the issue is $0.8$), where the uniform path of before ran at
+\specialiseAt{uniform}{ratio}; the options alone, from \texttt{constant}
+to \texttt{player}, gave a factor of \specialiseOptionsGain. A change of
+the selection took \specialiseSelectionMs{}~ms to its first frame.
+\specialiseSelectionVerdict{}
+
+What did not pay: the vectors and radiances of the lights as constants
+(\texttt{player+lights}, \specialiseAt{player+lights}{ratio} times the
+player), which would also cost a program per step of a light's drag; the
+gain of the lights is in their count and kinds, which let the compiler
+unroll the loop over the lights and drop the test of the kind. The
+material table as constant arrays (\texttt{player+materials},
+\specialiseAt{player+materials}{ratio}) indexed by the map's material
+number is no faster than the uniform arrays, and would cost a program per
+colour edit. Drawing with the previous program until the new one of a
+selection is ready would need a second GL context that compiles in
+another thread and shares its programs; the editor does not do that, and
+a change of the selection blocks for the time above.
+
+@o qde/bench/specialise.py
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the specialisation benchmark@>
+
+OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "specialise.csv"
+WIDTH, HEIGHT, RUNS = 640, 360, 9
+SELECTED = {"column": ("radius", 0.3), "spike": ("radius", 0.45),
+            "crate": ("half_size", (0.3, 0.3, 0.3)), "ring": ("minor_radius", 0.17),
+            "plinth": ("radius", 0.1)}
+PREVIEW = (WIDTH // 4, HEIGHT // 4)
+LIGHTS = frozenset(("render_light_vector", "render_light_radiance"))
+MATERIALS = frozenset(("render_material_count", "render_material_colour",
+                       "render_material_highlight"))
+
+
+@<Make the paths of the specialisation benchmark@>
+
+
+@<Time the paths of the specialisation benchmark together@>
+
+
+@<Time a change of the selection to its first frame@>
+
+
+@<Run the specialisation benchmark@>
+
+
+if __name__ == "__main__":
+    main()
+@| OUTPUT @}
+
+Each path is a function that draws one frame into the bound target; the
+editor's changes the radius of the blend node first.
+
+@d Make the paths of the specialisation benchmark
+@{def make_paths(scene):
+    """{path: (renderer, draw one frame)} for the demo scene `scene`."""
+    compiled = compile_scene(scene)
+    paths = {}
+    for name, parameters, options in (
+            ("uniform", False, False), ("constant", True, False),
+            ("player", True, True), ("player+lights", True, CONSTANT_OPTIONS | LIGHTS),
+            ("player+materials", True, CONSTANT_OPTIONS | MATERIALS)):
+        renderer = Renderer(constant_parameters=parameters, constant_options=options)
+        renderer.set_scene(compiled)
+        paths[name] = (renderer, functools.partial(renderer.draw, WIDTH, HEIGHT))
+    follower, editor = SceneCompiler(scene), Renderer(constant_parameters=True)
+    follower.set_editing({"blend"})
+    editor.set_scene(follower.compiled)
+    frames = itertools.count()
+
+    def edit_and_draw():
+        scene.graph.set_value("blend", "k", 0.25 + 0.01 * (next(frames) % 10))
+        if editor.set_scene(follower.compiled) != "uniforms":
+            raise SystemExit("qde.bench.specialise: an edit of the selection compiled")
+        editor.draw(WIDTH, HEIGHT)
+    paths["editor"] = (editor, edit_and_draw)
+    return paths@| make_paths @}
+
+@d Time the paths of the specialisation benchmark together
+@{def median_rates(paths):
+    """{path: median frames per second} over RUNS rounds of one frame of each path,
+    after one frame each that is not timed."""
+    target, seconds = FloatTarget(2), {name: [] for name in paths}
+    for timed in [False] + [True] * RUNS:
+        for name, (_, draw) in paths.items():
+            target.bind(WIDTH, HEIGHT)
+            GL.glFinish()
+            start = time.perf_counter()
+            draw()
+            GL.glFinish()
+            if timed:
+                seconds[name].append(time.perf_counter() - start)
+    target.delete()
+    return {name: float(np.median(1.0 / np.array(times)))
+            for name, times in seconds.items()}@| median_rates @}
+
+@d Time a change of the selection to its first frame
+@{def selection_milliseconds(scene):
+    """Over the nodes of SELECTED, the median times from a new selection to the end of
+    its first preview and from the first edit of the node to the end of its preview,
+    and the numbers of programs that the selections and the edits built."""
+    follower, renderer = SceneCompiler(scene), Renderer(constant_parameters=True)
+    renderer.set_scene(follower.compiled)
+    target, times, built = FloatTarget(2), ([], []), [0, 0]
+    target.bind(*PREVIEW)
+    renderer.draw(*PREVIEW)
+
+    def timed(kind, change):
+        GL.glFinish()
+        start, compiles = time.perf_counter(), renderer.compile_count
+        change()
+        renderer.set_scene(follower.compiled)
+        renderer.draw(*PREVIEW)
+        GL.glFinish()
+        times[kind].append(1000.0 * (time.perf_counter() - start))
+        built[kind] += renderer.compile_count - compiles
+    for node_id, (name, value) in SELECTED.items():
+        timed(0, lambda: follower.set_editing({node_id}))
+        timed(1, lambda: scene.graph.set_value(node_id, name, value))
+    renderer.delete()
+    target.delete()
+    follower.close()
+    return float(np.median(times[0])), float(np.median(times[1])), *built@| selection_milliseconds @}
+
+The rows are written to the table, and the numbers for the text to
+\texttt{build/bench/specialise\_numbers.tex}, numbers first, as the render
+benchmark does: \verb|\specialiseAt{path}{field}| with the fields
+\texttt{fps}, \texttt{ratio} (against \texttt{player}) and
+\texttt{programs}.
+
+@d Run the specialisation benchmark
+@{def main():
+    """Measure the paths; write build/bench/specialise.csv and specialise_numbers.tex."""
+    os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"
+    headless_context()
+    machine = (f"{processor()}, {os.cpu_count()} cores, "
+               f"{GL.glGetString(GL.GL_RENDERER).decode()}")
+    print(f"machine: {machine}")
+    paths = make_paths(load_project(DEMO_PROJECT).scenes.root)
+    rates = median_rates(paths)
+    selection_ms, first_edit_ms, by_selections, by_edits = selection_milliseconds(
+        load_project(DEMO_PROJECT).scenes.root)
+    rows = [(name, WIDTH, HEIGHT, rates[name], paths[name][0].compile_count)
+            for name in paths]
+    rows += [("selection_ms", *PREVIEW, selection_ms, by_selections),
+             ("first_edit_ms", *PREVIEW, first_edit_ms, by_edits)]
+    for renderer, _ in paths.values():
+        renderer.delete()
+    for name, width, height, value, programs in rows:
+        print(f"{name:>18} {width:>4}x{height:<4} {value:8.2f}  programs {programs}")
+    @<Write the numbers of the specialisation benchmark for the text@>
+    write_csv(OUTPUT, [("path", "width", "height", "fps_median", "programs"),
+                       *((name, width, height, f"{value:.2f}", programs)
+                         for name, width, height, value, programs in rows)])
+    print(f"wrote {OUTPUT}")@| main @}
+
+@d Write the numbers of the specialisation benchmark for the text
+@{special = {c: "\\" + c for c in "&%$#_{}"}
+player = rates["player"]
+lines = [f"\\newcommand{{\\specialiseMachine}}"
+         f"{{{''.join(special.get(c, c) for c in machine)}}}",
+         f"\\newcommand{{\\specialiseRuns}}{{{RUNS}}}",
+         f"\\newcommand{{\\specialiseSelections}}{{{len(SELECTED)}}}",
+         f"\\newcommand{{\\specialiseSelectionMs}}{{{selection_ms:.0f}}}",
+         f"\\newcommand{{\\specialiseFirstEditMs}}{{{first_edit_ms:.0f}}}",
+         f"\\newcommand{{\\specialiseOptionsGain}}{{{player / rates['constant']:.2f}}}",
+         "\\newcommand{\\specialiseSelectionVerdict}{"
+         + ("That is within the 150~ms the issue allows a topology edit." if
+            first_edit_ms <= 150.0 else "That is \\textbf{longer} than the 150~ms the "
+            "issue allows a topology edit.") + "}",
+         "\\newcommand{\\specialiseAt}[2]{\\ifcsname specialise:#1:#2\\endcsname"
+         "\\csname specialise:#1:#2\\endcsname\\else\\textbf{??}\\fi}"]
+for name, _, _, value, programs in rows[:-2]:
+    for field, text in (("fps", f"{value:.1f}"), ("ratio", f"{value / player:.2f}"),
+                        ("programs", str(programs))):
+        lines.append(f"\\expandafter\\def\\csname specialise:{name}:{field}"
+                     f"\\endcsname{{{text}}}")
+OUTPUT.parent.mkdir(parents=True, exist_ok=True)
+write_file(OUTPUT.with_name("specialise_numbers.tex"), "\n".join(lines) + "\n")@}
 
 \subsection{What bounds the frame rate}
 
