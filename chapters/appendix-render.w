@@ -200,7 +200,8 @@ from qde.render.reference import trace_rays@}
 @d Imports of the specialisation benchmark
 @{"""python -m qde.bench.specialise: the demo's frame rate on the specialised paths.
 
-Writes build/bench/specialise.csv and the numbers of the thesis, specialise_numbers.tex."""
+Writes build/bench/specialise.csv and the numbers of the thesis,
+specialise_numbers.tex."""
 
 import functools
 import itertools

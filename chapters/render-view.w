@@ -550,11 +550,15 @@ NEAREST = 1e-3
 
 \texttt{RenderView} is a \texttt{QOpenGLWidget}: Qt gives it a GL context
 of its own and a framebuffer that Qt composes into the window.  It owns a
-\texttt{Renderer} with uniform parameters, so that a value edit uploads
+\texttt{Renderer} that compiles values and options in as constants, but
+keeps the values of the nodes being edited uniforms
+(section~\ref{sec:specialise}), so that an edit of a selected node uploads
 numbers and compiles nothing, and a \texttt{ProgressiveRenderer} around
 it.  It follows one scene through a \texttt{SceneCompiler}
 (Section~\ref{sec:following}), and its public surface is what the
-editor's window needs: \texttt{show\_scene}, the debug view and the time,
+editor's window needs: \texttt{show\_scene}, \texttt{set\_editing} (the
+nodes the user edits, which the window keeps equal to its selection), the
+debug view and the time,
 the editor camera, and four signals.  \texttt{frame\_drawn} carries the
 frame rate of the picture just shown, measured (one over the seconds its
 draws took to finish, Section~\ref{sec:progressive}), its resolution, and
@@ -727,9 +731,12 @@ def _fail(self, node_id, message):
 
 \subsection{What the view shows}
 
-The debug views of Section~\ref{sec:debug-views}, the scene time and the
-tracing and shading options are options of the frame, not of the
-program: choosing them draws again and compiles nothing.  The scene time also
+The scene time is a value of the frame: changing it draws again and
+compiles nothing.  The debug views of Section~\ref{sec:debug-views} and the
+tracing and shading options are constants of the program
+(section~\ref{sec:constant-options}): the first choice of each builds a
+program, which the renderer keeps, so that going back and forth between
+views builds nothing more.  The scene time also
 goes to the compiler, which binds the animated values at it
 (chapter~\ref{chap:timeline}); a scene shown anew is bound at the time
 the view has, so that a scene change during playback shows the new scene

@@ -1576,8 +1576,8 @@ lights. The views are numbered in the order of \texttt{VIEW\_KINDS}.
 \section{The renderer}
 \label{sec:renderer}
 
-A \texttt{Renderer} holds one tracing program and the compiled scene it
-draws. It works in whatever GL context is current when it is made and
+A \texttt{Renderer} holds the compiled scene it draws and the tracing
+programs it has built for it. It works in whatever GL context is current when it is made and
 used: the headless one of Section~\ref{sec:headless}, or the editor's
 Qt context (PyOpenGL's EGL platform calls the GL of a GLX context too, as
 both go through the same vendor-neutral library; a test draws into a Qt
@@ -1587,7 +1587,9 @@ frame into the framebuffer the caller has bound (a window's), and
 \texttt{render} to draw into its own float target and read the result back
 as a \texttt{Frame}. It counts the programs it has built in
 \texttt{compile\_count}, which is how the tests check that a parameter
-change compiles nothing.
+change compiles nothing. What it compiles in as constants, the values and
+the options, are its two switches (sections~\ref{sec:constant-parameters}
+and~\ref{sec:constant-options}).
 
 @o qde/render/renderer.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
@@ -1654,9 +1656,13 @@ class Renderer:
 The compiler promises that two compiled scenes have equal
 \texttt{topology\_key}s exactly when their GLSL is equal. A new compiled
 scene with the key of the current one differs only in values (parameters,
-camera, lights, materials), all of which are uniforms; the renderer keeps
-its program and the next frame uploads the new values. Only a new key
-builds a program. Files that the scene's effects read, the LUT of a colour
+camera, lights, materials); where those are uniforms, the renderer keeps
+its program and the next frame uploads the new values. A program's key is
+the topology key and whatever else the renderer compiled into its text:
+the constant parameter values and the live slots, and the constant options
+of the last frame drawn (section~\ref{sec:constant-options}). Only a new
+key needs another program, which the renderer takes from its cache of
+recent programs or builds. Files that the scene's effects read, the LUT of a colour
 grade (Section~\ref{sec:cube}), are read first, in either case; a bad one
 raises a \texttt{CubeError} naming the file and the line. If the build
 fails, \texttt{build\_program} has raised a
@@ -1796,18 +1802,25 @@ do not change while a frame is drawn, and mostly not for many frames; yet
 as uniforms they are read at every step of every ray, and the loops they
 bound (the steps, the lights, the shadow steps) cannot be unrolled or
 specialised. With \texttt{constant\_options}, the default, the renderer
-compiles them in: the declaration of each such uniform in the tracer's
+compiles them in (all of \texttt{CONSTANT\_OPTIONS}; a set of uniform
+names instead of \texttt{True} chooses others, for the benchmark): the declaration of each such uniform in the tracer's
 body, say \texttt{uniform int render\_max\_steps;}, becomes a constant of
 the frame's value, \texttt{const int render\_max\_steps = 128;}, and an
 array such as \texttt{render\_light\_vector} becomes a constant array,
 padded with zeros to its declared size. The functions of the tracer are
 not touched, nor are the names, so a program built either way is the same
 text apart from these declarations. What stays a uniform is what changes
-from frame to frame of one view: the camera, the resolution (a preview and
-its bands differ in it), the scene time, \texttt{render\_linear} (one
-branch per pixel) and the materials, whose table is indexed by the map's
-material number, where a constant array gains nothing (section~\ref{sec:specialise}
-measures it).
+from frame to frame of one view, or what gains nothing as a constant: the
+camera, the resolution (a preview and its bands differ in it), the scene
+time, \texttt{render\_linear} (one branch per pixel), the vectors and
+radiances of the lights (their count and kinds are constants) and the
+materials, whose table is indexed by the map's material number
+(section~\ref{sec:specialise} measures both). A light dragged in the
+editor then changes uniforms only. The options are those of the frame:
+\texttt{draw}, \texttt{render} and \texttt{trace} find the program of
+their options before they draw, and \texttt{set\_scene} builds the new
+scene's with the options of the last frame, so that a compile error is
+still raised there, before anything is replaced.
 
 @d Compile the options of a frame into the tracer as constants
 @{CONSTANT_OPTIONS = frozenset((
@@ -1842,13 +1855,14 @@ the \texttt{repr} of the float32 value, which reads back as exactly that value.
 @d Declare the constant options in the tracer
 @{_OPTION_DECLARATION = re.compile(
     r"^uniform (int|float|vec[234]) (render_\w+)(?:\[(\w+)\])?;$", re.MULTILINE)
-_ARRAY_SIZES = {"RENDER_MAX_LIGHTS": MAX_LIGHTS, "RENDER_MAX_MATERIALS": MAX_MATERIALS}
+_ARRAY_SIZES = {"RENDER_MAX_LIGHTS": MAX_LIGHTS,
+                "RENDER_MAX_MATERIALS": MAX_MATERIALS}
 _WIDTHS = {"int": 1, "float": 1, "vec2": 2, "vec3": 3, "vec4": 4}
 
 
 def with_constant_options(body, constants):
-    """The tracer's `body` with the uniform of each of `constants` (as option_constants
-    gives them) declared as a constant of its numbers instead."""
+    """The tracer's `body` with the uniform of each of `constants` (as
+    option_constants gives them) declared as a constant of its numbers instead."""
     wanted = {name: (kind, numbers) for name, kind, numbers in constants}
 
     def declare(found):
@@ -1861,7 +1875,8 @@ def with_constant_options(body, constants):
         return f"const {kind} {name}{dimension} = {value};"
     text = _OPTION_DECLARATION.sub(declare, body)
     if wanted:
-        raise ValueError(f"the tracer declares no uniform {', '.join(sorted(wanted))}")
+        missing = ", ".join(sorted(wanted))
+        raise ValueError(f"the tracer declares no uniform {missing}")
     return text
 
 
@@ -1876,7 +1891,8 @@ def with_constant_options(body, constants):
         raise ValueError(f"{name}: {len(numbers) // width} values for {count}")
     numbers = list(numbers) + [0] * (width * count - len(numbers))
     literals = [str(int(n)) if kind == "int" else repr(float(n)) for n in numbers]
-    elements = [", ".join(literals[i:i + width]) for i in range(0, len(literals), width)]
+    elements = [", ".join(literals[first:first + width])
+                for first in range(0, len(literals), width)]
     if width > 1:
         elements = [f"{kind}({element})" for element in elements]
     if count == 1:
@@ -2731,7 +2747,8 @@ def _measurement(configuration, seconds):
                        float(frame.shadow_steps.mean()), float(frame.hit.mean()))@| measure measure_together Measurement @}
 
 The demo is measured twice at each of the three sizes: with uniform
-parameters, as the editor draws it (scene \texttt{demo}), and with the
+parameters, as the editor drew it before section~\ref{sec:specialise}
+(scene \texttt{demo}; both rows with the options as constants), and with the
 parameters compiled in as constants (Section~\ref{sec:constant-parameters}),
 as the player and the command line draw it (scene \texttt{demo/constant}).
 Then, at $640\times360$ and with constant parameters, parts of the work are
@@ -2926,9 +2943,13 @@ not changing can be one. The editor's render view therefore draws with
 constant parameters and constant options, and keeps as uniforms the live
 slots: those of animated inputs (section~\ref{sec:live-slots}) and those of
 the nodes being edited, the selected ones (\texttt{SceneCompiler.set\_editing},
-chapter~\ref{chap:timeline}). A value edit of a selected node uploads uniforms; an edit of any
-other value, the undo of an edit of another node for instance, builds the
-program of the new constants, and the picture shows it.
+chapter~\ref{chap:timeline}). A value edit of a selected node uploads
+uniforms; an edit of any other value, the undo of an edit of another node
+for instance, builds the program of the new constants, and the picture
+shows it. A change of the selection alone builds nothing: the current
+program still draws the scene exactly (section~\ref{sec:renderer}), and
+the program in which the newly selected node's values are uniforms is
+built at its first edit.
 
 \paragraph{How many programs.} A renderer builds one program per
 combination it draws of topology, constant values, live slots and
@@ -2936,10 +2957,10 @@ constant options, and keeps the latest \texttt{PROGRAM\_CACHE\_SIZE} = 8.
 In the player and on the command line that is one program per scene of a
 film (the live slots keep an animation in one program), and one more per
 set of options asked for. In the editor a session builds a program when a
-scene is shown, at each change of the selection to a set of nodes not
-selected recently, at each topology edit, at each debug view first shown,
-and at each value edit of a node that is not selected; returning to any of
-the last eight (the previous selection, the view shown before, the
+scene is shown, at the first edit after each change of the selection, at
+each topology edit, at each debug view first shown, and at each value
+edit of a node that is not selected; returning to any of the last eight
+(the program of the previous selection, the view shown before, the
 topology before an undo) builds nothing. The progressive renderer draws
 its preview and its bands with the same options, so a view's refinement
 uses one program; the preview's smaller size is a uniform, the
@@ -2960,15 +2981,18 @@ every frame (the frame's time includes binding the new value and handing
 the compiled scene to the renderer); and, to measure what did not pay,
 \texttt{player+lights}, with also the vectors and radiances of the lights
 constant, and \texttt{player+materials}, with also the material table
-constant. The row \texttt{selection\_ms} is the time from a change of the
-selection to the end of the first frame drawn with it: the compiler binds
-the new live slots, the renderer builds the program, and the first frame
-is drawn at $160\times90$, the size of the render view's first preview
-(a quarter of each side), which is where llvmpipe translates the program;
-its \texttt{fps\_median} column holds the median in milliseconds over
-\specialiseSelections{} selections of different nodes, each a new
-program, with Mesa's cache of shaders on disk switched off as in the
-compiler's benchmark, and its \texttt{programs} column their number.
+constant (\texttt{player-lights}, with the count and kinds of the lights
+uniforms, measures what those give). Two rows hold milliseconds in
+their \texttt{fps\_median} column, medians over \specialiseSelections{}
+nodes selected in turn, and in \texttt{programs} the number of programs
+they built: \texttt{selection\_ms} from a change of the selection to the
+end of the first frame drawn after it, and \texttt{first\_edit\_ms}
+from the first value edit of the newly selected node to the end of its
+frame, in which the renderer builds the program of the new live slots.
+Both frames are drawn at $160\times90$, the size of the render view's
+first preview (a quarter of each side), which is where llvmpipe
+translates a new program; Mesa's cache of shaders on disk is switched off,
+as in the compiler's benchmark.
 
 \begin{center}
 \begin{tabular}{lrrr}
@@ -2983,6 +3007,8 @@ path & frames per second & against \texttt{player} & programs built \\
   \specialiseAt{player}{programs} \\
 \texttt{editor} & \specialiseAt{editor}{fps} & \specialiseAt{editor}{ratio} &
   \specialiseAt{editor}{programs} \\
+\texttt{player-lights} & \specialiseAt{player-lights}{fps} &
+  \specialiseAt{player-lights}{ratio} & \specialiseAt{player-lights}{programs} \\
 \texttt{player+lights} & \specialiseAt{player+lights}{fps} &
   \specialiseAt{player+lights}{ratio} & \specialiseAt{player+lights}{programs} \\
 \texttt{player+materials} & \specialiseAt{player+materials}{fps} &
@@ -2996,21 +3022,27 @@ On \specialiseMachine{}, the editor's path ran at
 the issue is $0.8$), where the uniform path of before ran at
 \specialiseAt{uniform}{ratio}; the options alone, from \texttt{constant}
 to \texttt{player}, gave a factor of \specialiseOptionsGain. A change of
-the selection took \specialiseSelectionMs{}~ms to its first frame.
+the selection took \specialiseSelectionMs{}~ms to its first frame, and
+the first edit after it \specialiseFirstEditMs{}~ms, most of it the
+driver's compile and translation of the new program.
 \specialiseSelectionVerdict{}
 
 What did not pay: the vectors and radiances of the lights as constants
 (\texttt{player+lights}, \specialiseAt{player+lights}{ratio} times the
-player), which would also cost a program per step of a light's drag; the
-gain of the lights is in their count and kinds, which let the compiler
-unroll the loop over the lights and drop the test of the kind. The
-material table as constant arrays (\texttt{player+materials},
-\specialiseAt{player+materials}{ratio}) indexed by the map's material
-number is no faster than the uniform arrays, and would cost a program per
-colour edit. Drawing with the previous program until the new one of a
-selection is ready would need a second GL context that compiles in
-another thread and shares its programs; the editor does not do that, and
-a change of the selection blocks for the time above.
+player: \specialiseLightsVerdict), which would cost a program per step of
+a light's drag; what the lights give is their count and kinds, which let
+the compiler unroll the loop over the lights and drop the test of the
+kind (with them uniform, \texttt{player-lights} runs at
+\specialiseAt{player-lights}{ratio} times the player). The material
+table as constant arrays (\texttt{player+materials},
+\specialiseAt{player+materials}{ratio} times:
+\specialiseMaterialsVerdict), indexed by the map's material number, would
+cost a program per colour edit. Building the program of a selection while
+the previous one goes on drawing would need a second GL context that
+compiles in another thread and shares its programs; the editor does not do
+that. It postpones the program instead to the first edit, which blocks
+for the time above once per selection, and a selection that is only
+looked at costs nothing.
 
 @o qde/bench/specialise.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
@@ -3022,6 +3054,7 @@ SELECTED = {"column": ("radius", 0.3), "spike": ("radius", 0.45),
             "crate": ("half_size", (0.3, 0.3, 0.3)), "ring": ("minor_radius", 0.17),
             "plinth": ("radius", 0.1)}
 PREVIEW = (WIDTH // 4, HEIGHT // 4)
+KINDS = frozenset(("render_light_count", "render_light_is_point"))
 LIGHTS = frozenset(("render_light_vector", "render_light_radiance"))
 MATERIALS = frozenset(("render_material_count", "render_material_colour",
                        "render_material_highlight"))
@@ -3039,6 +3072,9 @@ MATERIALS = frozenset(("render_material_count", "render_material_colour",
 @<Run the specialisation benchmark@>
 
 
+@<Say whether a path gains on the player@>
+
+
 if __name__ == "__main__":
     main()
 @| OUTPUT @}
@@ -3053,7 +3089,8 @@ editor's changes the radius of the blend node first.
     paths = {}
     for name, parameters, options in (
             ("uniform", False, False), ("constant", True, False),
-            ("player", True, True), ("player+lights", True, CONSTANT_OPTIONS | LIGHTS),
+            ("player", True, True), ("player-lights", True, CONSTANT_OPTIONS - KINDS),
+            ("player+lights", True, CONSTANT_OPTIONS | LIGHTS),
             ("player+materials", True, CONSTANT_OPTIONS | MATERIALS)):
         renderer = Renderer(constant_parameters=parameters, constant_options=options)
         renderer.set_scene(compiled)
@@ -3066,7 +3103,8 @@ editor's changes the radius of the blend node first.
     def edit_and_draw():
         scene.graph.set_value("blend", "k", 0.25 + 0.01 * (next(frames) % 10))
         if editor.set_scene(follower.compiled) != "uniforms":
-            raise SystemExit("qde.bench.specialise: an edit of the selection compiled")
+            raise SystemExit("qde.bench.specialise: an edit of the selected node "
+                             "compiled")
         editor.draw(WIDTH, HEIGHT)
     paths["editor"] = (editor, edit_and_draw)
     return paths@| make_paths @}
@@ -3125,7 +3163,7 @@ benchmark does: \verb|\specialiseAt{path}{field}| with the fields
 
 @d Run the specialisation benchmark
 @{def main():
-    """Measure the paths; write build/bench/specialise.csv and specialise_numbers.tex."""
+    """Measure the paths; write build/bench/specialise.csv and its numbers."""
     os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"
     headless_context()
     machine = (f"{processor()}, {os.cpu_count()} cores, "
@@ -3158,20 +3196,37 @@ lines = [f"\\newcommand{{\\specialiseMachine}}"
          f"\\newcommand{{\\specialiseSelections}}{{{len(SELECTED)}}}",
          f"\\newcommand{{\\specialiseSelectionMs}}{{{selection_ms:.0f}}}",
          f"\\newcommand{{\\specialiseFirstEditMs}}{{{first_edit_ms:.0f}}}",
-         f"\\newcommand{{\\specialiseOptionsGain}}{{{player / rates['constant']:.2f}}}",
+         f"\\newcommand{{\\specialiseOptionsGain}}"
+         f"{{{player / rates['constant']:.2f}}}",
          "\\newcommand{\\specialiseSelectionVerdict}{"
-         + ("That is within the 150~ms the issue allows a topology edit." if
-            first_edit_ms <= 150.0 else "That is \\textbf{longer} than the 150~ms the "
-            "issue allows a topology edit.") + "}",
+         + ("That is within the 150~ms the issue allows a topology edit."
+            if first_edit_ms <= 150.0 else "That is \\textbf{longer} than the "
+            "150~ms the issue allows a topology edit.") + "}",
          "\\newcommand{\\specialiseAt}[2]{\\ifcsname specialise:#1:#2\\endcsname"
          "\\csname specialise:#1:#2\\endcsname\\else\\textbf{??}\\fi}"]
+lines += [f"\\newcommand{{\\specialise{word}Verdict}}{{{_verdict(rates, path)}}}"
+          for word, path in (("Lights", "player+lights"),
+                             ("Materials", "player+materials"))]
 for name, _, _, value, programs in rows[:-2]:
-    for field, text in (("fps", f"{value:.1f}"), ("ratio", f"{value / player:.2f}"),
+    for field, text in (("fps", f"{value:.1f}"),
+                        ("ratio", f"{value / player:.2f}"),
                         ("programs", str(programs))):
         lines.append(f"\\expandafter\\def\\csname specialise:{name}:{field}"
                      f"\\endcsname{{{text}}}")
 OUTPUT.parent.mkdir(parents=True, exist_ok=True)
 write_file(OUTPUT.with_name("specialise_numbers.tex"), "\n".join(lines) + "\n")@}
+
+A path that makes more constants than the player's gains only if it runs
+more than a tenth faster in the one run; less is within what the machine
+scatters from round to round, and the text says so rather than claim a
+gain or a loss.
+
+@d Say whether a path gains on the player
+@{def _verdict(rates, path):
+    ratio = rates[path] / rates["player"]
+    if ratio > 1.1:
+        return f"a gain of {ratio:.2f} times"
+    return "within a tenth of the player, the scatter of this shared machine"@}
 
 \subsection{What bounds the frame rate}
 

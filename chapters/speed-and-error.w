@@ -46,8 +46,9 @@ the render benchmark times one configuration (a warm-up frame, then
 Section~\ref{sec:render-speed}), as their median; on a shared two-core machine it varies from run to
 run, the step counts do not. The frames are drawn with the parameters
 compiled in as constants (Section~\ref{sec:constant-parameters}), as the
-player draws them: a sweep changes only tracing options, which are uniforms
-in either case.
+player draws them, and with the options as constants
+(section~\ref{sec:constant-options}): each configuration of a sweep is a
+program of its own, built before its untimed first frame.
 
 \subsection{Error}
 
