@@ -3030,10 +3030,12 @@ driver's compile and translation of the new program.
 What did not pay: the vectors and radiances of the lights as constants
 (\texttt{player+lights}, \specialiseAt{player+lights}{ratio} times the
 player: \specialiseLightsVerdict), which would cost a program per step of
-a light's drag; what the lights give is their count and kinds, which let
-the compiler unroll the loop over the lights and drop the test of the
-kind (with them uniform, \texttt{player-lights} runs at
-\specialiseAt{player-lights}{ratio} times the player). The material
+a light's drag. The count and kinds of the lights, which bound the loop
+over the lights and choose the branch of each, are constants of the
+player's program; with them uniform, \texttt{player-lights} runs at
+\specialiseAt{player-lights}{ratio} times the player,
+\specialiseKindsVerdict. They stay constants because they change only
+when the user adds, removes or replaces a light. The material
 table as constant arrays (\texttt{player+materials},
 \specialiseAt{player+materials}{ratio} times:
 \specialiseMaterialsVerdict), indexed by the map's material number, would
@@ -3206,6 +3208,7 @@ lines = [f"\\newcommand{{\\specialiseMachine}}"
          "\\csname specialise:#1:#2\\endcsname\\else\\textbf{??}\\fi}"]
 lines += [f"\\newcommand{{\\specialise{word}Verdict}}{{{_verdict(rates, path)}}}"
           for word, path in (("Lights", "player+lights"),
+                             ("Kinds", "player-lights"),
                              ("Materials", "player+materials"))]
 for name, _, _, value, programs in rows[:-2]:
     for field, text in (("fps", f"{value:.1f}"),
@@ -3216,16 +3219,18 @@ for name, _, _, value, programs in rows[:-2]:
 OUTPUT.parent.mkdir(parents=True, exist_ok=True)
 write_file(OUTPUT.with_name("specialise_numbers.tex"), "\n".join(lines) + "\n")@}
 
-A path that makes more constants than the player's gains only if it runs
-more than a tenth faster in the one run; less is within what the machine
-scatters from round to round, and the text says so rather than claim a
-gain or a loss.
+A path that makes more or fewer constants than the player's differs from
+it only if it runs more than a tenth faster or slower in the one run; less
+is within what the machine scatters from round to round, and the text says
+so rather than claim a gain or a loss.
 
 @d Say whether a path gains on the player
 @{def _verdict(rates, path):
     ratio = rates[path] / rates["player"]
     if ratio > 1.1:
-        return f"a gain of {ratio:.2f} times"
+        return "faster than the player"
+    if ratio < 1.0 / 1.1:
+        return "slower than the player"
     return "within a tenth of the player, the scatter of this shared machine"@}
 
 \subsection{What bounds the frame rate}
