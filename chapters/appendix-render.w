@@ -178,7 +178,7 @@ from OpenGL import GL
 import qde
 from qde.bench.machine import processor
 from qde.storage.files import write_csv, write_file
-from qde.compiler import compile_scene
+from qde.compiler import SceneAnimation
 from qde.model import load_project@}
 
 The figure of sphere tracing traces with the reference renderer's own loop and draws
@@ -215,7 +215,7 @@ from OpenGL import GL
 import qde
 from qde.bench.machine import processor
 from qde.bench.render import DEMO_PROJECT
-from qde.compiler import SceneCompiler, compile_scene
+from qde.compiler import SceneAnimation, SceneCompiler
 from qde.model import load_project
 from qde.render.renderer import CONSTANT_OPTIONS
 from qde.storage.files import write_csv, write_file@}

@@ -678,10 +678,10 @@ the camera's position unless the caller names another
     lights = [_record(n, time) for n in makers if n.definition.record == "light"]
     effects = [_record(n, time) for n in makers if n.definition.output == "post"]
     camera = cameras[0] if cameras else Camera()
-    origin = numpy.array(camera.position if origin is None else origin, dtype=float)
-    @<Write the frame origins of the folded nodes into the parameters@>
     moving = origin is None and any(n.curves or n.id in editing for n in makers
                                     if n.definition.record == "camera")
+    origin = numpy.array(camera.position if origin is None else origin, dtype=float)
+    @<Write the frame origins of the folded nodes into the parameters@>
     return CompiledScene(self.glsl, parameters, self.key, (Material(), *materials),
                          camera, tuple(lights), self.source_map, tuple(origin.tolist()),
                          self.live_slots(graph, moving, editing),

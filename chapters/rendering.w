@@ -1807,9 +1807,11 @@ not touched, nor are the names, so a program built either way is the same
 text apart from these declarations. What stays a uniform is what changes
 from frame to frame of one view, or what gains nothing as a constant: the
 camera, the resolution (a preview and its bands differ in it), the scene
-time, \texttt{render\_linear} (one branch per pixel), the vectors and
-radiances of the lights (their count and kinds are constants) and the
-materials, whose table is indexed by the map's material number
+time, \texttt{render\_linear} (one branch per pixel), the slice plane
+(the plane is sent relative to the map's origin, which follows an animated
+camera in the editor, and a constant would build a program per time), the
+vectors and radiances of the lights (their count and kinds are constants)
+and the materials, whose table is indexed by the map's material number
 (section~\ref{sec:specialise} measures both). A light dragged in the
 editor then changes uniforms only. The options are those of the frame:
 \texttt{draw}, \texttt{render} and \texttt{trace} find the program of
@@ -1824,8 +1826,7 @@ still raised there, before anything is replaced.
     "render_step_scale", "render_ambient", "render_shadow_softness",
     "render_occlusion_strength", "render_occlusion_step", "render_fog_density",
     "render_sky_horizon", "render_sky_zenith", "render_gamma", "render_view",
-    "render_slice_plane", "render_contour_spacing", "render_light_count",
-    "render_light_is_point"))
+    "render_contour_spacing", "render_light_count", "render_light_is_point"))
 
 
 def option_constants(uniforms, names=CONSTANT_OPTIONS):
@@ -2771,7 +2772,7 @@ on its first line of output, and prints each row once all are measured.
 @{def main():
     """Measure the demo scene; write build/bench/render.csv and render_numbers.tex."""
     headless_context()
-    compiled = compile_scene(load_project(DEMO_PROJECT).scenes.root)
+    compiled = SceneAnimation(load_project(DEMO_PROJECT).scenes.root).at(0.0)
     renderer_name = GL.glGetString(GL.GL_RENDERER).decode()
     machine = f"{processor()}, {os.cpu_count()} cores, {renderer_name}"
     print(f"machine: {machine}")
@@ -2977,7 +2978,10 @@ the compiled scene to the renderer); and, to measure what did not pay,
 \texttt{player+lights}, with also the vectors and radiances of the lights
 constant, and \texttt{player+materials}, with also the material table
 constant (\texttt{player-lights}, with the count and kinds of the lights
-uniforms, measures what those give). Two rows hold milliseconds in
+uniforms, measures what those give). All but the editor's path draw the
+scene as the player binds it, with the map's origin fixed where the camera
+starts (chapter~\ref{chap:timeline}); the editor's follows the animated
+camera, so the frames of the folded translations are live slots there. Two rows hold milliseconds in
 their \texttt{fps\_median} column, medians over \specialiseSelections{}
 nodes selected in turn, and in \texttt{programs} the number of programs
 they built: \texttt{selection\_ms} from a change of the selection to the
@@ -3082,7 +3086,7 @@ editor's changes the radius of the blend node first.
 @d Make the paths of the specialisation benchmark
 @{def make_paths(scene):
     """{path: (renderer, draw one frame)} for the demo scene `scene`."""
-    compiled = compile_scene(scene)
+    compiled = SceneAnimation(scene).at(0.0)
     paths = {}
     for name, parameters, options in (
             ("uniform", False, False), ("constant", True, False),
