@@ -1081,6 +1081,17 @@ graph's shape only, a sub-graph replaced by another of the same shape (a
 sphere for a sphere of another radius) comes back to the key of before, and a
 renderer that keeps its programs by key finds the old one.
 
+The map's origin (section~\ref{sec:origin}) is fixed where the scene's
+camera is when the compiler starts following it, as the player fixes it
+for a film (chapter~\ref{chap:timeline}): an animated camera, or an edit of
+the camera node, then moves the eye, a uniform, and not the origin, into
+which the frames of the folded translations are computed.  Were it to
+follow the camera, those frames would change with every step of the
+playhead, and an editor that compiles values in as constants
+(section~\ref{sec:specialise}) would need them all as uniforms.  The
+precision of the origin then holds near where the camera was; a scene
+shown anew starts from its camera again.
+
 @d Follow a scene and say what each change needs
 @{class SceneCompiler:
     """Keeps a scene's compiled form up to date and tells what each change needs."""
@@ -1089,7 +1100,8 @@ renderer that keeps its programs by key finds the old one.
         self._graph = scene.graph
         self._time, self._editing = 0.0, frozenset()
         self._topology = Topology.of(self._graph)
-        self.compiled = self._topology.bind(self._graph)
+        self._origin = self._topology.bind(self._graph).origin
+        self.compiled = self._topology.bind(self._graph, self._origin)
         self.updated = Signal()
         self._graph.changed.connect(self._follow)
 
@@ -1107,8 +1119,8 @@ renderer that keeps its programs by key finds the old one.
         self._bind()
 
     def _bind(self):
-        compiled = self._topology.bind(self._graph, time=self._time,
-                                       editing=self._editing)
+        compiled = self._topology.bind(self._graph, self._origin, self._time,
+                                       self._editing)
         need = _what_changed(self.compiled, compiled)
         self.compiled = compiled
         if need is not None:
