@@ -785,8 +785,8 @@ The editor camera is \texttt{None} while the view follows the scene's
 own camera, so that a change of the camera node shows at once; the first
 move of the mouse detaches it.  Either way the renderer draws the last
 good compiled scene with the camera replaced.  Its map stays relative to
-the origin it was compiled for, the scene camera's position
-(Section~\ref{sec:origin}), which keeps full precision as long as the
+the origin it was compiled for, the scene camera's position when the view
+began to show the scene (Sections~\ref{sec:origin} and~\ref{sec:following}), which keeps full precision as long as the
 editor camera looks at the scene from nearby; a scene far from the world's
 origin seen from far away would need the map bound again.  Replacing the
 camera keeps the topology, so \texttt{set\_scene} only stores the new

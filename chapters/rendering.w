@@ -1792,8 +1792,9 @@ def with_constant_parameters(compiled):
 
 The same reasoning holds, more strongly, for the options of a frame. The
 step budget, the threshold $\varepsilon$, the relaxation factor $\omega$,
-the shadow budget, the shading constants, the kind of view and the lights
-do not change while a frame is drawn, and mostly not for many frames; yet
+the shadow budget, the shading constants, the view (its kind, slice plane
+and contours) and the number and kinds of the lights do not change while
+a frame is drawn, and mostly not for many frames; yet
 as uniforms they are read at every step of every ray, and the loops they
 bound (the steps, the lights, the shadow steps) cannot be unrolled or
 specialised. With \texttt{constant\_options}, the default, the renderer
@@ -1801,17 +1802,15 @@ compiles them in (all of \texttt{CONSTANT\_OPTIONS}; a set of uniform
 names instead of \texttt{True} chooses others, for the benchmark): the declaration of each such uniform in the tracer's
 body, say \texttt{uniform int render\_max\_steps;}, becomes a constant of
 the frame's value, \texttt{const int render\_max\_steps = 128;}, and an
-array such as \texttt{render\_light\_vector} becomes a constant array,
+array such as \texttt{render\_light\_is\_point} becomes a constant array,
 padded with zeros to its declared size. The functions of the tracer are
 not touched, nor are the names, so a program built either way is the same
 text apart from these declarations. What stays a uniform is what changes
 from frame to frame of one view, or what gains nothing as a constant: the
 camera, the resolution (a preview and its bands differ in it), the scene
-time, \texttt{render\_linear} (one branch per pixel), the slice plane
-(the plane is sent relative to the map's origin, which follows an animated
-camera in the editor, and a constant would build a program per time), the
-vectors and radiances of the lights (their count and kinds are constants)
-and the materials, whose table is indexed by the map's material number
+time, \texttt{render\_linear} (one branch per pixel), the vectors and
+radiances of the lights (their count and kinds are constants) and the
+materials, whose table is indexed by the map's material number
 (section~\ref{sec:specialise} measures both). A light dragged in the
 editor then changes uniforms only. The options are those of the frame:
 \texttt{draw}, \texttt{render} and \texttt{trace} find the program of
@@ -1826,7 +1825,8 @@ still raised there, before anything is replaced.
     "render_step_scale", "render_ambient", "render_shadow_softness",
     "render_occlusion_strength", "render_occlusion_step", "render_fog_density",
     "render_sky_horizon", "render_sky_zenith", "render_gamma", "render_view",
-    "render_contour_spacing", "render_light_count", "render_light_is_point"))
+    "render_slice_plane", "render_contour_spacing", "render_light_count",
+    "render_light_is_point"))
 
 
 def option_constants(uniforms, names=CONSTANT_OPTIONS):
