@@ -607,8 +607,9 @@ nodes it edits, the selected ones, and the compiler binds their inputs as
 live, with what derives from them, as if each input had a curve: a value
 edit of a selected node then changes only live slots, and the renderer
 keeps its program.  The set changes the live slots and nothing else, so a
-change of it is reported as a change of values, and the renderer finds the
-program of the new slots (section~\ref{sec:specialise}).
+change of it is reported as a change of values; the renderer goes on
+drawing with the program it has until a value that program holds as a
+constant changes (sections~\ref{sec:renderer} and~\ref{sec:specialise}).
 
 @d Follow the nodes that the editor edits
 @{def set_editing(self, node_ids):
