@@ -550,11 +550,15 @@ NEAREST = 1e-3
 
 \texttt{RenderView} is a \texttt{QOpenGLWidget}: Qt gives it a GL context
 of its own and a framebuffer that Qt composes into the window.  It owns a
-\texttt{Renderer} with uniform parameters, so that a value edit uploads
+\texttt{Renderer} that compiles values and options in as constants, but
+keeps the values of the nodes being edited uniforms
+(section~\ref{sec:specialise}), so that an edit of a selected node uploads
 numbers and compiles nothing, and a \texttt{ProgressiveRenderer} around
 it.  It follows one scene through a \texttt{SceneCompiler}
 (Section~\ref{sec:following}), and its public surface is what the
-editor's window needs: \texttt{show\_scene}, the debug view and the time,
+editor's window needs: \texttt{show\_scene}, \texttt{set\_editing} (the
+nodes the user edits, which the window keeps equal to its selection), the
+debug view and the time,
 the editor camera, and four signals.  \texttt{frame\_drawn} carries the
 frame rate of the picture just shown, measured (one over the seconds its
 draws took to finish, Section~\ref{sec:progressive}), its resolution, and
@@ -592,7 +596,7 @@ class RenderView(QOpenGLWidget):
         self._compiler = self._pending = self._good = None
         self._broken_key, self._failing, self._warned = None, False, ()
         self._camera, self._drag = None, None
-        self._view, self._time = View(), 0.0
+        self._view, self._time, self._editing = View(), 0.0, frozenset()
         self._stale, self._reported = True, None
         @<Set up the timers that take scenes and refine@>
         self.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
@@ -642,11 +646,19 @@ rather than another scene.
         self._fail(getattr(error, "node_id", None) or "", str(error))
         return
     self._compiler.updated.connect(self._follow)
+    self._compiler.set_editing(self._editing)
     self._compiler.set_time(self._time)
     self._offer(self._compiler.compiled)
 
 def _follow(self, compiled, need):
-    self._offer(compiled)@| show_scene @}
+    self._offer(compiled)
+
+def set_editing(self, node_ids):
+    """Keep the values of the nodes node_ids (the selected ones) uniforms, so that
+    editing them compiles nothing; all other values are constants of the program."""
+    self._editing = frozenset(node_ids)
+    if self._compiler is not None:
+        self._compiler.set_editing(self._editing)@| show_scene set_editing @}
 
 A compiled scene is offered to the renderer, in the widget's context.
 Before that its frame is checked in Python (\texttt{frame\_uniforms} refuses
@@ -704,7 +716,7 @@ def _take(self):
         self._fail("", str(error))
         return
     self._broken_key, self._good = None, compiled
-    compiled_anew = need == "program" or self._failing
+    compiled_anew = need != "uniforms" or self._failing
     if compiled_anew:
         self._failing = False
         self.compile_succeeded.emit()
@@ -719,9 +731,12 @@ def _fail(self, node_id, message):
 
 \subsection{What the view shows}
 
-The debug views of Section~\ref{sec:debug-views}, the scene time and the
-tracing and shading options are options of the frame, not of the
-program: choosing them draws again and compiles nothing.  The scene time also
+The scene time is a value of the frame: changing it draws again and
+compiles nothing.  The debug views of Section~\ref{sec:debug-views} and the
+tracing and shading options are constants of the program
+(section~\ref{sec:constant-options}): the first choice of each builds a
+program, which the renderer keeps, so that going back and forth between
+views builds nothing more.  The scene time also
 goes to the compiler, which binds the animated values at it
 (chapter~\ref{chap:timeline}); a scene shown anew is bound at the time
 the view has, so that a scene change during playback shows the new scene
@@ -770,8 +785,8 @@ The editor camera is \texttt{None} while the view follows the scene's
 own camera, so that a change of the camera node shows at once; the first
 move of the mouse detaches it.  Either way the renderer draws the last
 good compiled scene with the camera replaced.  Its map stays relative to
-the origin it was compiled for, the scene camera's position
-(Section~\ref{sec:origin}), which keeps full precision as long as the
+the origin it was compiled for, the scene camera's position when the view
+began to show the scene (Sections~\ref{sec:origin} and~\ref{sec:following}), which keeps full precision as long as the
 editor camera looks at the scene from nearby; a scene far from the world's
 origin seen from far away would need the map bound again.  Replacing the
 camera keeps the topology, so \texttt{set\_scene} only stores the new
@@ -816,7 +831,7 @@ the new context, builds the program anew.
 
 @d Make and free the GL objects with the context
 @{def initializeGL(self):
-    self.renderer = Renderer()
+    self.renderer = Renderer(constant_parameters=True)
     self._progressive = ProgressiveRenderer(self.renderer, self.budget,
                                             self.preview_divisor)
     self.context().aboutToBeDestroyed.connect(self._release)

@@ -1571,8 +1571,8 @@ lights. The views are numbered in the order of \texttt{VIEW\_KINDS}.
 \section{The renderer}
 \label{sec:renderer}
 
-A \texttt{Renderer} holds one tracing program and the compiled scene it
-draws. It works in whatever GL context is current when it is made and
+A \texttt{Renderer} holds the compiled scene it draws and the tracing
+programs it has built for it. It works in whatever GL context is current when it is made and
 used: the headless one of Section~\ref{sec:headless}, or the editor's
 Qt context (PyOpenGL's EGL platform calls the GL of a GLX context too, as
 both go through the same vendor-neutral library; a test draws into a Qt
@@ -1582,7 +1582,9 @@ frame into the framebuffer the caller has bound (a window's), and
 \texttt{render} to draw into its own float target and read the result back
 as a \texttt{Frame}. It counts the programs it has built in
 \texttt{compile\_count}, which is how the tests check that a parameter
-change compiles nothing.
+change compiles nothing. What it compiles in as constants, the values and
+the options, are its two switches (sections~\ref{sec:constant-parameters}
+and~\ref{sec:constant-options}).
 
 @o qde/render/renderer.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
@@ -1598,21 +1600,37 @@ TRACER_BODY = (Path(__file__).parent / "tracer.glsl").read_text()
 @<Compile the parameter values into the map as constants@>
 
 
+@<Compile the options of a frame into the tracer as constants@>
+
+
+@<Keep the programs of the latest keys@>
+
+
 class Renderer:
     """Draws compiled scenes by sphere tracing in the current GL context. With
-    constant_parameters, parameter values are compiled into the program (faster frames;
-    a value change recompiles)."""
+    constant_parameters, parameter values other than the live slots are compiled into
+    the program (faster frames; a change of such a value needs another program); with
+    constant_options, so are the uniforms of CONSTANT_OPTIONS (options, view, count
+    and kinds of the lights), or those it names when it is a set of names."""
 
-    def __init__(self, constant_parameters=False):
+    def __init__(self, constant_parameters=False, constant_options=True,
+                 cache_size=PROGRAM_CACHE_SIZE):
         self.constant_parameters = constant_parameters
+        self.constant_options = bool(constant_options)
+        self._constant_names = (CONSTANT_OPTIONS if constant_options is True
+                                else frozenset(constant_options or ()))
         self.compile_count = 0
-        self._program = None
+        self._programs = ProgramCache(cache_size)
+        self._program = self._key = None
+        self._options = (TracingOptions(), ShadingOptions(), View())
         self._scene = None
         self._vertex_array = GL.glGenVertexArrays(1)
         self._target = None
         self._post = self._output = None
 
     @<Show a compiled scene, recompiling only when its topology changed@>
+
+    @<Find or build the program of a scene and its constants@>
 
     @<Draw a frame into the bound framebuffer@>
 
@@ -1633,9 +1651,13 @@ class Renderer:
 The compiler promises that two compiled scenes have equal
 \texttt{topology\_key}s exactly when their GLSL is equal. A new compiled
 scene with the key of the current one differs only in values (parameters,
-camera, lights, materials), all of which are uniforms; the renderer keeps
-its program and the next frame uploads the new values. Only a new key
-builds a program. Files that the scene's effects read, the LUT of a colour
+camera, lights, materials); where those are uniforms, the renderer keeps
+its program and the next frame uploads the new values. A program's key is
+the topology key and whatever else the renderer compiled into its text:
+the constant parameter values and the live slots, and the constant options
+of the last frame drawn (section~\ref{sec:constant-options}). Only a new
+key needs another program, which the renderer takes from its cache of
+recent programs or builds. Files that the scene's effects read, the LUT of a colour
 grade (Section~\ref{sec:cube}), are read first, in either case; a bad one
 raises a \texttt{CubeError} naming the file and the line. If the build
 fails, \texttt{build\_program} has raised a
@@ -1646,29 +1668,53 @@ last good image instead of a black window.
 
 @d Show a compiled scene, recompiling only when its topology changed
 @{def set_scene(self, compiled):
-    """Draw `compiled` from the next frame on. Returns 'uniforms' when it has the
-    topology of the current scene (nothing is compiled), 'program' when a new program
-    was built. Raises ShaderError when the new program does not compile, CubeError
-    when a LUT of its effects cannot be read; the last good scene and program then
-    stay in place."""
+    """Draw `compiled` from the next frame on. Returns 'uniforms' when the current
+    program draws it (nothing is compiled), 'cached' when a program kept from before
+    does, 'program' when a new one was built. Raises ShaderError when the new program
+    does not compile, CubeError when a LUT of its effects cannot be read; the last
+    good scene and program then stay in place."""
     if compiled.effects:
         self._post_chain().prepare(compiled.effects)
-    current = self._scene
-    if current is not None and self._program_key(compiled) == self._program_key(current):
+    constants = ()
+    if self.constant_options:
+        constants = option_constants(option_uniforms(compiled, *self._options),
+                                     self._constant_names)
+    key = (self._scene_key(compiled), constants)
+    if self._scene is not None and key == self._key:
         self._scene = compiled
         return "uniforms"
-    program = build_tracer_program(compiled, self.constant_parameters)
-    self.compile_count += 1
-    if self._program is not None:
-        self._program.delete()
-    self._program, self._scene = program, compiled
-    return "program"
+    @<Keep drawing with the current live slots while the values allow it@>
+    built_before = self.compile_count
+    self._program = self._program_for(key, compiled)
+    self._key, self._scene = key, compiled
+    return "program" if self.compile_count > built_before else "cached"
 
-def _program_key(self, compiled):
+def _scene_key(self, compiled):
+    """The part of a program's key that the scene gives."""
     if self.constant_parameters:
         constants = constant_values(compiled)
         return compiled.topology_key, constants.tobytes(), compiled.live
     return compiled.topology_key@}
+
+With constant parameters the live slots are part of the key, and the
+editor changes them whenever the user selects other nodes
+(section~\ref{sec:specialise}). Building the program of the new slots at
+once would freeze the editor at every click on a node, for the time of a
+compile, and for nothing: the current program draws the new scene exactly,
+with its own live slots, as long as the values at the slots it holds as
+constants are the new scene's. The renderer then keeps it, and the scene
+is kept with the program's live slots, which are the ones the frame's
+uniforms fill. Only an edit of a value that the program holds as a constant, the first
+edit of a newly selected node, needs the program of the new slots, which
+from then on takes every further edit of the node as uniforms. Selecting
+and deselecting nodes thus builds nothing by itself.
+
+@d Keep drawing with the current live slots while the values allow it
+@{if self._scene is not None and compiled.live != self._scene.live:
+    kept = dataclasses.replace(compiled, live=self._scene.live)
+    if (self._scene_key(kept), constants) == self._key:
+        self._scene = kept
+        return "uniforms"@}
 
 The tracing program is the generic \texttt{build\_program} with the
 tracer's prelude and body. It is also what the compiler's benchmark times
@@ -1680,11 +1726,13 @@ which animated nodes may read.
 @{TRACER_PRELUDE = "uniform float render_time;"@| TRACER_PRELUDE @}
 
 @d Build the tracing program for a compiled scene
-@{def build_tracer_program(compiled, constant_parameters=False):
+@{def build_tracer_program(compiled, constant_parameters=False, constants=()):
     """Compile and link the sphere tracer around `compiled`'s map (raises ShaderError);
-    with constant_parameters the current parameter values are compiled in as constants."""
+    with constant_parameters the current parameter values are compiled in as constants,
+    and so are the tracer's uniforms in `constants` (see option_constants)."""
     glsl = with_constant_parameters(compiled) if constant_parameters else compiled.glsl
-    return build_program(TRACER_PRELUDE, glsl, compiled.source_map, TRACER_BODY)@| build_tracer_program @}
+    body = with_constant_options(TRACER_BODY, constants) if constants else TRACER_BODY
+    return build_program(TRACER_PRELUDE, glsl, compiled.source_map, body)@| build_tracer_program @}
 
 \subsection{Parameters as constants}
 \label{sec:constant-parameters}
@@ -1738,6 +1786,336 @@ def with_constant_parameters(compiled):
 
 
 @<Keep the live slots of a constant map as uniforms@>@| with_constant_parameters @}
+
+\subsection{Options as constants}
+\label{sec:constant-options}
+
+The same reasoning holds, more strongly, for the options of a frame. The
+step budget, the threshold $\varepsilon$, the relaxation factor $\omega$,
+the shadow budget, the shading constants, the view (its kind, slice plane
+and contours) and the number and kinds of the lights do not change while
+a frame is drawn, and mostly not for many frames; yet
+as uniforms they are read at every step of every ray, and the loops they
+bound (the steps, the lights, the shadow steps) cannot be unrolled or
+specialised. With \texttt{constant\_options}, the default, the renderer
+compiles them in (all of \texttt{CONSTANT\_OPTIONS}; a set of uniform
+names instead of \texttt{True} chooses others, for the benchmark): the declaration of each such uniform in the tracer's
+body, say \texttt{uniform int render\_max\_steps;}, becomes a constant of
+the frame's value, \texttt{const int render\_max\_steps = 128;}, and an
+array such as \texttt{render\_light\_is\_point} becomes a constant array,
+padded with zeros to its declared size. The functions of the tracer are
+not touched, nor are the names, so a program built either way is the same
+text apart from these declarations. What stays a uniform is what changes
+from frame to frame of one view, or what gains nothing as a constant: the
+camera, the resolution (a preview and its bands differ in it), the scene
+time, \texttt{render\_linear} (one branch per pixel), the vectors and
+radiances of the lights (their count and kinds are constants) and the
+materials, whose table is indexed by the map's material number
+(section~\ref{sec:specialise} measures both). A light dragged in the
+editor then changes uniforms only. The options are those of the frame:
+\texttt{draw}, \texttt{render} and \texttt{trace} find the program of
+their options before they draw, and \texttt{set\_scene} builds the new
+scene's with the options of the last frame, so that a compile error is
+still raised there, before anything is replaced.
+
+@d Compile the options of a frame into the tracer as constants
+@{CONSTANT_OPTIONS = frozenset((
+    "render_max_steps", "render_epsilon", "render_max_distance", "render_omega",
+    "render_fixed_relaxation", "render_best_candidate", "render_shadow_steps",
+    "render_step_scale", "render_ambient", "render_shadow_softness",
+    "render_occlusion_strength", "render_occlusion_step", "render_fog_density",
+    "render_sky_horizon", "render_sky_zenith", "render_gamma", "render_view",
+    "render_slice_plane", "render_contour_spacing", "render_light_count",
+    "render_light_is_point"))
+
+
+def option_constants(uniforms, names=CONSTANT_OPTIONS):
+    """((name, GLSL type, numbers), ...) of the uniforms named in `names`, numbers
+    rounded to what the shader holds (int32, float32): a key and a program's text."""
+    constants = []
+    for name, kind, value in uniforms:
+        if name in names:
+            numbers = np.asarray(value, np.int32 if kind == "int" else np.float32)
+            constants.append((name, kind, tuple(numbers.reshape(-1).tolist())))
+    return tuple(constants)
+
+
+@<Declare the constant options in the tracer@>@| CONSTANT_OPTIONS option_constants @}
+
+A declaration is rewritten by a regular expression over the body's lines;
+a constant whose uniform the body does not declare, one per line, is an
+error, so that a change of the tracer's declarations cannot silently turn
+the constants off. Floats are written as in section~\ref{sec:constant-parameters},
+the \texttt{repr} of the float32 value, which reads back as exactly that value.
+
+@d Declare the constant options in the tracer
+@{_OPTION_DECLARATION = re.compile(
+    r"^uniform (int|float|vec[234]) (render_\w+)(?:\[(\w+)\])?;$", re.MULTILINE)
+_ARRAY_SIZES = {"RENDER_MAX_LIGHTS": MAX_LIGHTS,
+                "RENDER_MAX_MATERIALS": MAX_MATERIALS}
+_WIDTHS = {"int": 1, "float": 1, "vec2": 2, "vec3": 3, "vec4": 4}
+
+
+def with_constant_options(body, constants):
+    """The tracer's `body` with the uniform of each of `constants` (as
+    option_constants gives them) declared as a constant of its numbers instead."""
+    wanted = {name: (kind, numbers) for name, kind, numbers in constants}
+
+    def declare(found):
+        kind, name, size = found.groups()
+        if name not in wanted:
+            return found[0]
+        count = 1 if size is None else _ARRAY_SIZES[size]
+        value = _constant_value(name, kind, wanted.pop(name)[1], count)
+        dimension = "" if size is None else f"[{size}]"
+        return f"const {kind} {name}{dimension} = {value};"
+    text = _OPTION_DECLARATION.sub(declare, body)
+    if wanted:
+        missing = ", ".join(sorted(wanted))
+        raise ValueError(f"the tracer declares no uniform {missing}")
+    return text
+
+
+@<Write the value of a constant option in GLSL@>@| with_constant_options @}
+
+@d Write the value of a constant option in GLSL
+@{def _constant_value(name, kind, numbers, count):
+    width = _WIDTHS[kind]
+    if not all(math.isfinite(number) for number in numbers):
+        raise ValueError(f"{name}: a value is not finite; it cannot be a constant")
+    if len(numbers) > width * count:
+        raise ValueError(f"{name}: {len(numbers) // width} values for {count}")
+    numbers = list(numbers) + [0] * (width * count - len(numbers))
+    literals = [str(int(n)) if kind == "int" else repr(float(n)) for n in numbers]
+    elements = [", ".join(literals[first:first + width])
+                for first in range(0, len(literals), width)]
+    if width > 1:
+        elements = [f"{kind}({element})" for element in elements]
+    if count == 1:
+        return elements[0]
+    return f"{kind}[{count}]({', '.join(elements)})"@}
+
+A renderer therefore holds several programs for one scene: one for each
+set of options it has drawn with, and, with constant parameters, one for
+each set of parameter values. Building one costs far more than a frame
+(section~\ref{sec:specialise}), so the renderer keeps the latest ones in a
+small cache keyed by everything that goes into the text: the topology
+key, the constant parameter values and the live slots, and the constant
+options. It is bounded, least recently used first out, because every
+program holds llvmpipe's machine code; \texttt{PROGRAM\_CACHE\_SIZE} = 8
+holds what an editing session returns to (the program of each of a few
+recent selections, of the scene without one, of a debug view and of the
+topology before an edit that is undone) without growing with the session.
+\texttt{compile\_count} counts the programs built, not those found.
+
+@d Keep the programs of the latest keys
+@{PROGRAM_CACHE_SIZE = 8
+
+
+class ProgramCache:
+    """At most `size` programs by key; the least recently used one is deleted when a
+    program more is put."""
+
+    def __init__(self, size):
+        if size < 1:
+            raise ValueError(f"cache_size: at least 1, got {size}")
+        self.size, self._programs = size, collections.OrderedDict()
+
+    def get(self, key):
+        """The program of key (now the most recently used), or None."""
+        program = self._programs.get(key)
+        if program is not None:
+            self._programs.move_to_end(key)
+        return program
+
+    def put(self, key, program):
+        """Keep program for key, deleting the least recently used beyond the size."""
+        self._programs[key] = program
+        while len(self._programs) > self.size:
+            self._programs.popitem(last=False)[1].delete()
+
+    def __len__(self):
+        return len(self._programs)
+
+    def delete(self):
+        """Delete every program."""
+        for program in self._programs.values():
+            program.delete()
+        self._programs.clear()@| ProgramCache PROGRAM_CACHE_SIZE @}
+
+The renderer asks its cache first, and builds only what it does not find.
+When a program fails to build, nothing has changed: the cache has not
+taken it, and the current program stays.
+
+@d Find or build the program of a scene and its constants
+@{def _program_for(self, key, compiled):
+    program = self._programs.get(key)
+    if program is None:
+        program = build_tracer_program(compiled, self.constant_parameters, key[1])
+        self.compile_count += 1
+        self._programs.put(key, program)
+    return program@}
+
+The tests of this section are in \texttt{tests/test\_specialise.py}. They
+compare the pictures of the specialised programs with those of the uniform
+one, and count the programs that are built: an option change builds one, a
+return to options drawn before builds none, the cache forgets the least
+recently used program first, and a value edit of a node being edited
+builds none while any other value edit builds one; a change of the
+selection builds nothing until the first edit of a newly selected node.
+
+@o tests/test_specialise.py
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+"""Specialised programs: options and values as constants, the cache of programs."""
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from qde.render import (Renderer, ShadingOptions, TracingOptions, View,  # first: EGL
+                        headless_context)
+from qde.compiler import SceneCompiler, compile_scene
+from qde.model import load_project
+from qde.render.renderer import TRACER_BODY, with_constant_options
+
+DEMO = Path(__file__).resolve().parent.parent / "qde" / "projects" / "demo.json"
+WIDTH, HEIGHT = 80, 45
+
+
+@@pytest.fixture(autouse=True)
+def context():
+    headless_context()
+
+
+@<Test that constant options draw what uniform options draw@>
+
+
+@<Test that the programs of options are built once and kept@>
+
+
+@<Test that the values of the edited nodes stay uniforms@>@}
+
+Every view kind is drawn three ways: today's uniform program, the player's
+constant parameters with uniform options, and everything constant. The
+tolerance is that of constant parameters (section~\ref{sec:constant-parameters}):
+folding may round an expression differently in the last bit, which moves a
+colour by less than one step of eight bits and may flip a pixel at a
+silhouette.
+
+@d Test that constant options draw what uniform options draw
+@{@@pytest.mark.parametrize("kind", ["shaded", "steps", "slice", "normals", "shadows"])
+def test_constant_options_draw_what_uniform_options_draw(kind):
+    compiled = compile_scene(load_project(DEMO).scenes.root)
+    view = View(kind=kind)
+    tracing = TracingOptions(max_steps=96, omega=1.4)
+    frames = []
+    for parameters, options in ((False, False), (True, False), (True, True)):
+        renderer = Renderer(constant_parameters=parameters, constant_options=options)
+        renderer.set_scene(compiled)
+        frames.append(renderer.render(WIDTH, HEIGHT, tracing, view=view))
+        declared = renderer._program.declared
+        assert ("render_max_steps" in declared) == (not options)
+        renderer.delete()
+    uniform = frames[0]
+    for frame in frames[1:]:
+        close = np.abs(frame.colour - uniform.colour).max(axis=2) <= 1.0 / 255.0
+        assert close.mean() >= 0.998
+        assert (frame.hit != uniform.hit).mean() <= 0.002
+
+
+def test_a_declaration_the_tracer_lacks_is_refused():
+    with pytest.raises(ValueError, match="render_nothing"):
+        with_constant_options(TRACER_BODY, (("render_nothing", "int", (1,)),))
+    text = with_constant_options(TRACER_BODY, (("render_light_count", "int", (2,)),))
+    assert "const int render_light_count = 2;" in text
+    assert "uniform int render_light_count;" not in text@}
+
+@d Test that the programs of options are built once and kept
+@{def test_an_option_change_builds_a_program_and_a_return_builds_none():
+    compiled = compile_scene(load_project(DEMO).scenes.root)
+    renderer = Renderer(constant_parameters=True)
+    renderer.set_scene(compiled)
+    first = renderer.render(WIDTH, HEIGHT)
+    fewer = TracingOptions(max_steps=48)
+    coarse = renderer.render(WIDTH, HEIGHT, fewer)
+    assert renderer.compile_count == 2 and (coarse.steps <= 48).all()
+    assert np.array_equal(renderer.render(WIDTH, HEIGHT).colour, first.colour)
+    moved = dataclasses.replace(compiled, camera=dataclasses.replace(
+        compiled.camera, position=(4.0, 3.0, 6.0)))
+    assert renderer.set_scene(moved) == "uniforms"
+    renderer.render(WIDTH, HEIGHT, shading=ShadingOptions())
+    assert renderer.compile_count == 2
+    renderer.delete()
+
+
+def test_the_cache_forgets_the_least_recently_used_program_first():
+    compiled = compile_scene(load_project(DEMO).scenes.root)
+    renderer = Renderer(constant_parameters=True, cache_size=2)
+    renderer.set_scene(compiled)
+    budgets = [TracingOptions(max_steps=steps) for steps in (128, 50, 60)]
+    assert budgets[0] == TracingOptions()  # the options of set_scene's program
+    for tracing in budgets:
+        renderer.render(8, 8, tracing)
+    assert renderer.compile_count == 3
+    renderer.render(8, 8, budgets[2])
+    renderer.render(8, 8, budgets[1])
+    assert renderer.compile_count == 3
+    renderer.render(8, 8, budgets[0])
+    assert renderer.compile_count == 4
+    renderer.delete()
+
+
+def test_without_constant_options_an_option_change_builds_nothing():
+    renderer = Renderer(constant_options=False)
+    renderer.set_scene(compile_scene(load_project(DEMO).scenes.root))
+    renderer.render(8, 8)
+    renderer.render(8, 8, TracingOptions(max_steps=48), view=View(kind="steps"))
+    assert renderer.compile_count == 1
+    renderer.delete()@}
+
+The editor's path is tested here without a window, through the compiler
+that the render view follows; the tests of the render view
+(chapter~\ref{chap:render-view}) do the same through the selection of an
+editor.  (The dome's radius and the pill's angle are animated in the demo, and
+therefore live anyway.)  The ring is placed by a translation that the compiler folds into
+the frame of the ring's function (section~\ref{sec:origin}): its offset lives in the
+slots of another node, and an edit of it must still build nothing.
+
+@d Test that the values of the edited nodes stay uniforms
+@{def test_a_value_edit_of_an_edited_node_builds_nothing_any_other_builds_one():
+    scene = load_project(DEMO).scenes.root
+    follower, renderer = SceneCompiler(scene), Renderer(constant_parameters=True)
+    follower.set_editing({"ring_place", "blend"})
+    renderer.set_scene(follower.compiled)
+    renderer.render(WIDTH, HEIGHT)
+    scene.graph.set_value("ring_place", "offset", (1.5, 0.4, 0.9))
+    scene.graph.set_value("blend", "k", 0.45)
+    assert renderer.set_scene(follower.compiled) == "uniforms"
+    edited = renderer.render(WIDTH, HEIGHT)
+    assert renderer.compile_count == 1
+    expected = Renderer(constant_parameters=True)
+    expected.set_scene(compile_scene(scene))
+    difference = np.abs(edited.colour - expected.render(WIDTH, HEIGHT).colour)
+    assert (difference.max(axis=2) <= 1.0 / 255.0).mean() >= 0.998
+    def edit(node_id, name, value):
+        scene.graph.set_value(node_id, name, value)
+        return renderer.set_scene(follower.compiled)
+
+    def select(node_ids):
+        follower.set_editing(node_ids)
+        return renderer.set_scene(follower.compiled)
+    assert edit("column", "radius", 0.35) == "program"  # not being edited: built
+    assert select({"column"}) == "uniforms"  # a selection alone builds nothing
+    assert edit("column", "radius", 0.3) == "program"  # its first edit builds one
+    assert edit("column", "radius", 0.35) == "uniforms"
+    assert select({"ring_place", "blend"}) == "uniforms"
+    assert edit("blend", "k", 0.4) == "cached"  # the program of the first edit
+    assert renderer.compile_count == 3
+    for made in (renderer, expected):
+        made.delete()
+    follower.close()@}
 
 \subsection{Drawing}
 
@@ -1796,11 +2174,17 @@ the program declares of the two, and every other name strictly.
     linear, the shaded colour is linear and unclamped rather than display encoded."""
     if self._program is None:
         raise RuntimeError("Renderer.trace: no scene; call set_scene first")
-    self._program.use()
     uniforms = frame_uniforms(self._scene, width, height, tracing, shading, view, time,
                               linear)
+    if self.constant_options:
+        self._options = (tracing, shading, view)
+        key = (self._key[0], option_constants(uniforms, self._constant_names))
+        if key != self._key:
+            self._program, self._key = self._program_for(key, self._scene), key
+    self._program.use()
     for name, kind, value in uniforms:
-        if name in PARAMETER_ARRAYS and name not in self._program.declared:
+        constant = name in PARAMETER_ARRAYS or name in self._constant_names
+        if constant and name not in self._program.declared:
             continue
         self._program.set(name, kind, value)
     GL.glBindVertexArray(self._vertex_array)
@@ -1848,9 +2232,9 @@ before each paint.
 
 @d Release the renderer's GL objects
 @{def delete(self):
-    """Free the program, the targets, the effect chain and the vertex array."""
-    if self._program is not None:
-        self._program.delete()
+    """Free the programs, the targets, the effect chain and the vertex array."""
+    self._programs.delete()
+    self._program = None
     for owned in (self._target, self._output, self._post):
         if owned is not None:
             owned.delete()
@@ -1883,7 +2267,7 @@ def frame_uniforms(compiled, width, height, tracing, shading, view, time, linear
     linear, the shaded colour is left linear for post-processing."""
     camera = camera_frame(compiled.camera, height)
     origin = np.asarray(compiled.origin, np.float64)
-    uniforms = [
+    return [
         ("qde_params", "float", compiled.parameters),
         ("qde_live", "float", compiled.parameters[list(compiled.live)]),
         ("render_time", "float", time),
@@ -1895,11 +2279,18 @@ def frame_uniforms(compiled, width, height, tracing, shading, view, time, linear
         ("render_tan_half_fov", "float", camera.tan_half_fov),
         ("render_pixel_angle", "float", camera.pixel_angle),
         ("render_linear", "int", int(linear)),
-    ]
+    ] + option_uniforms(compiled, tracing, shading, view)
+
+
+def option_uniforms(compiled, tracing, shading, view):
+    """The part of frame_uniforms that no frame of one scene and one set of options
+    changes: the tracing and shading options, the view, the lights, the materials."""
+    origin = np.asarray(compiled.origin, np.float64)
+    uniforms = []
     @<Add the tracing and shading options to the uniforms@>
     @<Add the lights to the uniforms@>
     @<Add the materials to the uniforms@>
-    return uniforms@| frame_uniforms @}
+    return uniforms@| frame_uniforms option_uniforms PARAMETER_ARRAYS @}
 
 @d Add the tracing and shading options to the uniforms
 @{uniforms += [
@@ -2352,7 +2743,8 @@ def _measurement(configuration, seconds):
                        float(frame.shadow_steps.mean()), float(frame.hit.mean()))@| measure measure_together Measurement @}
 
 The demo is measured twice at each of the three sizes: with uniform
-parameters, as the editor draws it (scene \texttt{demo}), and with the
+parameters, as the editor drew it before section~\ref{sec:specialise}
+(scene \texttt{demo}; both rows with the options as constants), and with the
 parameters compiled in as constants (Section~\ref{sec:constant-parameters}),
 as the player and the command line draw it (scene \texttt{demo/constant}).
 Then, at $640\times360$ and with constant parameters, parts of the work are
@@ -2380,7 +2772,7 @@ on its first line of output, and prints each row once all are measured.
 @{def main():
     """Measure the demo scene; write build/bench/render.csv and render_numbers.tex."""
     headless_context()
-    compiled = compile_scene(load_project(DEMO_PROJECT).scenes.root)
+    compiled = SceneAnimation(load_project(DEMO_PROJECT).scenes.root).at(0.0)
     renderer_name = GL.glGetString(GL.GL_RENDERER).decode()
     machine = f"{processor()}, {os.cpu_count()} cores, {renderer_name}"
     print(f"machine: {machine}")
@@ -2531,6 +2923,314 @@ TARGET_FPS = 25.0
 if __name__ == "__main__":
     main()
 @}
+
+\subsection{Specialise the program}
+\label{sec:specialise}
+
+\input{bench/specialise_numbers.tex}
+
+What does not change within a frame can be a constant of the program
+rather than a uniform, and the GLSL compiler then folds it into the code:
+the parameters of the map (section~\ref{sec:constant-parameters}), the
+options, the view and the count and kinds of the lights
+(section~\ref{sec:constant-options}). A constant costs a program per value,
+so where values change every frame, as in an editor, only what the user is
+not changing can be one. The editor's render view therefore draws with
+constant parameters and constant options, and keeps as uniforms the live
+slots: those of animated inputs (section~\ref{sec:live-slots}) and those of
+the nodes being edited, the selected ones (\texttt{SceneCompiler.set\_editing},
+chapter~\ref{chap:timeline}). A value edit of a selected node uploads
+uniforms; an edit of any other value, the undo of an edit of another node
+for instance, builds the program of the new constants, and the picture
+shows it. A change of the selection alone builds nothing: the current
+program still draws the scene exactly (section~\ref{sec:renderer}), and
+the program in which the newly selected node's values are uniforms is
+built at its first edit.
+
+\paragraph{How many programs.} A renderer builds one program per
+combination it draws of topology, constant values, live slots and
+constant options, and keeps the latest \texttt{PROGRAM\_CACHE\_SIZE} = 8.
+In the player and on the command line that is one program per scene of a
+film (the live slots keep an animation in one program), and one more per
+set of options asked for. In the editor a session builds a program when a
+scene is shown, at the first edit after each change of the selection, at
+each topology edit, at each debug view first shown, and at each value
+edit of a node that is not selected; returning to any of the last eight
+(the program of the previous selection, the view shown before, the
+topology before an undo) builds nothing. The progressive renderer draws
+its preview and its bands with the same options, so a view's refinement
+uses one program; the preview's smaller size is a uniform, the
+resolution.
+
+\paragraph{The benchmark.} \texttt{python -m qde.bench.specialise} (run
+by \texttt{make bench}) draws the demo at $640\times360$ in
+\texttt{RUNS}~=~\specialiseRuns{} interleaved rounds, one frame of each path
+per round, each between two \texttt{glFinish} calls, and writes
+\texttt{build/bench/specialise.csv} with the columns
+\texttt{path,\allowbreak width,\allowbreak height,\allowbreak fps\_median,\allowbreak programs}, the last
+the number of programs the path's renderer built. The paths are
+\texttt{uniform}, uniform parameters and options (the editor before this
+section); \texttt{constant}, constant parameters and uniform options (the
+player before it); \texttt{player}, both constant; \texttt{editor}, the
+editor's path with the blend node selected, whose radius $k$ changes before
+every frame (the frame's time includes binding the new value and handing
+the compiled scene to the renderer); and, to measure what did not pay,
+\texttt{player+lights}, with also the vectors and radiances of the lights
+constant, and \texttt{player+materials}, with also the material table
+constant (\texttt{player-lights}, with the count and kinds of the lights
+uniforms, measures what those give). All but the editor's path draw the
+scene as the player binds it, with the map's origin fixed where the camera
+starts (chapter~\ref{chap:timeline}); the editor's follows the animated
+camera, so the frames of the folded translations are live slots there. Two rows hold milliseconds in
+their \texttt{fps\_median} column, medians over \specialiseSelections{}
+nodes selected in turn, and in \texttt{programs} the number of programs
+they built: \texttt{selection\_ms} from a change of the selection to the
+end of the first frame drawn after it, and \texttt{first\_edit\_ms}
+from the first value edit of the newly selected node to the end of its
+frame, in which the renderer builds the program of the new live slots.
+Both frames are drawn at $160\times90$, the size of the render view's
+first preview (a quarter of each side), which is where llvmpipe
+translates a new program; Mesa's cache of shaders on disk is switched off,
+as in the compiler's benchmark.
+
+\begin{center}
+\begin{tabular}{lrrr}
+\toprule
+path & frames per second & against \texttt{player} & programs built \\
+\midrule
+\texttt{uniform} & \specialiseAt{uniform}{fps} & \specialiseAt{uniform}{ratio} &
+  \specialiseAt{uniform}{programs} \\
+\texttt{constant} & \specialiseAt{constant}{fps} & \specialiseAt{constant}{ratio} &
+  \specialiseAt{constant}{programs} \\
+\texttt{player} & \specialiseAt{player}{fps} & \specialiseAt{player}{ratio} &
+  \specialiseAt{player}{programs} \\
+\texttt{editor} & \specialiseAt{editor}{fps} & \specialiseAt{editor}{ratio} &
+  \specialiseAt{editor}{programs} \\
+\texttt{player-lights} & \specialiseAt{player-lights}{fps} &
+  \specialiseAt{player-lights}{ratio} & \specialiseAt{player-lights}{programs} \\
+\texttt{player+lights} & \specialiseAt{player+lights}{fps} &
+  \specialiseAt{player+lights}{ratio} & \specialiseAt{player+lights}{programs} \\
+\texttt{player+materials} & \specialiseAt{player+materials}{fps} &
+  \specialiseAt{player+materials}{ratio} & \specialiseAt{player+materials}{programs} \\
+\bottomrule
+\end{tabular}
+\end{center}
+
+On \specialiseMachine{}, the editor's path ran at
+\specialiseAt{editor}{ratio} times the player's frame rate (the target of
+the issue is $0.8$), where the uniform path of before ran at
+\specialiseAt{uniform}{ratio}; the options alone, from \texttt{constant}
+to \texttt{player}, gave a factor of \specialiseOptionsGain. A change of
+the selection took \specialiseSelectionMs{}~ms to its first frame, and
+the first edit after it \specialiseFirstEditMs{}~ms, most of it the
+driver's compile and translation of the new program.
+\specialiseSelectionVerdict{}
+
+What did not pay: the vectors and radiances of the lights as constants
+(\texttt{player+lights}, \specialiseAt{player+lights}{ratio} times the
+player: \specialiseLightsVerdict), which would cost a program per step of
+a light's drag. The count and kinds of the lights, which bound the loop
+over the lights and choose the branch of each, are constants of the
+player's program; with them uniform, \texttt{player-lights} runs at
+\specialiseAt{player-lights}{ratio} times the player,
+\specialiseKindsVerdict. They stay constants because they change only
+when the user adds, removes or replaces a light. The material
+table as constant arrays (\texttt{player+materials},
+\specialiseAt{player+materials}{ratio} times:
+\specialiseMaterialsVerdict), indexed by the map's material number, would
+cost a program per colour edit. Building the program of a selection while
+the previous one goes on drawing would need a second GL context that
+compiles in another thread and shares its programs; the editor does not do
+that. It postpones the program instead to the first edit, which blocks
+for the time above once per selection, and a selection that is only
+looked at costs nothing.
+
+@o qde/bench/specialise.py
+@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
+@<Imports of the specialisation benchmark@>
+
+OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "specialise.csv"
+WIDTH, HEIGHT, RUNS = 640, 360, 9
+SELECTED = {"column": ("radius", 0.3), "spike": ("radius", 0.45),
+            "crate": ("half_size", (0.3, 0.3, 0.3)), "ring": ("minor_radius", 0.17),
+            "plinth": ("radius", 0.1)}
+PREVIEW = (WIDTH // 4, HEIGHT // 4)
+KINDS = frozenset(("render_light_count", "render_light_is_point"))
+LIGHTS = frozenset(("render_light_vector", "render_light_radiance"))
+MATERIALS = frozenset(("render_material_count", "render_material_colour",
+                       "render_material_highlight"))
+
+
+@<Make the paths of the specialisation benchmark@>
+
+
+@<Time the paths of the specialisation benchmark together@>
+
+
+@<Time a change of the selection to its first frame@>
+
+
+@<Run the specialisation benchmark@>
+
+
+@<Say whether a path gains on the player@>
+
+
+if __name__ == "__main__":
+    main()
+@| OUTPUT @}
+
+Each path is a function that draws one frame into the bound target; the
+editor's changes the radius of the blend node first.
+
+@d Make the paths of the specialisation benchmark
+@{def make_paths(scene):
+    """{path: (renderer, draw one frame)} for the demo scene `scene`."""
+    compiled = SceneAnimation(scene).at(0.0)
+    paths = {}
+    for name, parameters, options in (
+            ("uniform", False, False), ("constant", True, False),
+            ("player", True, True), ("player-lights", True, CONSTANT_OPTIONS - KINDS),
+            ("player+lights", True, CONSTANT_OPTIONS | LIGHTS),
+            ("player+materials", True, CONSTANT_OPTIONS | MATERIALS)):
+        renderer = Renderer(constant_parameters=parameters, constant_options=options)
+        renderer.set_scene(compiled)
+        paths[name] = (renderer, functools.partial(renderer.draw, WIDTH, HEIGHT))
+    follower, editor = SceneCompiler(scene), Renderer(constant_parameters=True)
+    follower.set_editing({"blend"})
+    editor.set_scene(follower.compiled)
+    frames = itertools.count()
+
+    def edit_and_draw():
+        scene.graph.set_value("blend", "k", 0.25 + 0.01 * (next(frames) % 10))
+        if editor.set_scene(follower.compiled) != "uniforms":
+            raise SystemExit("qde.bench.specialise: an edit of the selected node "
+                             "compiled")
+        editor.draw(WIDTH, HEIGHT)
+    paths["editor"] = (editor, edit_and_draw)
+    return paths@| make_paths @}
+
+@d Time the paths of the specialisation benchmark together
+@{def median_rates(paths):
+    """{path: median frames per second} over RUNS rounds of one frame of each path,
+    after one frame each that is not timed."""
+    target, seconds = FloatTarget(2), {name: [] for name in paths}
+    for timed in [False] + [True] * RUNS:
+        for name, (_, draw) in paths.items():
+            target.bind(WIDTH, HEIGHT)
+            GL.glFinish()
+            start = time.perf_counter()
+            draw()
+            GL.glFinish()
+            if timed:
+                seconds[name].append(time.perf_counter() - start)
+    target.delete()
+    return {name: float(np.median(1.0 / np.array(times)))
+            for name, times in seconds.items()}@| median_rates @}
+
+@d Time a change of the selection to its first frame
+@{def selection_milliseconds(scene):
+    """Over the nodes of SELECTED, the median times from a new selection to the end of
+    its first preview and from the first edit of the node to the end of its preview,
+    and the numbers of programs that the selections and the edits built."""
+    follower, renderer = SceneCompiler(scene), Renderer(constant_parameters=True)
+    renderer.set_scene(follower.compiled)
+    target, times, built = FloatTarget(2), ([], []), [0, 0]
+    target.bind(*PREVIEW)
+    renderer.draw(*PREVIEW)
+
+    def timed(kind, change):
+        GL.glFinish()
+        start, compiles = time.perf_counter(), renderer.compile_count
+        change()
+        renderer.set_scene(follower.compiled)
+        renderer.draw(*PREVIEW)
+        GL.glFinish()
+        times[kind].append(1000.0 * (time.perf_counter() - start))
+        built[kind] += renderer.compile_count - compiles
+    for node_id, (name, value) in SELECTED.items():
+        timed(0, lambda: follower.set_editing({node_id}))
+        timed(1, lambda: scene.graph.set_value(node_id, name, value))
+    renderer.delete()
+    target.delete()
+    follower.close()
+    return float(np.median(times[0])), float(np.median(times[1])), *built@| selection_milliseconds @}
+
+The rows are written to the table, and the numbers for the text to
+\texttt{build/bench/specialise\_numbers.tex}, numbers first, as the render
+benchmark does: \verb|\specialiseAt{path}{field}| with the fields
+\texttt{fps}, \texttt{ratio} (against \texttt{player}) and
+\texttt{programs}.
+
+@d Run the specialisation benchmark
+@{def main():
+    """Measure the paths; write build/bench/specialise.csv and its numbers."""
+    os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"
+    headless_context()
+    machine = (f"{processor()}, {os.cpu_count()} cores, "
+               f"{GL.glGetString(GL.GL_RENDERER).decode()}")
+    print(f"machine: {machine}")
+    paths = make_paths(load_project(DEMO_PROJECT).scenes.root)
+    rates = median_rates(paths)
+    selection_ms, first_edit_ms, by_selections, by_edits = selection_milliseconds(
+        load_project(DEMO_PROJECT).scenes.root)
+    rows = [(name, WIDTH, HEIGHT, rates[name], paths[name][0].compile_count)
+            for name in paths]
+    rows += [("selection_ms", *PREVIEW, selection_ms, by_selections),
+             ("first_edit_ms", *PREVIEW, first_edit_ms, by_edits)]
+    for renderer, _ in paths.values():
+        renderer.delete()
+    for name, width, height, value, programs in rows:
+        print(f"{name:>18} {width:>4}x{height:<4} {value:8.2f}  programs {programs}")
+    @<Write the numbers of the specialisation benchmark for the text@>
+    write_csv(OUTPUT, [("path", "width", "height", "fps_median", "programs"),
+                       *((name, width, height, f"{value:.2f}", programs)
+                         for name, width, height, value, programs in rows)])
+    print(f"wrote {OUTPUT}")@| main @}
+
+@d Write the numbers of the specialisation benchmark for the text
+@{special = {c: "\\" + c for c in "&%$#_{}"}
+player = rates["player"]
+lines = [f"\\newcommand{{\\specialiseMachine}}"
+         f"{{{''.join(special.get(c, c) for c in machine)}}}",
+         f"\\newcommand{{\\specialiseRuns}}{{{RUNS}}}",
+         f"\\newcommand{{\\specialiseSelections}}{{{len(SELECTED)}}}",
+         f"\\newcommand{{\\specialiseSelectionMs}}{{{selection_ms:.0f}}}",
+         f"\\newcommand{{\\specialiseFirstEditMs}}{{{first_edit_ms:.0f}}}",
+         f"\\newcommand{{\\specialiseOptionsGain}}"
+         f"{{{player / rates['constant']:.2f}}}",
+         "\\newcommand{\\specialiseSelectionVerdict}{"
+         + ("That is within the 150~ms the issue allows a topology edit."
+            if first_edit_ms <= 150.0 else "That is \\textbf{longer} than the "
+            "150~ms the issue allows a topology edit.") + "}",
+         "\\newcommand{\\specialiseAt}[2]{\\ifcsname specialise:#1:#2\\endcsname"
+         "\\csname specialise:#1:#2\\endcsname\\else\\textbf{??}\\fi}"]
+lines += [f"\\newcommand{{\\specialise{word}Verdict}}{{{_verdict(rates, path)}}}"
+          for word, path in (("Lights", "player+lights"),
+                             ("Kinds", "player-lights"),
+                             ("Materials", "player+materials"))]
+for name, _, _, value, programs in rows[:-2]:
+    for field, text in (("fps", f"{value:.1f}"),
+                        ("ratio", f"{value / player:.2f}"),
+                        ("programs", str(programs))):
+        lines.append(f"\\expandafter\\def\\csname specialise:{name}:{field}"
+                     f"\\endcsname{{{text}}}")
+OUTPUT.parent.mkdir(parents=True, exist_ok=True)
+write_file(OUTPUT.with_name("specialise_numbers.tex"), "\n".join(lines) + "\n")@}
+
+A path that makes more or fewer constants than the player's differs from
+it only if it runs more than a tenth faster or slower in the one run; less
+is within what the machine scatters from round to round, and the text says
+so rather than claim a gain or a loss.
+
+@d Say whether a path gains on the player
+@{def _verdict(rates, path):
+    ratio = rates[path] / rates["player"]
+    if ratio > 1.1:
+        return "faster than the player"
+    if ratio < 1.0 / 1.1:
+        return "slower than the player"
+    return "within a tenth of the player, the scatter of this shared machine"@}
 
 \subsection{What bounds the frame rate}
 
