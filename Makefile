@@ -66,7 +66,8 @@ THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor
 	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png \
 	$(BUILD)/figures/tracing.pdf $(BUILD)/figures/cells.pdf \
 	$(BUILD)/bench/post.csv $(BUILD)/figures/post.png \
-	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv
+	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv \
+	$(BUILD)/bench/handwritten.csv
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle $(THESIS_INPUTS)
@@ -117,7 +118,7 @@ $(BUILD)/animation-editor.png: $(PACKAGE_FILES)
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
 BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.speed_error \
 	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark qde.bench.post \
-	qde.bench.shadertoy
+	qde.bench.shadertoy qde.bench.handwritten
 
 bench: setup tangle
 	@mkdir -p $(BUILD)/bench

@@ -17,6 +17,7 @@
 @i chapters/demo-project.w
 @i chapters/speed-and-error.w
 @i chapters/hard-cases.w
+@i chapters/handwritten.w
 @i chapters/testing.w
 @i chapters/application.w
 @i chapters/editor.w
@@ -57,6 +58,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-model.w
 @i chapters/appendix-render.w
 @i chapters/appendix-speed.w
+@i chapters/appendix-handwritten.w
 @i chapters/appendix-testing.w
 @i chapters/appendix-application.w
 @i chapters/appendix-editor.w
