@@ -1048,10 +1048,10 @@ def grazing_light_shadow(draw, elevation, shadow_steps,
 
 \paragraph{What it tests.} The limited repetition of
 Section~\ref{sec:repetition} evaluates the shape in as many cells around
-the point's own as the shape's box requires, here the own cell and its
-neighbours on the point's side, eight in all, and bounds the distance to
-every copy it leaves out, because a shape off its
-cell's centre may be nearer in a neighbouring cell. The test makes
+the point's own as the shape's box requires, here, since the box fits in
+its cell with a margin, the own cell alone (Section~\ref{sec:one-cell}),
+and bounds the distance to every copy it leaves out, because a shape off
+its cell's centre may be nearer in a neighbouring cell. The test makes
 $3\times1\times3$ copies of a box of half-size $(0.4, 0.3, 0.5)$ moved by
 $(0.45, 0, -0.3)$ from the centre of cells 2 wide, and looks at them from
 above and aside, so that neighbours hide each other.
@@ -1081,11 +1081,8 @@ box, its offset, the spacing and the view.
 
 @d The repeated box and the nine boxes
 @{SPACING, LIMIT = (2.0, 2.0, 2.0), (1.0, 0.0, 1.0)
-FIRST = "min(max(cell + side - r - 1.0, -limit), limit - 2.0 * r - 1.0)"
-FORGET = "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)"
-ONE_CELL = ((FIRST, "cell"), (FORGET + ";", "return best;"), (FORGET, "return best"),
-            *((f"2.0 * r.{axis} + {last}", f"{last} - 1.0")
-              for axis in "xyz" for last in ("1.0", "2.0")))
+ONE_CELL = (("round((p - box_centre) / spacing)", "round(p / spacing)"),
+            ("vec2(min(inner, others), own.y)", "own"))
 GAP = 0.15
 CELL_BOX, CELL_OFFSET = (0.4, 0.3, 0.5), (0.45, 0.0, -0.3)
 EYE, TARGET = (3.5, 4.0, 5.5), (0.0, 0.0, 0.0)
@@ -1128,8 +1125,9 @@ def trace_repetition(draw, tracing, compiled=None):
     differing = int((copies.hit != union.hit).sum())
     return float(copies.hit.mean()), differing, float(relative)@| repetition_map_error trace_repetition @}
 
-The broken repetition evaluates its own cell alone, the loops of its window cut to one
-turn each, and forgets the copies it leaves out.
+The broken repetition evaluates the copy of the point's own cell alone, the cells
+centred on the copies' places rather than on the box, and forgets the copies it
+leaves out: its value is that copy's.
 
 @d Measure the repetition for the text
 @{def measure_repetition(draw, note, folder):

@@ -787,8 +787,10 @@ is as wide as the box requires, and adds one more term, a lower bound on
 the distance to every copy it did not evaluate.  The result is a bound for
 every shape, whatever its box, and, for a shape that stays inside its cell,
 the exact distance wherever that is below half a cell: near every surface.  Its cost is eight evaluations of the
-shape for a shape that stays inside its cell, the usual case, and two for
-a polar repetition.
+shape for a shape that stays inside its cell, and two for a polar
+repetition.  For the usual case, a shape whose box is narrower than its
+cell, the grids have a cheaper form of one evaluation
+(Section~\ref{sec:one-cell}).
 
 \subsection{The neighbourhood of a cell}
 
@@ -925,6 +927,69 @@ if __name__ == "__main__":
     figure.savefig(path)
     return own, true@}
 
+\subsection{One cell}
+\label{sec:one-cell}
+
+Eight evaluations are what the window needs when nothing but the extent
+$e_i$ is known.  A human author of a repetition evaluates one: the nearest
+cell.  That is correct, and can be made a bound, when the shape's box
+$[\mathbf a, \mathbf b]$ is narrower than its cell on every repeated axis,
+with its half-width $h_i = (b_i - a_i)/2 < s_i/2$.  The trick is to centre
+the cells on the copies' boxes rather than on the copies' places: with
+$\mathbf m = (\mathbf a + \mathbf b)/2$ the point's cell is
+$\mathbf c = \operatorname{round}((\mathbf p - \mathbf m)/\mathbf s)$
+(clamped to the limit), $\mathbf u = \mathbf p - \mathbf m - \mathbf
+s\odot\mathbf c$ is the point's offset from the centre of the box of its
+copy, and that box is $[-\mathbf h, \mathbf h]$ around it.  A copy in
+another cell differs from the own one in some index, say by $k_i \ne 0$
+along axis $i$; along that axis it lies at least $s_i - h_i - u_i$ away
+if it lies on the positive side, and $s_i - h_i + u_i$ on the negative
+side.  So it lies at least
+\[ \delta_i = \min(s_i - h_i - u_i,\; s_i - h_i + u_i) = s_i - h_i - |u_i| \]
+away along $i$, where a limited grid counts only the sides that hold a
+neighbour (at its edge and outside it there is one side or none, and an
+axis without neighbours drops out).  Along every other axis $j$
+it lies at least $g_j = \max(|u_j| - h_j, 0)$ away, since no copy is
+nearer along $j$ than the point's own column.  So every other copy lies at
+least
+\[ G = \min_i \sqrt{\delta_i^2 + \textstyle\sum_{j\ne i} g_j^2} \]
+from the point, and the one-cell form is
+\[ f_1(\mathbf p) = \min\bigl(\max(f(\mathbf p - \mathbf s\odot\mathbf c),
+   \lVert\mathbf g\rVert),\; G\bigr), \]
+the maximum with the distance $\lVert\mathbf g\rVert$ to the own box taken
+only where $f$ is positive.  It is a bound: $\lVert\mathbf g\rVert$ never
+exceeds the distance to the own copy, and $G$ never exceeds the distance
+to any other.  Where $f$ is exact and below $G$, $f_1$ is exact; since
+$|u_i| \le s_i/2$ inside the grid, $G \ge \min_i (s_i/2 - h_i)$, the gap
+between the boxes and their cells' walls, so it is exact near every
+surface.  For a box the form is exact everywhere: the copies then make a
+grid of equal boxes, whose distance is $\lVert\mathbf g\rVert$ from the own
+box or $G$ from the nearest other, which is why the hard case of an
+off-centre box (Section~\ref{sec:hard-repetition}) draws the same picture
+as its nine boxes placed by hand.
+
+The form is continuous and 1-Lipschitz.  At a wall between two cells,
+$|u_i| = s_i/2$ from both sides, and $\delta_i = s_i/2 - h_i = g_i$ on
+both, so that the term of $G$ along $i$ equals $\lVert\mathbf g\rVert$,
+which the own term never undercuts: both sides give
+$\min(\lVert\mathbf g\rVert, \text{the other terms})$, and the other terms
+do not change across the wall.  Without the maximum with
+$\lVert\mathbf g\rVert$ a shape that is only a bound, smaller than its
+distance, would give different values on the two sides.  Inside a cell
+$\delta_i$ is a minimum of terms linear in $u_i$, also where a side is
+missing, so it has no jump; a form that took only the point's side would
+jump in the middle of an edge cell.  Every term depends on $\mathbf p$
+with slope at most one.
+The choice between the two forms is a derived value, \texttt{single}, one
+when every repeated axis fits (and, for the limited grid, every limit is a
+whole number, or zero on an axis that does not repeat): the CPU decides it
+once per frame, a program with constant parameters holds it as a constant,
+and the driver drops the other form.  The numpy form evaluates the same
+formulas; since its language has no branches, it runs the window's loops
+zero times and the own cell's loop once when \texttt{single} is one, and
+the reverse when it is zero.  In the demo the row of seven beads takes the
+one-cell form.
+
 \subsection{Infinite repetition}
 
 Cells of size $\mathbf s$ repeat without end; a point's cell is
@@ -948,7 +1013,15 @@ and the warning.
     {"name": "extent", "type": "vec3",
      "formula": "max(max(shape_high, -shape_low), 0.0)"},
     {"name": "reach", "type": "vec3",
-     "formula": "floor(extent / spacing)"}
+     "formula": "floor(extent / spacing)"},
+    {"name": "box_centre", "type": "vec3",
+     "formula": "0.5 * (shape_low + shape_high)"},
+    {"name": "box_half", "type": "vec3",
+     "formula": "0.5 * (shape_high - shape_low)"},
+    {"name": "fits", "type": "vec3",
+     "formula": "1.0 - step(0.5 * spacing, box_half)"},
+    {"name": "single", "type": "float",
+     "formula": "min(fits.x, min(fits.y, fits.z))"}
   ],
   "warnings": [
     {"when": "step(4.5, reach)",
@@ -964,6 +1037,17 @@ the bound on the copies left out:
 
 @d Repeat a shape without end in GLSL
 @{"glsl": [
+  "if (single > 0.5) {",
+  "    vec3 home = round((p - box_centre) / spacing);",
+  "    vec3 shifted = p - box_centre - spacing * home;",
+  "    vec3 gap = max(abs(shifted) - box_half, 0.0);",
+  "    vec3 apart = spacing - box_half - abs(shifted);",
+  "    vec2 own = shape(p - spacing * home);",
+  "    apart = apart * apart + dot(gap, gap) - gap * gap;",
+  "    float others = sqrt(min(apart.x, min(apart.y, apart.z)));",
+  "    float inner = own.x < 0.0 ? own.x : max(own.x, length(gap));",
+  "    return vec2(min(inner, others), own.y);",
+  "}",
   "vec3 cell = round(p / spacing);",
   "vec3 q = p - spacing * cell;",
   "vec3 side = step(0.0, q);",
@@ -990,13 +1074,24 @@ The numpy form does the same, in the same steps:
 
 @d Repeat a shape without end in numpy
 @{"numpy": [
+  "home = round((p - box_centre) / spacing)",
+  "shifted = p - box_centre - spacing * home",
+  "gap = max(abs(shifted) - box_half, 0.0)",
+  "apart = spacing - box_half - abs(shifted)",
+  "own = vec2(1e20, 0.0)",
+  "for once in range(single):",
+  "    own = shape(p - spacing * home)",
+  "apart = apart * apart + dot(gap, gap) - gap * gap",
+  "others = sqrt(min(apart.x, min(apart.y, apart.z)))",
+  "inner = own.x if own.x < 0.0 else max(own.x, length(gap))",
+  "one = vec2(min(inner, others), own.y)",
   "cell = round(p / spacing)",
   "q = p - spacing * cell",
   "side = step(0.0, q)",
   "r = min(reach, 4.0)",
   "first = side - r - 1.0",
   "best = vec2(1e20, 0.0)",
-  "for i in range(2.0 * r.x + 2.0):",
+  "for i in range((2.0 * r.x + 2.0) * (1.0 - single)):",
   "    for j in range(2.0 * r.y + 2.0):",
   "        for k in range(2.0 * r.z + 2.0):",
   "            h = shape(q - spacing * (first + vec3(i, j, k)))",
@@ -1006,7 +1101,8 @@ The numpy form does the same, in the same steps:
   "far = mix(far, vec3(1e18), step(far, 0.0))",
   "g = max(abs(q) - extent, 0.0)",
   "f = far * far + dot(g, g) - g * g",
-  "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)"
+  "many = vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)",
+  "return one if single > 0.5 else many"
 ]@}
 
 \subsection{Limited repetition}
@@ -1050,7 +1146,16 @@ copies made one by one.
     {"name": "extent", "type": "vec3",
      "formula": "max(max(shape_high, -shape_low), 0.0)"},
     {"name": "reach", "type": "vec3",
-     "formula": "min(floor(extent / spacing), 2.0 * limit)"}
+     "formula": "min(floor(extent / spacing), 2.0 * limit)"},
+    {"name": "box_centre", "type": "vec3",
+     "formula": "0.5 * (shape_low + shape_high)"},
+    {"name": "box_half", "type": "vec3",
+     "formula": "0.5 * (shape_high - shape_low)"},
+    {"name": "fits", "type": "vec3",
+     "formula": ["max(1.0 - step(1e-9, limit), (1.0 - step(0.5 * spacing, box_half))",
+                 "    * (1.0 - step(1e-9, abs(limit - round(limit)))))"]},
+    {"name": "single", "type": "float",
+     "formula": "min(fits.x, min(fits.y, fits.z))"}
   ],
   "warnings": [
     {"when": "step(4.5, reach)",
@@ -1066,6 +1171,21 @@ copies that exist beyond it:
 
 @d Repeat a shape in a limited grid in GLSL
 @{"glsl": [
+  "if (single > 0.5) {",
+  "    vec3 home = clamp(round((p - box_centre) / spacing), -limit, limit);",
+  "    vec3 shifted = p - box_centre - spacing * home;",
+  "    vec3 gap = max(abs(shifted) - box_half, 0.0);",
+  "    vec3 up = spacing - box_half - shifted;",
+  "    vec3 down = spacing - box_half + shifted;",
+  "    up = mix(up, vec3(1e18), step(limit, home + 0.5));",
+  "    down = mix(down, vec3(1e18), step(limit, 0.5 - home));",
+  "    vec3 apart = min(up, down);",
+  "    vec2 own = shape(p - spacing * home);",
+  "    apart = apart * apart + dot(gap, gap) - gap * gap;",
+  "    float others = sqrt(min(apart.x, min(apart.y, apart.z)));",
+  "    float inner = own.x < 0.0 ? own.x : max(own.x, length(gap));",
+  "    return vec2(min(inner, others), own.y);",
+  "}",
   "vec3 cell = clamp(round(p / spacing), -limit, limit);",
   "vec3 q = p - spacing * cell;",
   "vec3 side = step(0.0, q);",
@@ -1096,13 +1216,28 @@ The numpy form does the same, in the same steps:
 
 @d Repeat a shape in a limited grid in numpy
 @{"numpy": [
+  "home = clamp(round((p - box_centre) / spacing), -limit, limit)",
+  "shifted = p - box_centre - spacing * home",
+  "gap = max(abs(shifted) - box_half, 0.0)",
+  "up = spacing - box_half - shifted",
+  "down = spacing - box_half + shifted",
+  "up = mix(up, vec3(1e18), step(limit, home + 0.5))",
+  "down = mix(down, vec3(1e18), step(limit, 0.5 - home))",
+  "apart = min(up, down)",
+  "own = vec2(1e20, 0.0)",
+  "for once in range(single):",
+  "    own = shape(p - spacing * home)",
+  "apart = apart * apart + dot(gap, gap) - gap * gap",
+  "others = sqrt(min(apart.x, min(apart.y, apart.z)))",
+  "inner = own.x if own.x < 0.0 else max(own.x, length(gap))",
+  "one = vec2(min(inner, others), own.y)",
   "cell = clamp(round(p / spacing), -limit, limit)",
   "q = p - spacing * cell",
   "side = step(0.0, q)",
   "r = min(reach, 4.0)",
   "first = min(max(cell + side - r - 1.0, -limit), limit - 2.0 * r - 1.0)",
   "best = vec2(1e20, 0.0)",
-  "for i in range(2.0 * r.x + 2.0):",
+  "for i in range((2.0 * r.x + 2.0) * (1.0 - single)):",
   "    for j in range(2.0 * r.y + 2.0):",
   "        for k in range(2.0 * r.z + 2.0):",
   "            c = clamp(first + vec3(i, j, k), -limit, limit)",
@@ -1116,7 +1251,8 @@ The numpy form does the same, in the same steps:
   "far = mix(far, vec3(1e18), step(far, 0.0))",
   "g = max(abs(q) - extent, 0.0)",
   "f = far * far + dot(g, g) - g * g",
-  "return vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)"
+  "many = vec2(min(best.x, sqrt(min(f.x, min(f.y, f.z)))), best.y)",
+  "return one if single > 0.5 else many"
 ]@}
 
 \subsection{Polar repetition}
@@ -1276,6 +1412,9 @@ LIBRARY = NodeLibrary.load()
 @<Test the polar repetition against the union of its copies@>
 
 
+@<Test that the one-cell form is continuous and 1-Lipschitz@>
+
+
 @<Test that every node's box holds its solid@>@}
 
 A scene of one repeated box is a box, moved by a translation, under the
@@ -1316,8 +1455,9 @@ copy outside it), for a box off its cell's centre, one reaching into the
 next cell, and one across three cells.
 
 @d Test the grids against the union of their copies
-@{GRIDS = [  # half size, offset, spacing, where exact: half a cell, or near the surface
-    ((0.4, 0.3, 0.5), (0.45, 0.0, -0.3), (2.0, 2.0, 2.0), 1.0),
+@{GRIDS = [  # half size, offset, spacing, where exact: within the gap, or near the surface
+    ((0.4, 0.3, 0.5), (0.45, 0.0, -0.3), (2.0, 2.0, 2.0), 0.15),
+    ((0.2, 0.3, 0.25), (0.1, -0.1, 0.05), (1.0, 1.0, 1.0), 0.1),
     ((0.3, 0.3, 0.3), (0.9, 0.0, 0.2), (1.0, 1.0, 1.0), 0.05),
     ((1.4, 0.2, 0.2), (0.0, 0.0, 0.0), (1.0, 1.0, 1.0), 0.05),
 ]
@@ -1373,6 +1513,63 @@ def test_a_repetition_warns_when_its_shape_reaches_too_far():
         "Limited repetition: its shape reaches beyond four cells")
     points = np.random.default_rng(9).uniform(-9.0, 9.0, (4000, 3))
     assert np.all(compiled.evaluate(points)[:, 0] > -7.0)@}
+
+The one-cell form must be continuous and 1-Lipschitz wherever it is
+chosen, also for a child that is only a bound (a stretched sphere, whose
+value is smaller than its distance) and at the places where the form
+changes its terms: the walls of the cells, the middle of a cell at the edge
+of a limited grid, where the neighbour on one side is missing, and outside
+the grid. Pairs of points a little apart, at random and across those
+places, must differ in value by no more than their distance.
+
+@d Test that the one-cell form is continuous and 1-Lipschitz
+@{def repeated_stretched_sphere(kind, **values):
+    scene = SceneGraph().root
+    graph = scene.graph
+    ball = graph.add_node(LIBRARY["sphere"], {"radius": 0.1}).id
+    stretched = graph.add_node(LIBRARY["non_uniform_scale"],
+                               {"factors": (1.0, 4.0, 3.0)}).id
+    moved = graph.add_node(LIBRARY["translate"], {"offset": (0.2, -0.1, 0.1)}).id
+    cube = graph.add_node(LIBRARY["box"], {"half_size": (0.08, 0.08, 0.08)}).id
+    aside = graph.add_node(LIBRARY["translate"], {"offset": (-0.15, 0.25, 0.0)}).id
+    both = graph.add_node(LIBRARY["union"]).id
+    copies = graph.add_node(LIBRARY[kind], values).id
+    for source, target in ((ball, stretched), (stretched, moved), (cube, aside),
+                           (both, copies)):
+        graph.connect(source, target, "shape")
+    graph.connect(moved, both, "a")
+    graph.connect(aside, both, "b")
+    graph.connect(copies, graph.add_node(LIBRARY["output"]).id, "shape")
+    return compile_scene(scene)
+
+
+ONE_CELL_GRIDS = [  # the grid, its spacing, the centre of its shape's box
+    (lambda kind, **limit: repeated_box(kind, (0.4, 0.3, 0.5), (0.45, 0.0, -0.3),
+                                        spacing=(2.0, 2.0, 2.0), **limit),
+     2.0, (0.45, 0.0, -0.3)),
+    (lambda kind, **limit: repeated_stretched_sphere(kind, spacing=(1.0, 1.0, 1.0),
+                                                     **limit),
+     1.0, (0.035, -0.085, 0.1)),
+]
+
+
+@@pytest.mark.parametrize("grid", range(len(ONE_CELL_GRIDS)))
+@@pytest.mark.parametrize("kind", ["limited_repetition", "infinite_repetition"])
+def test_the_one_cell_form_is_continuous_and_1_lipschitz(kind, grid):
+    build, spacing, (x, _, z) = ONE_CELL_GRIDS[grid]
+    limit = {"limit": (2.0, 0.0, 1.0)} if kind == "limited_repetition" else {}
+    compiled = build(kind, **limit)
+    rng = np.random.default_rng(11)
+    first = rng.uniform(-4.0 * spacing, 4.0 * spacing, (20000, 3))
+    across = first[:6000].copy()
+    walls = spacing * rng.integers(-3, 4, 2000) + 0.5 * spacing
+    across[:2000, 0] = x + walls
+    across[2000:4000, 0] = x + 2.0 * spacing * rng.choice([-1.0, 1.0], 2000)
+    across[4000:, 2] = z + spacing * rng.choice([-1.0, 1.0], 2000)
+    first = np.concatenate([first, across])
+    second = first + rng.uniform(-0.02, 0.02, first.shape)
+    change = np.abs(compiled.evaluate(first)[:, 0] - compiled.evaluate(second)[:, 0])
+    assert np.all(change <= np.linalg.norm(first - second, axis=1) + 1e-9)@}
 
 Each node's box is checked with its shape inputs fed by an off-centre box:
 wherever its map is negative, the point must lie in the box that the

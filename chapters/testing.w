@@ -372,7 +372,7 @@ cell beside the point's own.
     "infinite_repetition": (
         ("infinite_repetition", {"spacing": (2.0, 3.0, 4.0)}, ball(0.5)),
         [((2, 0, 0), -0.5), ((4, -3, 8), -0.5), ((1, 0, 0), 0.5), ((0, 1.5, 0), 1.0),
-         ((0, 0, -8), -0.5), ((1, 1.5, 2), math.sqrt(7.25) - 0.5)]),
+         ((0, 0, -8), -0.5), ((1.6, 2.6, 3.6), math.sqrt(0.48) - 0.5)]),
     "infinite_repetition off the centre": (
         ("infinite_repetition", {"spacing": (2.0, 2.0, 2.0)},
          moved_to((0.8, 0.0, 0.0), ball(0.5))),
