@@ -1,17 +1,21 @@
 \section{The hand-written shader}
 
 @d Imports of the hand-written shader's benchmark
-@{import os
+@{import functools
+import os
 import re
 import statistics
+import tempfile
 import time
 from pathlib import Path
 
 import qde
-from qde.render import Renderer, TracingOptions, headless_context  # first: EGL
+from qde.render import (Renderer, ShadingOptions, TracingOptions,  # first: EGL
+                        headless_context)
 from qde.render.program import build_program
 from qde.render.target import FloatTarget
 from OpenGL import GL
+from qde.bench.hard_cases import altered_library
 from qde.bench.machine import processor
 from qde.bench.speed_error import REFERENCE, psnr
 from qde.compiler import compile_scene

@@ -379,6 +379,9 @@ _STEPS = re.compile(r"^#define STEPS \d+$", re.MULTILINE)
 @<Time the shaders interleaved@>
 
 
+@<Vary the player's shading and its repetition@>
+
+
 @<Tune, measure and write the comparison@>
 
 
@@ -414,6 +417,43 @@ falls on all of them alike.
         target.delete()
     return [1.0 / statistics.median(times) for times in seconds]@| frame_rates @}
 
+The player is measured in four more forms, interleaved with the others:
+without shadows, without ambient occlusion, with neither, and with the
+demo's row of beads drawn by the repetition's window of eight cells instead
+of its one cell (Section~\ref{sec:one-cell}), the form that the node took
+before. The last is the node with its flag \texttt{single} written as
+zero, through the broken-node mechanism of the hard cases
+(Section~\ref{sec:hard-repetition}). For each form of the player, the map
+evaluations per pixel come from the frame's raw data: the primary steps,
+the shadow steps, and for every hit the four samples of the normal and the
+five of the occlusion, when it is on.
+
+@d Vary the player's shading and its repetition
+@{PLAYER_VARIANTS = {
+    "qde_player": (TracingOptions(), ShadingOptions()),
+    "qde_player_no_shadows": (TracingOptions(shadow_steps=0), ShadingOptions()),
+    "qde_player_no_occlusion": (TracingOptions(), ShadingOptions(occlusion_strength=0.0)),
+    "qde_player_primary_only": (TracingOptions(shadow_steps=0),
+                                ShadingOptions(occlusion_strength=0.0)),
+}
+
+
+def demo_with_eight_cells(folder):
+    """The demo whose limited repetition always takes the window of eight cells."""
+    library = altered_library(folder, "limited_repetition", ("single", "0.0"))
+    text = DEMO.read_text().replace('"type": "limited_repetition"',
+                                    '"type": "broken_limited_repetition"')
+    path = Path(folder) / "demo.json"
+    path.write_text(text)
+    return load_project(path, library)
+
+
+def evaluations(frame, shading):
+    """The mean map evaluations per pixel of a frame of the player."""
+    shaded = 4.0 + (5.0 if shading.occlusion_strength > 0.0 else 0.0)
+    return float(frame.steps.mean() + frame.shadow_steps.mean()
+                 + shaded * frame.hit.mean())@| PLAYER_VARIANTS demo_with_eight_cells evaluations @}
+
 @d Tune, measure and write the comparison
 @{def main():
     """Tune the hand-written shader, time it against the player path, write the CSV."""
@@ -429,26 +469,36 @@ falls on all of them alike.
         finally:
             shader.delete()
     (steps, quality), before = tune_steps(psnr_at)
-    rows = [("handwritten", steps, quality)]
+    hands = [("handwritten", steps, quality)]
     if before is not None:
-        rows.append(("handwritten_fewer_steps", *before))
-    shaders = [HandwrittenShader(row[1]) for row in rows]
-    player_psnr = psnr(player.render(WIDTH, HEIGHT).colour, reference)
-    rows.append(("qde_player", TracingOptions().max_steps, player_psnr))
-    rates = frame_rates([(shader.draw, 1) for shader in shaders]
-                        + [(player.draw, 2)], WIDTH, HEIGHT)
-    for shader in shaders:
-        shader.delete()
-    player.delete()
-    table = [(name, WIDTH, HEIGHT, rate, quality, steps)
-             for (name, steps, quality), rate in zip(rows, rates)]
+        hands.append(("handwritten_fewer_steps", *before))
+    shaders = [HandwrittenShader(row[1]) for row in hands]
+    with tempfile.TemporaryDirectory() as folder:
+        eight = Renderer(constant_parameters=True)
+        eight.set_scene(compile_scene(demo_with_eight_cells(folder).scenes.root))
+    players = [(name, renderer, options) for name, options in PLAYER_VARIANTS.items()
+               for renderer in [player]] + [("qde_player_eight_cells", eight,
+                                            PLAYER_VARIANTS["qde_player"])]
+    draws = [(shader.draw, 1) for shader in shaders] + [
+        (functools.partial(renderer.draw, tracing=tracing, shading=shading), 2)
+        for _, renderer, (tracing, shading) in players]
+    rates = frame_rates(draws, WIDTH, HEIGHT)
+    frames = [renderer.render(WIDTH, HEIGHT, *options) for _, renderer, options in players]
+    rows = [(*hand, None) for hand in hands] + [
+        (name, options[0].max_steps, psnr(frame.colour, reference),
+         evaluations(frame, options[1]))
+        for (name, _, options), frame in zip(players, frames)]
+    for made in [*shaders, player, eight]:
+        made.delete()
+    table = [(name, WIDTH, HEIGHT, rate, quality, steps, cost)
+             for (name, steps, quality, cost), rate in zip(rows, rates)]
     for row in table:
-        print("{:>24} {}x{}  {:6.1f} fps  {:5.2f} dB  {:4d} steps".format(*row))
+        print("{:>24} {}x{}  {:6.1f} fps  {:5.2f} dB  {:4d} steps".format(*row[:6]))
     OUTPUT.parent.mkdir(parents=True, exist_ok=True)
     write_numbers(table, OUTPUT.with_name("handwritten_numbers.tex"))
     write_csv(OUTPUT, [("shader", "width", "height", "fps_median", "psnr_db", "steps"),
                        *((name, width, height, f"{rate:.2f}", f"{quality:.2f}", steps)
-                         for name, width, height, rate, quality, steps in table)])
+                         for name, width, height, rate, quality, steps, _ in table)])
     print(f"wrote {OUTPUT}")@| main @}
 
 The numbers of the thesis are \LaTeX{} commands: \verb|\handAt{shader}{field}|
@@ -459,7 +509,8 @@ the ratio of the player to the tuned hand and the verdict on the target.
 @{def write_numbers(table, path):
     """handwritten_numbers.tex: \\handAt{shader}{field}, \\handRatio, \\handVerdict,
     \\handRuns, \\handTargetPsnr and \\handMachine."""
-    at = {name: (rate, quality, steps) for name, _, _, rate, quality, steps in table}
+    at = {name: (rate, quality, steps, cost)
+          for name, _, _, rate, quality, steps, cost in table}
     ratio = at["qde_player"][0] / at["handwritten"][0]
     equal = at["qde_player"][1] >= at["handwritten"][1]
     verdict = ("the target of 1.0 is reached" if ratio >= 1.0 and equal
@@ -475,9 +526,13 @@ the ratio of the player to the tuned hand and the verdict on the target.
              + "".join(special.get(c, c) for c in machine) + "}",
              "\\newcommand{\\handAt}[2]{\\ifcsname hand:#1:#2\\endcsname"
              "\\csname hand:#1:#2\\endcsname\\else\\textbf{??}\\fi}"]
-    for name, (rate, quality, steps) in at.items():
-        for field, value in (("fps", f"{rate:.1f}"), ("psnr", f"{quality:.1f}"),
-                             ("steps", f"{steps}")):
+    full = at["qde_player"][0]
+    for name, (rate, quality, steps, cost) in at.items():
+        fields = [("fps", f"{rate:.1f}"), ("psnr", f"{quality:.1f}"),
+                  ("steps", f"{steps}"), ("share", f"{100.0 * (1.0 - full / rate):.0f}")]
+        if cost is not None:
+            fields.append(("evaluations", f"{cost:.1f}"))
+        for field, value in fields:
             lines.append(f"\\expandafter\\def\\csname hand:{name}:{field}"
                          f"\\endcsname{{{value}}}")
     write_file(path, "\n".join(lines) + "\n")@| write_numbers @}
