@@ -349,7 +349,65 @@ hand-written shader, at \handAt{qde_player}{psnr}~dB against
 \handAt{handwritten}{psnr}~dB: \handVerdict. The hand reaches its
 \handTargetPsnr~dB with \handAt{handwritten}{steps} primary steps, where QDE
 budgets \handAt{qde_player}{steps}; most pixels of the demo stop long before
-either budget, so the budget matters less than what each step costs.
+either budget, so that eight steps fewer buy the hand almost nothing
+(\handAt{handwritten_fewer_steps}{fps} against
+\handAt{handwritten}{fps} frames per second), and what a step costs
+matters more than how many are allowed.
+
+\section{The shading budget}
+
+Where the time of a frame goes is measured in the same run, by drawing the
+player without what it costs (Table~\ref{tab:shading-budget}). A pixel of
+the demo costs \handAt{qde_player}{evaluations} map evaluations on the
+average: the primary ray's steps, the shadow rays' steps, and for the hits
+four for the normal and five for the occlusion. Of the shading,
+the shadow rays cost the most: without them the frame takes
+\handAt{qde_player_no_shadows}{share}~\% less time. The occlusion's five
+evaluations per hit cost \handAt{qde_player_no_occlusion}{share}~\% of the
+frame. Neither can go without losing the picture: without shadows the PSNR
+falls to \handAt{qde_player_no_shadows}{psnr}~dB, without occlusion to
+\handAt{qde_player_no_occlusion}{psnr}~dB, both below the
+\handTargetPsnr~dB that the hand-written shader must reach. The shadow
+rays already stop when their light falls below $10^{-3}$
+(Section~\ref{sec:shading}); what is left of their cost is in the lit
+pixels, whose rays march their budget to the end.
+
+\begin{table}[ht]
+\centering
+\begin{tabular}{lrrrr}
+\hline
+player path at $640 \times 360$ & evaluations & PSNR (dB) & frames/s
+  & time saved \\
+\hline
+as drawn & \handAt{qde_player}{evaluations} & \handAt{qde_player}{psnr}
+  & \handAt{qde_player}{fps} & -- \\
+without shadows & \handAt{qde_player_no_shadows}{evaluations}
+  & \handAt{qde_player_no_shadows}{psnr} & \handAt{qde_player_no_shadows}{fps}
+  & \handAt{qde_player_no_shadows}{share}~\% \\
+without occlusion & \handAt{qde_player_no_occlusion}{evaluations}
+  & \handAt{qde_player_no_occlusion}{psnr} & \handAt{qde_player_no_occlusion}{fps}
+  & \handAt{qde_player_no_occlusion}{share}~\% \\
+primary rays and normals & \handAt{qde_player_primary_only}{evaluations}
+  & \handAt{qde_player_primary_only}{psnr} & \handAt{qde_player_primary_only}{fps}
+  & \handAt{qde_player_primary_only}{share}~\% \\
+eight cells for the beads & \handAt{qde_player_eight_cells}{evaluations}
+  & \handAt{qde_player_eight_cells}{psnr} & \handAt{qde_player_eight_cells}{fps}
+  & \handAt{qde_player_eight_cells}{share}~\% \\
+\hline
+\end{tabular}
+\caption{Where the player's frame of the demo goes: map evaluations per
+pixel, PSNR against the converged reference, and the share of the frame's
+time that each form saves against the player as drawn (negative: it takes
+longer), in the run of Table~\ref{tab:handwritten}.}
+\label{tab:shading-budget}
+\end{table}
+
+The last row is the repetition's old form. Its evaluations per pixel are
+counted in calls of the map, so they do not change; inside each call the
+row of beads costs eight evaluations of the bead instead of one, and the
+player with the one-cell form draws the demo
+\handAt{qde_player_eight_cells}{ratio} times as fast as with the window, at
+the PSNR of the table.
 
 @o qde/bench/handwritten.py
 @{# Tangled from chapters/handwritten.w: edit the chapter, not this file.
@@ -364,7 +422,7 @@ reference; its shadow budget is QDE's default, 16."""
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "handwritten.csv"
 SHADER = (Path(__file__).parent / "handwritten.glsl").read_text()
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
-WIDTH, HEIGHT, RUNS = 640, 360, 7
+WIDTH, HEIGHT, RUNS = 640, 360, 9
 TARGET_PSNR = 40.0
 STEP_CANDIDATES = tuple(range(16, 129, 8))
 _STEPS = re.compile(r"^#define STEPS \d+$", re.MULTILINE)
@@ -443,7 +501,8 @@ def demo_with_eight_cells(folder):
     library = altered_library(folder, "limited_repetition", ("single", "0.0"))
     text = DEMO.read_text().replace('"type": "limited_repetition"',
                                     '"type": "broken_limited_repetition"')
-    path = Path(folder) / "demo.json"
+    path = Path(folder) / "project" / "demo.json"
+    path.parent.mkdir()
     path.write_text(text)
     return load_project(path, library)
 
@@ -529,7 +588,8 @@ the ratio of the player to the tuned hand and the verdict on the target.
     full = at["qde_player"][0]
     for name, (rate, quality, steps, cost) in at.items():
         fields = [("fps", f"{rate:.1f}"), ("psnr", f"{quality:.1f}"),
-                  ("steps", f"{steps}"), ("share", f"{100.0 * (1.0 - full / rate):.0f}")]
+                  ("steps", f"{steps}"), ("share", f"{100.0 * (1.0 - full / rate):.0f}"),
+                  ("ratio", f"{full / rate:.2f}")]
         if cost is not None:
             fields.append(("evaluations", f"{cost:.1f}"))
         for field, value in fields:
