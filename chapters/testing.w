@@ -365,7 +365,9 @@ The lattices put a copy at the centre of every cell, or of every cell
 within the limit; a child off its cell's centre has its nearest copy in
 the neighbouring cell, which the node must search: at $x = -0.9$ the
 nearest copy of a sphere placed at $x = 0.8$ is the one at $-1.2$, in the
-cell beside the point's own.
+cell beside the point's own. A child narrower than its cell takes the
+node's one-cell form (Section~\ref{sec:one-cell}); a child that reaches
+into the next cells takes its window, and each form has cases of its own.
 
 @d Tabulate where the lattices put their copies
 @{FOLDS.update({
@@ -378,11 +380,21 @@ cell beside the point's own.
          moved_to((0.8, 0.0, 0.0), ball(0.5))),
         [((-1.2, 0, 0), -0.5), ((-0.9, 0, 0), -0.2), ((0.8, 0, 2), -0.5),
          ((2.8, 0, 0), -0.5), ((-0.2, 0, 0), 0.5)]),
+    "infinite_repetition reaching the next cell": (
+        ("infinite_repetition", {"spacing": (1.0, 1.0, 1.0)},
+         moved_to((0.3, 0.0, 0.0), ball(0.6))),
+        [((0.3, 0, 0), -0.6), ((-0.7, 0, 0), -0.6), ((0.7, 0, 0), -0.2),
+         ((0.3, 0, 0.95), -0.55)]),
     "limited_repetition": (
         ("limited_repetition", {"spacing": (1.0, 1.0, 1.0), "limit": (1.0, 0.0, 2.0)},
          ball(0.25)),
         [((1, 0, -2), -0.25), ((-1, 0, 2), -0.25), ((2.5, 0, 0), 1.25),
          ((0, 1, 0), 0.75), ((0, 0, 3), 0.75), ((3, 0, 3), S5 - 0.25)]),
+    "limited_repetition reaching the next cell": (
+        ("limited_repetition", {"spacing": (1.0, 1.0, 1.0), "limit": (1.0, 0.0, 0.0)},
+         ball(0.6)),
+        [((1, 0, 0), -0.6), ((-1, 0, 0), -0.6), ((1.5, 0, 0), -0.1),
+         ((2.5, 0, 0), 0.9)]),
 })
 
 
@@ -764,6 +776,9 @@ both forms, which the suite once missed.
     ("polar repetition over half a turn", "twice the copies, half as far apart",
      (node_file("polar_repetition"), "6.283185307179586 / float(count)",
       "3.141592653589793 / float(count)")),
+    ("one cell around the copy, not its box", "an off-centre copy's neighbour is lost",
+     (node_file("infinite_repetition"), "round((p - box_centre) / spacing)",
+      "round(p / spacing)")),
     ("infinite repetition searching the wrong side", "an off-centre copy is lost",
      (node_file("infinite_repetition"), "side = step(0.0, q)",
       "side = step(q, 0.0)")),
