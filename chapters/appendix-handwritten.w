@@ -26,6 +26,7 @@ from qde.storage.files import write_csv, write_file@}
 @{import pytest
 
 from qde.render import Renderer, headless_context  # first: it chooses EGL for OpenGL
+from qde.render.context import release_headless_context
 from qde.bench.handwritten import (DEMO, SHADER, TARGET_PSNR, HandwrittenShader,
                                    tune_steps, with_steps)
 from qde.bench.speed_error import REFERENCE, psnr

@@ -600,7 +600,10 @@ the ratio of the player to the tuned hand and the verdict on the target.
 \section{Tests of the hand-written shader}
 
 The shader must draw the demo: with a generous budget its picture reaches
-the target against the converged reference at a smaller size too. The
+the target against the converged reference at a smaller size too. The test
+gives the headless context back when it is done, since windows of the
+editor's tests that run before it may still draw in their own contexts
+while the test framework processes their events. The
 tuning rule must pick the first budget that reaches the target, report the
 one before it, and refuse when none does.
 
@@ -611,13 +614,16 @@ one before it, and refuse when none does.
 
 def test_the_hand_written_shader_draws_the_demo_as_qde_does():
     headless_context()
-    player = Renderer(constant_parameters=True)
-    player.set_scene(compile_scene(load_project(DEMO).scenes.root))
-    reference = player.render(320, 180, REFERENCE).colour
-    player.delete()
-    shader = HandwrittenShader(128)
-    picture = shader.picture(320, 180)
-    shader.delete()
+    try:
+        player = Renderer(constant_parameters=True)
+        player.set_scene(compile_scene(load_project(DEMO).scenes.root))
+        reference = player.render(320, 180, REFERENCE).colour
+        player.delete()
+        shader = HandwrittenShader(128)
+        picture = shader.picture(320, 180)
+        shader.delete()
+    finally:
+        release_headless_context()  # the editor's windows of earlier tests may draw
     assert psnr(picture, reference) >= TARGET_PSNR
 
 
