@@ -115,7 +115,7 @@ class ClaimedKeys:
             action()@| ClaimedKeys @}
 
 \section{What a panel follows and what it says}
-\label{sec:following}
+\label{sec:panel-following}
 
 A panel watches the signals of its document: the selection, the graph,
 the time line, the playhead.  It connects its observers when it is made
@@ -287,12 +287,17 @@ editor are joined as section~\ref{sec:animation-window} says.
     self._join_animation_panels()
     document.state_changed.connect(self._show_state)
     document.scene_changed.connect(self.render_view.show_scene)
+    document.selection_changed.connect(self._edit_selection)
     for changed in (document.scene_changed, document.time_changed,
                     document.project.timeline.changed):
         changed.connect(self._show_time)
     self.render_view.show_scene(document.scene)
+    self._edit_selection()
     self._show_time()
     self._show_state()
+
+def _edit_selection(self):
+    self.render_view.set_editing(self.document.selection)
 
 def say(self, message, seconds=8):
     """Show message in the status bar for seconds (0: until the next message)."""
@@ -960,8 +965,12 @@ longest stall in a drag & \editorAt{drag_longest_stall}{median} &
 \end{tabular}
 \end{center}
 
-A value edit recompiles nothing: the render view uploads the new uniforms
-and draws a preview.  A topology edit compiles a new GLSL program, and on
+The benchmark edits the blend node with the node selected, as a user
+edits a node in the parameter panel: the render view keeps the values of
+the selected nodes uniforms and compiles all others in
+(section~\ref{sec:specialise}), so a value edit recompiles nothing: the
+render view uploads the new uniforms and draws a preview.  Selecting the
+node built one program before the first edit.  A topology edit compiles a new GLSL program, and on
 llvmpipe that compilation, not QDE's Python, is most of its time
 (chapter~\ref{chap:compiler} measures the driver's compile times); it
 blocks the user-interface thread while it runs, which is where the editor
@@ -1024,6 +1033,7 @@ running the event loop, as the editor does when it waits for the user.
     view = window.render_view
     _wait(application, lambda: view.is_refined)
     document, scene = window.document, window.document.scene
+    document.select_nodes({"blend"})
     value = [_edit_to_frame(application, view, lambda i=i: document.do(
         commands.SetValue(scene, "blend", "k", 0.25 + 0.05 * (i % 2))))
         for i in range(EDITS)]
@@ -1165,6 +1175,9 @@ tests the window and a whole session.
 
 
 @<Test that a warning marks its node and stays in the status bar@>
+
+
+@<Test that an edit of the selected node builds no program@>
 
 
 @<Test recovery, recent files and the layout across runs@>
@@ -1480,6 +1493,35 @@ both away.
     assert window.statusBar().currentMessage().startswith("Warning: Limited repetition")
     qtbot.keyClick(window, Qt.Key.Key_Z, CTRL)
     qtbot.waitUntil(lambda: item.error is None)@}
+
+The render view compiles every value in but those of the selected nodes
+(section~\ref{sec:specialise}).  Selecting a node builds nothing; its first
+edit builds the program in which its values are uniforms, and further edits
+build nothing.  An edit of another node, which is not selected, builds a
+program and shows; its undo finds the program of before.
+
+@d Test that an edit of the selected node builds no program
+@{def test_an_edit_of_the_selected_node_builds_no_program(qtbot, window, project):
+    window.open_file(project)
+    document, view = window.document, window.render_view
+    shown(qtbot, window)
+    compiles = view.renderer.compile_count
+    document.select_nodes({"blend"})
+    shown(qtbot, window)
+    assert view.renderer.compile_count == compiles
+
+    def edit(node_id, name, value, built):
+        document.do(commands.SetValue(document.scene, node_id, name, value))
+        picture = shown(qtbot, window)
+        assert view.renderer.compile_count == compiles + built, (node_id, value)
+        return picture
+    first = edit("blend", "k", 0.45, 1)
+    second = edit("blend", "k", 0.6, 1)
+    other = edit("column", "radius", 0.45, 2)
+    assert (first != second).any() and (other != second).any()
+    document.undo()
+    assert np.array_equal(shown(qtbot, window), second)
+    assert view.renderer.compile_count == compiles + 2@}
 
 The Shadertoy export of the menu is the command line's too, with the
 shader's time starting at the playhead's scene time; a file that cannot be

@@ -550,11 +550,15 @@ NEAREST = 1e-3
 
 \texttt{RenderView} is a \texttt{QOpenGLWidget}: Qt gives it a GL context
 of its own and a framebuffer that Qt composes into the window.  It owns a
-\texttt{Renderer} with uniform parameters, so that a value edit uploads
+\texttt{Renderer} that compiles values and options in as constants, but
+keeps the values of the nodes being edited uniforms
+(section~\ref{sec:specialise}), so that an edit of a selected node uploads
 numbers and compiles nothing, and a \texttt{ProgressiveRenderer} around
 it.  It follows one scene through a \texttt{SceneCompiler}
 (Section~\ref{sec:following}), and its public surface is what the
-editor's window needs: \texttt{show\_scene}, the debug view and the time,
+editor's window needs: \texttt{show\_scene}, \texttt{set\_editing} (the
+nodes the user edits, which the window keeps equal to its selection), the
+debug view and the time,
 the editor camera, and four signals.  \texttt{frame\_drawn} carries the
 frame rate of the picture just shown, measured (one over the seconds its
 draws took to finish, Section~\ref{sec:progressive}), its resolution, and
@@ -592,7 +596,7 @@ class RenderView(QOpenGLWidget):
         self._compiler = self._pending = self._good = None
         self._broken_key, self._failing, self._warned = None, False, ()
         self._camera, self._drag = None, None
-        self._view, self._time = View(), 0.0
+        self._view, self._time, self._editing = View(), 0.0, frozenset()
         self._stale, self._reported = True, None
         @<Set up the timers that take scenes and refine@>
         self.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
@@ -642,11 +646,19 @@ rather than another scene.
         self._fail(getattr(error, "node_id", None) or "", str(error))
         return
     self._compiler.updated.connect(self._follow)
+    self._compiler.set_editing(self._editing)
     self._compiler.set_time(self._time)
     self._offer(self._compiler.compiled)
 
 def _follow(self, compiled, need):
-    self._offer(compiled)@| show_scene @}
+    self._offer(compiled)
+
+def set_editing(self, node_ids):
+    """Keep the values of the nodes node_ids (the selected ones) uniforms, so that
+    editing them compiles nothing; all other values are constants of the program."""
+    self._editing = frozenset(node_ids)
+    if self._compiler is not None:
+        self._compiler.set_editing(self._editing)@| show_scene set_editing @}
 
 A compiled scene is offered to the renderer, in the widget's context.
 Before that its frame is checked in Python (\texttt{frame\_uniforms} refuses
@@ -704,7 +716,7 @@ def _take(self):
         self._fail("", str(error))
         return
     self._broken_key, self._good = None, compiled
-    compiled_anew = need == "program" or self._failing
+    compiled_anew = need != "uniforms" or self._failing
     if compiled_anew:
         self._failing = False
         self.compile_succeeded.emit()
@@ -719,9 +731,12 @@ def _fail(self, node_id, message):
 
 \subsection{What the view shows}
 
-The debug views of Section~\ref{sec:debug-views}, the scene time and the
-tracing and shading options are options of the frame, not of the
-program: choosing them draws again and compiles nothing.  The scene time also
+The scene time is a value of the frame: changing it draws again and
+compiles nothing.  The debug views of Section~\ref{sec:debug-views} and the
+tracing and shading options are constants of the program
+(section~\ref{sec:constant-options}): the first choice of each builds a
+program, which the renderer keeps, so that going back and forth between
+views builds nothing more.  The scene time also
 goes to the compiler, which binds the animated values at it
 (chapter~\ref{chap:timeline}); a scene shown anew is bound at the time
 the view has, so that a scene change during playback shows the new scene
@@ -770,8 +785,8 @@ The editor camera is \texttt{None} while the view follows the scene's
 own camera, so that a change of the camera node shows at once; the first
 move of the mouse detaches it.  Either way the renderer draws the last
 good compiled scene with the camera replaced.  Its map stays relative to
-the origin it was compiled for, the scene camera's position
-(Section~\ref{sec:origin}), which keeps full precision as long as the
+the origin it was compiled for, the scene camera's position when the view
+began to show the scene (Sections~\ref{sec:origin} and~\ref{sec:following}), which keeps full precision as long as the
 editor camera looks at the scene from nearby; a scene far from the world's
 origin seen from far away would need the map bound again.  Replacing the
 camera keeps the topology, so \texttt{set\_scene} only stores the new
@@ -816,7 +831,7 @@ the new context, builds the program anew.
 
 @d Make and free the GL objects with the context
 @{def initializeGL(self):
-    self.renderer = Renderer()
+    self.renderer = Renderer(constant_parameters=True)
     self._progressive = ProgressiveRenderer(self.renderer, self.budget,
                                             self.preview_divisor)
     self.context().aboutToBeDestroyed.connect(self._release)
@@ -1050,3 +1065,159 @@ parameters).
   that is undocked gets a new GL context from Qt and draws the same
   picture again in it.
 \end{itemize}
+\section{The tests of the editor camera}
+\label{sec:orbit-tests}
+
+The moves of the editor camera (section~\ref{sec:orbit}) are plain
+functions of a camera, so their tests need neither a window nor a GL
+context: they compare the moved camera with the geometry of
+equations~\eqref{eq:orbit-yaw} to~\eqref{eq:pixel-size}, to twelve
+digits where the answer is exact.  Two cameras serve throughout: one in
+front of the origin on the $z$ axis, whose moves are easy to work out
+by hand, and the demo's camera, which looks at its target at a slant.
+
+@o tests/test_orbit.py
+@{# Tangled from chapters/render-view.w: edit the chapter, not this file.
+"""The editor camera's moves, as exact geometry: orbit keeps the distance, pan keeps
+the view direction, dolly keeps the line of sight."""
+
+import math
+
+import numpy as np
+import pytest
+
+from qde.editor.orbit import MAX_ELEVATION, NEAREST, dolly, orbit, pan, pixel_size
+from qde.foundation import Camera
+
+FRONT = Camera(position=(0.0, 0.0, 5.0), target=(0.0, 0.0, 0.0), up=(0.0, 1.0, 0.0),
+               fov_degrees=40.0)
+
+
+DEMO = Camera(position=(4.4, 2.7, 5.6), target=(0.0, 0.45, -0.1), up=(0.0, 1.0, 0.0),
+              fov_degrees=40.0)
+
+
+@<Measure the distance from a camera's eye to its target@>
+
+
+@<Test that an orbit turns the eye on its circle and stops short of the pole@>
+
+
+@<Test that an orbit keeps distance and target about any up axis@>
+
+
+@<Test that pan and dolly move the camera as the mouse asks@>@}
+
+The distance between eye and target is what a helper of the tests
+measures, since an orbit must keep it.
+
+@d Measure the distance from a camera's eye to its target
+@{def distance(camera):
+    return float(np.linalg.norm(np.subtract(camera.position, camera.target)))@}
+
+A quarter turn about the up axis takes the eye from the front of the
+target to its side, and a half turn behind it, with target, up vector
+and field of view as they were.  A pitch moves the eye up its circle and
+stops at \texttt{MAX\_ELEVATION}, however far the mouse goes: a user who
+drags past the pole would otherwise see the picture flip upside down.
+
+@d Test that an orbit turns the eye on its circle and stops short of the pole
+@{def test_a_quarter_turn_about_the_up_axis_moves_the_eye_from_front_to_side():
+    turned = orbit(FRONT, math.pi / 2, 0.0)
+    assert turned.position == pytest.approx((5.0, 0.0, 0.0), abs=1e-12)
+    assert (turned.target, turned.up, turned.fov_degrees) == (
+        FRONT.target,
+        FRONT.up,
+        40.0,
+    )
+    assert orbit(FRONT, -math.pi / 2, 0.0).position == pytest.approx(
+        (-5.0, 0.0, 0.0), abs=1e-12
+    )
+    assert orbit(FRONT, math.pi, 0.0).position == pytest.approx(
+        (0.0, 0.0, -5.0), abs=1e-12
+    )
+
+
+def test_pitch_raises_the_eye_on_its_circle_and_stops_short_of_the_pole():
+    raised = orbit(FRONT, 0.0, math.radians(30.0))
+    assert raised.position == pytest.approx(
+        (0.0, 5.0 * 0.5, 5.0 * math.sqrt(3) / 2), abs=1e-12
+    )
+    top = orbit(FRONT, 0.0, math.radians(120.0))
+    elevation = math.asin(top.position[1] / 5.0)
+    assert elevation == pytest.approx(MAX_ELEVATION) and top.position[2] > 0.0
+    bottom = orbit(FRONT, 0.0, -10.0)
+    assert math.asin(bottom.position[1] / 5.0) == pytest.approx(-MAX_ELEVATION)@}
+
+Any sequence of orbits keeps the distance and the target of the demo's
+slanted camera, so that a user can turn about a model for as long as
+they like without drifting away from it.  An up vector that is not the
+$y$ axis, and not of unit length, is the axis of the turn; and a camera
+straight above its target, where the up vector and the line of sight
+coincide, still orbits, to the highest elevation allowed.
+
+@d Test that an orbit keeps distance and target about any up axis
+@{def test_orbit_keeps_the_distance_and_the_target_of_any_camera():
+    camera = DEMO
+    for yaw, pitch in [(0.3, 0.1), (-1.2, 0.4), (2.0, -0.7), (0.01, 1.5)]:
+        camera = orbit(camera, yaw, pitch)
+        assert distance(camera) == pytest.approx(distance(DEMO), rel=1e-12)
+        assert camera.target == DEMO.target
+
+
+def test_orbit_about_a_tilted_up_axis_turns_about_that_axis():
+    tilted = Camera(
+        position=(5.0, 0.0, 0.0), target=(0.0, 0.0, 0.0), up=(0.0, 0.0, 2.0)
+    )
+    assert orbit(tilted, math.pi / 2, 0.0).position == pytest.approx(
+        (0.0, 5.0, 0.0), abs=1e-12
+    )
+
+
+def test_a_camera_straight_above_its_target_still_orbits():
+    above = Camera(
+        position=(0.0, 5.0, 0.0), target=(0.0, 0.0, 0.0), up=(0.0, 1.0, 0.0)
+    )
+    turned = orbit(above, 0.0, 0.0)
+    assert distance(turned) == pytest.approx(5.0)
+    assert math.asin(turned.position[1] / 5.0) == pytest.approx(MAX_ELEVATION)@}
+
+A pan moves eye and target by the same vector, of the length asked for
+and across the line of sight, so that the picture slides under the
+mouse without turning.  A pixel at the target spans the height of the
+view over the number of rows, equation~\eqref{eq:pixel-size}, which is
+what makes a pan follow the mouse pixel for pixel.  A dolly scales the
+distance and nothing else, undoes itself with the inverse factor, stops
+at \texttt{NEAREST}, and refuses a factor that is not positive.
+
+@d Test that pan and dolly move the camera as the mouse asks
+@{def test_pan_moves_eye_and_target_equally_across_the_view():
+    moved = pan(FRONT, 1.0, 2.0)  # right is +x, up is +y for a camera on +z
+    assert moved.position == pytest.approx((1.0, 2.0, 5.0), abs=1e-12)
+    assert moved.target == pytest.approx((1.0, 2.0, 0.0), abs=1e-12)
+    shifted = pan(DEMO, 0.7, -0.3)
+    delta_eye = np.subtract(shifted.position, DEMO.position)
+    delta_target = np.subtract(shifted.target, DEMO.target)
+    assert delta_eye == pytest.approx(delta_target, abs=1e-12)
+    assert np.linalg.norm(delta_eye) == pytest.approx(math.hypot(0.7, 0.3))
+    forward = np.subtract(DEMO.target, DEMO.position)
+    assert float(delta_eye @@ forward) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_a_pixel_at_the_target_spans_the_height_of_the_view_over_the_rows():
+    assert pixel_size(FRONT, 100) == pytest.approx(
+        2 * 5.0 * math.tan(math.radians(20.0)) / 100
+    )
+
+
+def test_dolly_scales_the_distance_along_the_line_of_sight():
+    closer = dolly(FRONT, 0.5)
+    assert (
+        closer.position == pytest.approx((0.0, 0.0, 2.5))
+        and closer.target == FRONT.target
+    )
+    back = dolly(dolly(DEMO, 0.85), 1 / 0.85)
+    assert back.position == pytest.approx(DEMO.position, abs=1e-12)
+    assert distance(dolly(FRONT, 1e-9)) == pytest.approx(NEAREST)
+    with pytest.raises(ValueError, match="positive"):
+        dolly(FRONT, 0.0)@}
