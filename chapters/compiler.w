@@ -1152,8 +1152,9 @@ seconds) that the driver needs to turn the text into
 a program that has drawn: a new \texttt{Renderer}
 (chapter~\ref{chap:rendering}) is given the compiled scene, which compiles
 and links the sphere tracer around the map, and draws one frame of a single
-pixel, once with the parameters as uniforms (the editor's path) and once with
-them compiled in as constants (the player's and the command line's).
+pixel, once with the parameters as uniforms (values that change without a
+recompile) and once with them compiled in as constants (the player's and the
+command line's path).
 The frame is part of the measurement because llvmpipe generates the
 machine code of a shader only when it is first used, and that is the larger
 part of the cost.  Mesa's cache of compiled shaders on disk is switched off

@@ -798,11 +798,11 @@ pieces of this section:
 
 @<Trace a ray by relaxed sphere tracing@>
 
-@<The corners of the tetrahedron@>
+@<The normal by the tetrahedron technique@>
 
 @<The soft shadow towards a light@>
 
-@<Sample the normal and the occlusion in one loop@>
+@<Ambient occlusion from five samples along the normal@>
 
 @<The Phong sum over all lights@>
 
@@ -1268,18 +1268,18 @@ edges that a pixel does show. Where the gradient vanishes (inside a
 uniform region, at the eye in a solid) $g$ is zero and the normal would be
 NaN; the shader then uses $-d$, the direction back to the eye.
 
-The corners are the four sign patterns of $k_1, \dots, k_4$; the shader
-computes the $j$th from $j$ rather than reading it from an array, because a
-loop that indexes a local array with its counter costs llvmpipe a ladder
-of branches per access once the loop is not unrolled
-(Section~\ref{sec:compile-map-once}).
-
-@d The corners of the tetrahedron
-@{vec3 render_corner(int j)
+@d The normal by the tetrahedron technique
+@{vec3 render_normal(vec3 p, float h, vec3 direction)
 {
-    return vec3(j == 0 || j == 3 ? 1.0 : -1.0, j >= 2 ? 1.0 : -1.0,
-                j == 1 || j == 3 ? 1.0 : -1.0);
-}@| render_corner @}
+    const vec3 corners[4] = vec3[4](vec3(1.0, -1.0, -1.0), vec3(-1.0, -1.0, 1.0),
+                                    vec3(-1.0, 1.0, -1.0), vec3(1.0, 1.0, 1.0));
+    vec3 g = vec3(0.0);
+    for (int j = 0; j < 4; ++j) {
+        g += corners[j] * render_distance(p + h * corners[j]);
+    }
+    float length_g = length(g);
+    return length_g > 1e-20 ? g / length_g : -direction;
+}@| render_normal @}
 
 \subsection{Shading}
 \label{sec:shading}
@@ -1308,35 +1308,28 @@ uniforms' limits; Python refuses more, see Section~\ref{sec:uniforms}.)
 
 @d The Phong sum over all lights
 @{vec3 render_shade(vec3 p, vec3 n, vec3 direction, float material, float footprint,
-                  float occlusion, inout float shadow_steps)
+                  inout float shadow_steps)
 {
     int index = clamp(int(floor(material + 0.5)), 0, render_material_count - 1);
     vec3 albedo = render_material_colour[index];
     vec2 highlight = render_material_highlight[index];
     vec3 sky = mix(render_sky_horizon, render_sky_zenith, 0.5 + 0.5 * n.y);
-    vec3 colour = albedo * render_ambient * occlusion * sky;
-    vec3 factors = vec3(0.0);
+    vec3 colour = albedo * render_ambient * render_occlusion(p, n) * sky;
     vec3 origin = p + footprint * n;
-    int lights = render_view == 4 ? min(render_light_count, 3) : render_light_count;
-    for (int l = 0; l < lights; ++l) {
+    for (int l = 0; l < render_light_count; ++l) {
         @<Find the direction and distance of a light@>
         float diffuse = dot(n, towards);
         if (diffuse <= 0.0) {
             continue;
         }
         float shadow = render_soft_shadow(origin, towards, far, footprint, shadow_steps);
-        factors[l] = shadow;
         vec3 mirrored = 2.0 * diffuse * n - towards;
         float facing = max(dot(mirrored, -direction), 0.0);
         float specular = highlight.x * pow(facing, highlight.y);
         colour += shadow * render_light_radiance[l] * (albedo * diffuse + specular);
     }
-    return render_view == 4 ? factors : colour;
+    return colour;
 }@| render_shade @}
-
-The shadow view (Section~\ref{sec:debug-views}) asks the same loop for the
-shadow factors of the first three lights instead of the colour, so that the
-shadow ray, and with it the map, has one place in the shader.
 
 A directional light is infinitely far; its shadow ray may run to the
 escape distance. A point light's shadow ray stops at the light.
@@ -1409,42 +1402,21 @@ with the strength $\kappa$ and spacing $\Delta$ of the shading options
 (a point at the bottom of a narrow slit, $f \approx 0$ at every sample,
 has $\sum 2^{-i} i \approx 1.78$, so $\kappa \approx 0.6$ makes it black).
 
-The four samples of the normal and the five of the occlusion are taken
-by one loop, so that the map appears once for both
-(Section~\ref{sec:compile-map-once}): sample $j < 4$ is corner $k_{j+1}$
-of equation~\eqref{eq:tetrahedron-normal}, and the normal is complete after
-the fourth; sample $j \ge 4$ is step $i = j - 3$ of
-equation~\eqref{eq:occlusion}, along that normal. The caller says how many
-samples it wants: nine at a shaded hit, four where the occlusion is off or
-only the normal is shown, one for the distance slice (a corner at step
-$h = 0$ is the point itself), none for a miss. The function returns the
-distance of the last sample and gives the normal ($-d$ until there is one)
-and the occlusion (1 unless it was sampled).
-
-@d Sample the normal and the occlusion in one loop
-@{float render_probe(vec3 p, float h, vec3 direction, int count,
-                   out vec3 n, out float occlusion)
+@d Ambient occlusion from five samples along the normal
+@{float render_occlusion(vec3 p, vec3 n)
 {
-    vec3 g = vec3(0.0);
-    float d = 0.0, occluded = 0.0, weight = 0.5;
-    n = -direction;
-    for (int j = 0; j < count; ++j) {
-        float along = float(j - 3) * render_occlusion_step;
-        d = render_distance(j < 4 ? p + h * render_corner(j) : p + along * n);
-        if (j < 4) {
-            g += render_corner(j) * d;
-            float length_g = length(g);
-            n = length_g > 1e-20 ? g / length_g : -direction;
-        } else {
-            occluded += weight * (along - d);
-            weight *= 0.5;
-        }
+    if (render_occlusion_strength <= 0.0) {
+        return 1.0;
+    }
+    float occluded = 0.0, weight = 0.5;
+    for (int i = 1; i <= 5; ++i) {
+        float along = float(i) * render_occlusion_step;
+        occluded += weight * (along - render_distance(p + along * n));
+        weight *= 0.5;
     }
     float relative = occluded / render_occlusion_step;
-    occlusion = count > 4
-        ? clamp(1.0 - render_occlusion_strength * relative, 0.0, 1.0) : 1.0;
-    return d;
-}@| render_probe @}
+    return clamp(1.0 - render_occlusion_strength * relative, 0.0, 1.0);
+}@| render_occlusion @}
 
 \paragraph{Sky, fog and gamma.}
 A ray that misses shows the sky, from the horizon colour at and below the
@@ -1527,25 +1499,43 @@ gamma-encoded: they are data, not pictures.
     return vec3(x, 4.0 * x * (1.0 - x), 1.0 - x);
 }
 
-vec3 render_slice(float t, float d)
+vec3 render_slice(vec3 direction)
 {
+    float facing = dot(render_slice_plane.xyz, direction);
+    float t = (render_slice_plane.w - dot(render_slice_plane.xyz, render_eye)) / facing;
+    if (abs(facing) < 1e-6 || t < 0.0 || t > render_max_distance) {
+        return render_sky(direction);
+    }
+    float d = render_distance(render_eye + t * direction);
     vec3 colour = d > 0.0 ? vec3(0.90, 0.60, 0.30) : vec3(0.40, 0.70, 0.85);
     colour *= 1.0 - exp(-4.0 * abs(d));
     colour *= 0.8 + 0.2 * cos(6.2831853 * d / render_contour_spacing);
     float line = 1.5 * render_pixel_angle * t;
     return mix(colour, vec3(1.0), 1.0 - smoothstep(0.0, line, abs(d)));
-}@| render_heat render_slice @}
+}
+
+vec3 render_shadow_factors(vec3 p, vec3 n, float footprint, inout float shadow_steps)
+{
+    vec3 factors = vec3(0.0);
+    vec3 origin = p + footprint * n;
+    for (int l = 0; l < min(render_light_count, 3); ++l) {
+        @<Find the direction and distance of a light@>
+        if (dot(n, towards) > 0.0) {
+            factors[l] = render_soft_shadow(origin, towards, far, footprint, shadow_steps);
+        }
+    }
+    return factors;
+}@| render_heat render_slice render_shadow_factors @}
 
 \subsection{One pixel}
 \label{sec:raw-data}
 
-\texttt{main} traces the pixel's ray, samples the map around what it found,
-shades or visualises it, and writes two outputs: the colour into
-attachment 0 and the \emph{raw data} into attachment 1, four floats that
-tests and benchmarks read back: the hit flag (1 or 0), the distance $t$ at
-which the ray stopped, the number of primary steps, and the number of
-shadow steps summed over all lights. The views are numbered in the order of
-\texttt{VIEW\_KINDS}.
+\texttt{main} traces the pixel's ray, shades or visualises what it found,
+and writes two outputs: the colour into attachment 0 and the \emph{raw
+data} into attachment 1, four floats that tests and benchmarks read back:
+the hit flag (1 or 0), the distance $t$ at which the ray stopped, the
+number of primary steps, and the number of shadow steps summed over all
+lights. The views are numbered in the order of \texttt{VIEW\_KINDS}.
 
 @d Shade one pixel
 @{void main()
@@ -1554,55 +1544,31 @@ shadow steps summed over all lights. The views are numbered in the order of
     bool hit;
     float material, steps, shadow_steps = 0.0;
     float t = render_trace(render_eye, direction, hit, material, steps);
-    @<Choose where and how often the pixel samples the map after its ray@>
-    vec3 n;
-    float occlusion;
-    float d = render_probe(p, footprint, direction, count, n, occlusion);
     vec3 colour;
-    @<Colour the pixel as its view asks@>
+    if (render_view == 1) {
+        colour = render_heat(steps / float(render_max_steps));
+    } else if (render_view == 2) {
+        colour = render_slice(direction);
+    } else if (!hit) {
+        colour = render_view >= 3 ? vec3(0.0) : render_encode(render_sky(direction));
+    } else {
+        vec3 p = render_eye + t * direction;
+        float footprint = max(render_pixel_angle * t, 1e-4);
+        vec3 n = render_normal(p, footprint, direction);
+        if (render_view == 3) {
+            colour = 0.5 + 0.5 * n;
+        } else if (render_view == 4) {
+            colour = render_shadow_factors(p, n, footprint, shadow_steps);
+        } else {
+            vec3 lit = render_shade(p, n, direction, material, footprint, shadow_steps);
+            colour = render_encode(render_fog(lit, direction, t));
+        }
+    }
     render_colour = vec4(colour, 1.0);
     render_raw = vec4(hit ? 1.0 : 0.0, t, steps, shadow_steps);
 }@}
 
-A shaded hit samples nine times around the point it found, a hit in the
-normal or shadow view four times; the slice view samples its plane where
-the ray meets it, once, and the step view not at all. The ray meets the
-plane $n\cdot p = c$ at $t = (c - n\cdot e)/(n\cdot d)$, unless it runs
-parallel to it or meets it behind the eye or beyond the escape distance.
-
-@d Choose where and how often the pixel samples the map after its ray
-@{vec3 p = render_eye + t * direction;
-float footprint = max(render_pixel_angle * t, 1e-4);
-int count = hit ? (render_view == 0 && render_occlusion_strength > 0.0 ? 9 : 4) : 0;
-float facing = dot(render_slice_plane.xyz, direction);
-float slice_t = (render_slice_plane.w - dot(render_slice_plane.xyz, render_eye))
-    / facing;
-bool on_slice = !(abs(facing) < 1e-6 || slice_t < 0.0
-                  || slice_t > render_max_distance);
-if (render_view == 1) {
-    count = 0;
-} else if (render_view == 2) {
-    p = render_eye + slice_t * direction;
-    footprint = 0.0;
-    count = on_slice ? 1 : 0;
-}@}
-
-@d Colour the pixel as its view asks
-@{if (render_view == 1) {
-    colour = render_heat(steps / float(render_max_steps));
-} else if (render_view == 2) {
-    colour = on_slice ? render_slice(slice_t, d) : render_sky(direction);
-} else if (!hit) {
-    colour = render_view >= 3 ? vec3(0.0) : render_encode(render_sky(direction));
-} else if (render_view == 3) {
-    colour = 0.5 + 0.5 * n;
-} else {
-    vec3 lit = render_shade(p, n, direction, material, footprint, occlusion,
-                            shadow_steps);
-    colour = render_view == 4 ? lit : render_encode(render_fog(lit, direction, t));
-}@}
-
-\subsection{Compile the map once per call site}
+\subsection{Count the copies of the map}
 \label{sec:compile-map-once}
 
 A program is compiled as one function.  Mesa's GLSL compiler inlines every
@@ -1610,87 +1576,64 @@ call, and llvmpipe generates the machine code of the whole of
 \texttt{main} when the program first draws
 (Section~\ref{sec:compile-benchmark}).  Every place that calls the map
 therefore costs a copy of the map's code, and a loop of constant length
-that the compiler unrolls costs a copy per iteration.  An earlier form of
-this tracer called the map from six places: the trace, the normal's loop
-over four corners, the soft shadow (from the Phong sum and, a second time,
-from the shadow view), the occlusion's loop over five steps and the slice,
-up to thirteen copies once unrolled.  The tracer above calls it from three:
-the trace loop; \texttt{render\_probe}, one loop for the normal's corners,
-the occlusion's steps and the slice's single sample, whose length depends
-on the pixel, so that it is not unrolled; and the shadow ray, in the one
-loop over the lights that serves the shaded and the shadow view.  When the
-change was made, every view of every bundled scene came out the same to
-the bit as before, and the tests against the reference renderer and the
-hard cases hold unchanged.  A test keeps the count at three.
+that the compiler unrolls costs a copy per iteration.  The tracer calls the
+map from six places: the trace, the normal's loop over four corners, the
+soft shadow (from the Phong sum and, a second time, from the shadow view),
+the occlusion's loop over five steps and the slice, up to thirteen copies
+once unrolled.
 
-The compile benchmark measures what is left: besides the tracer, it builds
-and draws the \emph{map alone}, a program whose \texttt{main} calls the map
-once and does nothing else.  For the graph of 500 reachable nodes, with
-its parameters as constants as the player compiles them, the tracer took
-\compileAt{1000}{constant}~ms and the map alone
-\compileAt{1000}{mapconstant}~ms; with uniform parameters, as the editor
-compiles them today, \compileAt{1000}{uniform}~ms and
+The compile benchmark measures what that costs: besides the tracer, it
+builds and draws the \emph{map alone}, a program whose \texttt{main} calls
+the map once and does nothing else.  For the graph of 500 reachable nodes,
+with its parameters as constants as the player compiles them, the tracer
+took \compileAt{1000}{constant}~ms and the map alone
+\compileAt{1000}{mapconstant}~ms; with uniform parameters, which a program
+takes for values that change without a recompile, \compileAt{1000}{uniform}~ms and
 \compileAt{1000}{mapuniform}~ms.  The demo's program goes from a topology
 edit to its first $640\times360$ frame read back in
 \compileAt{edit}{topology_edit_demo_ms}~ms, of which one frame of the same
 program takes \compileAt{edit}{demo_frame_ms}~ms.
 
-Measurements made while this section was written compared the forms
-side by side, interleaved, on the benchmark's scenes; the old forms are
-gone, so no benchmark repeats them, and they are given without figures:
+Fewer calls were tried, side by side with this tracer and interleaved, on
+the benchmark's scenes and the demo.  Each drew the same images to the bit
+in every view of every bundled scene.  The forms are gone, so no
+benchmark repeats these measurements, and they are given without figures:
 \begin{itemize}
-\item \emph{Three calls instead of six} made the program with constant
-  parameters clearly faster to build, and kept the images, and the frame
-  rate within the noise of the shared machine.  With uniform parameters it made it slower.  The measurements do
-  not say why; a likely reason is that the map's code is then dominated by
-  its loads from \texttt{qde\_params}, which the unrolled copies of the
-  corners and steps could share and the copies in loops cannot.  Constants
-  are what the player and the command line compile, and, where the editor
-  specialises its programs, what it compiles for every node but the one
-  being edited, so the three calls stay.
+\item \emph{Three calls}: the trace; one loop, whose length depends on the
+  pixel, for the normal's corners, the occlusion's steps and the slice's
+  single sample; and the shadow ray, in one loop over the lights for the
+  shaded and the shadow view.  It built the program with constant
+  parameters in well under half the time, but with uniform parameters it
+  took longer, and with constants the demo lost a tenth of its frame rate,
+  in three runs out of three: the corners and steps, unrolled, run faster
+  than a loop that chooses its point at every iteration.
 \item \emph{One call for everything.}  A tracer whose \texttt{main} is a
   single loop that evaluates the map once per iteration, at a point that a
   small state machine chooses (trace, corners, occlusion steps, a shadow
-  ray per light, slice), drew the same images to the bit and compiled
-  fastest of all, with constants and with uniforms.  But llvmpipe runs a
-  shader on a vector of pixels and executes every branch that one of them
-  takes, under a mask: each iteration paid for the bookkeeping of every
-  phase, the choice of the next light included, and a frame of the demo
-  took several times as long.  A second loop for everything after the
-  trace was still markedly slower.  The frame rate is what the user sees
-  all the time, the compile time only after an edit of the graph's shape.
+  ray per light, slice), compiled fastest of all, with constants and with
+  uniforms.  But llvmpipe runs a shader on a vector of pixels and executes
+  every branch that one of them takes, under a mask: each iteration paid
+  for the bookkeeping of every phase, the choice of the next light
+  included, and a frame of the demo took several times as long.  A second
+  loop for everything after the trace was still markedly slower.
 \item \emph{LLVM without its optimisation passes}
   (\texttt{GALLIVM\_PERF=nopt}~\cite{mesa-envvars}) saved little: the time
   goes into code generation, not into those passes.
 \end{itemize}
-Where the time of one copy goes: a profile of the driver (\texttt{perf})
-puts LLVM's instruction scheduler at the top, comparing memory operations
-in pairs (\texttt{MachineInstr::mayAlias}), above its register allocator;
-the map is one long block of code with many values live at once.  The
-compiler's union of a long chain evaluates all its children before it
-combines any, so that all of their results are live together; evaluating
-each child just before it is combined made one copy clearly faster to
-compile in an experiment.  That belongs to the compiler's emitter, and is
-left to it.
-
-
-The test that keeps the count looks at the text itself: outside
-\texttt{render\_distance}'s own definition, the tracer names the map in
-three places.
-
-@o tests/test_tracer.py
-@{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-"""The tracer evaluates the map in three places: the trace, the probe, the shadow ray."""
-
-import re
-
-from qde.render.renderer import TRACER_BODY
-
-
-def test_the_tracer_calls_the_map_from_three_places():
-    definition = re.search(r"float render_distance\(vec3 p\)\s*\{[^}]*\}", TRACER_BODY)
-    rest = TRACER_BODY[:definition.start()] + TRACER_BODY[definition.end():]
-    assert len(re.findall(r"\b(?:qde_map|render_distance)\(", rest)) == 3@}
+The frame rate is what the user sees all the time, the compile time only
+after an edit of the graph's shape, and the speed chapters ask for frame
+rate first; so the tracer keeps its six calls, and a topology edit of a
+large scene is left to the other levers: a program cache, so that a shape
+seen before is not compiled again, Mesa's disk cache across processes
+(Section~\ref{sec:compile-benchmark}), and a cheaper map.  Where the time
+of one copy goes: a profile of the driver (\texttt{perf}) puts LLVM's
+instruction scheduler at the top, comparing memory operations in pairs
+(\texttt{MachineInstr::mayAlias}), above its register allocator; the map is
+one long block of code with many values live at once.  The compiler's
+union of a long chain evaluates all its children before it combines any,
+so that all of their results are live together; evaluating each child just
+before it is combined made one copy clearly faster to compile in an
+experiment.  That belongs to the compiler's emitter, and is left to it.
 
 \section{The renderer}
 \label{sec:renderer}
