@@ -1603,10 +1603,10 @@ benchmark repeats these measurements, and they are given without figures:
   pixel, for the normal's corners, the occlusion's steps and the slice's
   single sample; and the shadow ray, in one loop over the lights for the
   shaded and the shadow view.  It built the program with constant
-  parameters in well under half the time, but with uniform parameters it
-  took longer, and with constants the demo lost a tenth of its frame rate,
-  in three runs out of three: the corners and steps, unrolled, run faster
-  than a loop that chooses its point at every iteration.
+  parameters clearly faster, but with uniform parameters slower, and with
+  constants it cost the demo a clear part of its frame rate, in every run:
+  the corners and steps, unrolled, run faster than a loop that chooses its
+  point at every iteration.
 \item \emph{One call for everything.}  A tracer whose \texttt{main} is a
   single loop that evaluates the map once per iteration, at a point that a
   small state machine chooses (trace, corners, occlusion steps, a shadow
