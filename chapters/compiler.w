@@ -1171,7 +1171,7 @@ keeps what it built anyway.
 
 \input{bench/compile_numbers.tex}
 
-On \compileMachine{} the run that made this document measured (medians
+On \compileMachine{}, the run that made this document measured (medians
 in milliseconds; the driver's columns are the tracer and the map alone,
 each with uniform and with constant parameters):
 \begin{center}
