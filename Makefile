@@ -20,7 +20,7 @@ DEBIAN_PACKAGES := texlive-latex-base texlive-latex-recommended texlive-fonts-re
 	xvfb xauth libxcb-icccm4 libxcb-keysyms1 libxcb-xinerama0 libxcb-render-util0 libxcb-image0 \
 	libxcb-randr0 libxcb-shape0 libxcb-xfixes0 libxcb-xkb1 libxkbcommon-x11-0 libfontconfig1 libdbus-1-3
 
-.PHONY: setup debian-packages tangle check-tangle pdf weave test run bench mutate clean
+.PHONY: setup debian-packages tangle check-tangle scenes pdf weave test run bench mutate clean
 
 setup: debian-packages .venv/installed
 
@@ -50,6 +50,11 @@ tangle:
 	@mkdir -p $(OUTPUT_FOLDERS)
 	@$(NUWEB) -t -p $(BUILD) src.w
 
+# The bundled city (chapter "Bounding volumes") is generated from the tangled code; the
+# generator rewrites the file only when its text changes.
+scenes: setup tangle
+	@PYTHONPATH=$(BUILD) $(PYTHON) -m qde.model.city $(BUILD)/qde/projects/city.json
+
 # Tangled Python must compile and must hold no indentation-only lines; no fragment name may be
 # defined twice, since nuweb would silently join the two definitions.
 check-tangle: tangle
@@ -69,7 +74,7 @@ THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor
 	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
-pdf: setup tangle $(THESIS_INPUTS)
+pdf: setup tangle scenes $(THESIS_INPUTS)
 	@mkdir -p $(BUILD)
 	@for pass in 1 2 3 4 5; do \
 	  $(NUWEB) -r -o -p $(BUILD) src.w 2> $(BUILD)/weave.log || { cat $(BUILD)/weave.log; exit 1; }; \
@@ -81,7 +86,7 @@ pdf: setup tangle $(THESIS_INPUTS)
 
 # The tests of the chapters are tangled into build/tests; tests/ holds the harness and the
 # nuweb tool's tests. The harness starts an X server for the window tests where there is none.
-test: setup check-tangle
+test: setup check-tangle scenes
 	PYTHONPATH=$(BUILD):tests $(PYTHON) -m pytest -q -p harness tests $(BUILD)/tests
 	@if [ -f $(SHARED)/nuweb-conformance/run.sh ]; then NUWEB='$(NUWEB)' sh $(SHARED)/nuweb-conformance/run.sh; \
 	else echo "test: no nuweb conformance corpus at $(SHARED)/nuweb-conformance (a checkout on its own): skipped"; fi
@@ -93,7 +98,7 @@ EDITOR := PYTHONPATH=$(BUILD) $(PYTHON) -m qde.editor $(BUILD)/qde/projects/demo
 
 # With a display the editor opens on the demo; without one it says so, takes a picture of
 # its window under a virtual X server of its own, renders the demo, and exits 0.
-run: setup tangle
+run: setup tangle scenes
 	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then $(EDITOR); else \
 	  echo "run: no display (DISPLAY and WAYLAND_DISPLAY are unset): writing $(BUILD)/editor.png and $(BUILD)/demo.png instead"; \
 	  $(EDITOR) --screenshot $(BUILD)/editor.png && $(RENDER_DEMO) && \
@@ -119,7 +124,7 @@ BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.spe
 	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark qde.bench.post \
 	qde.bench.shadertoy
 
-bench: setup tangle
+bench: setup tangle scenes
 	@mkdir -p $(BUILD)/bench
 	$(PYTHON) tools/bench_nuweb.py
 	@for b in $(BENCHMARKS); do echo "bench: $$b"; PYTHONPATH=$(BUILD) $(PYTHON) -m $$b || exit 1; done

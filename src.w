@@ -13,6 +13,7 @@
 @i chapters/node-library.w
 @i chapters/compiler.w
 @i chapters/rendering.w
+@i chapters/bounds.w
 @i chapters/reference-renderer.w
 @i chapters/demo-project.w
 @i chapters/speed-and-error.w
@@ -56,6 +57,7 @@ each module, and other code that says nothing new about QDE.
 
 @i chapters/appendix-model.w
 @i chapters/appendix-render.w
+@i chapters/appendix-bounds.w
 @i chapters/appendix-speed.w
 @i chapters/appendix-testing.w
 @i chapters/appendix-application.w

@@ -150,7 +150,8 @@ from qde.foundation import Camera, Material
 from qde.model.definitions import Derived, NodeDefinition@}
 
 @d Imports of the GLSL generator
-@{import functools
+@{import collections
+import functools
 import re
 import textwrap@}
 

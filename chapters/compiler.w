@@ -118,12 +118,12 @@ section~\ref{sec:following}.
 @<Imports of the compilation module@>
 
 
-def compile_scene(scene, origin=None):
+def compile_scene(scene, origin=None, bounds=True):
     """Compile a scene's graph into GLSL, values, records and a numpy evaluator.
 
     The GLSL map takes points relative to origin, a point of world space; by default
-    the camera's position."""
-    return Topology.of(scene.graph).bind(scene.graph, origin)
+    the camera's position. With bounds False its unions evaluate every input."""
+    return Topology.of(scene.graph, bounds).bind(scene.graph, origin)
 
 
 @<Follow a scene and say what each change needs@>@| compile_scene @}
@@ -165,6 +165,9 @@ again (section~\ref{sec:following}).
 @<Plan which nodes work relative to the origin@>
 
 
+@<Find the inputs that a union may skip@>
+
+
 @<Read a node's values for its numpy form@>
 
 
@@ -186,6 +189,7 @@ class Topology:
     root: str
     folds: tuple = ()
     unfoldings: tuple = ()
+    skips: tuple = ()
     glsl: str = ""
     source_map: tuple = ()
     key: str = ""
@@ -301,8 +305,9 @@ the camera; it may add slots and small functions of its own.
 
 @d Derive the topology of a graph
 @{@@classmethod
-def of(cls, graph):
-    """The topology of graph: what the output reaches and how it is laid out."""
+def of(cls, graph, bounds=True):
+    """The topology of graph: what the output reaches and how it is laid out; with
+    bounds, unions skip an input whose box is far (chapter on bounding volumes)."""
     nodes, records, functions, count, materials = [], [], {}, 0, 0
     for node_id in _reached(graph):
         definition = graph.node(node_id).definition
@@ -323,8 +328,9 @@ def of(cls, graph):
     shapes = [p.name for p in sink.definition.ports if p.type == "sdf"] if sink else []
     root = _called(graph, functions, sink.id, shapes[0]) if shapes else EMPTY
     folds, unfoldings, count = _fold(graph, nodes, sink, count)
+    skips, count = _skips(nodes, count) if bounds else ((), count)
     topology = cls(tuple(nodes), tuple(records), max(count, 1), sink and sink.id, root,
-                   folds, unfoldings)
+                   folds, unfoldings, skips)
     glsl, source_map = generate_glsl(topology)
     return dataclasses.replace(topology, glsl=glsl, source_map=source_map,
                                key=hashlib.sha256(glsl.encode()).hexdigest())@}
@@ -396,6 +402,9 @@ EMPTY = "qde_empty"
 
 
 @<Plan which combinators are evaluated together@>
+
+
+@<Write the distance to a box in GLSL@>
 
 
 @<Assemble the GLSL of a topology@>@| EMPTY @}
@@ -480,6 +489,8 @@ it belongs to; a helper's lines belong to the first node that uses it.
                 emit(substitute(text, names), reached.node_id)
     if topology.root == EMPTY or any(EMPTY in r.calls.values() for r in topology.nodes):
         emit(f"vec2 {EMPTY}(vec3 p) {{\n    return vec2(1e20, 0.0);\n}}", None)
+    if topology.skips:
+        emit(BOX_DISTANCE, None)
     leaving = {(u.caller, u.port): u.function for u in topology.unfoldings}
     plan = SharingPlan(topology, leaving)
     for reached in topology.nodes:
@@ -549,10 +560,15 @@ are two groups, and the shared part is evaluated once in each.
         self.entries = {self.nodes[f].node_id for f in entered if f in self.nodes}
         self.by_id = {r.node_id: r for r in topology.nodes}
         self.order = {r.node_id: index for index, r in enumerate(topology.nodes)}
+        self.skips = {skip.node_id: skip for skip in topology.skips}
 
     @<Find the combinators and inputs of a group@>
 
-    @<Write the straight-line evaluation of a group@>@| SharingPlan @}
+    @<Write the straight-line evaluation of a group@>
+
+    @<Write the lazy evaluation of a group that skips inputs@>
+
+    @<Evaluate a group's value, a skipped input in a branch@>@| SharingPlan @}
 
 @d Find the combinators and inputs of a group
 @{def group(self, entry):
@@ -575,6 +591,8 @@ are two groups, and the shared part is evaluated once in each.
     """The body of an entry's function: every input of its group once, then every
     combinator of the group once, then the entry's value."""
     members, outside = self.group(entry)
+    if any(node_id in self.skips for node_id in members):
+        return self.lazy_line(entry, members, outside)
     lines = [f"vec2 qde_i{index + 1} = {function}(p);"
              for index, function in enumerate(outside)]
     value = {function: f"qde_i{index + 1}" for index, function in enumerate(outside)}
@@ -989,7 +1007,8 @@ for fold in self.folds:
         moved[fold.node_id] = move
         parameters[fold.slot:fold.slot + 3] = 0.0 if fold.carries else move - frame
 for unfolding in self.unfoldings:
-    parameters[unfolding.slot:unfolding.slot + 3] = frames[unfolding.caller]@}
+    parameters[unfolding.slot:unfolding.slot + 3] = frames[unfolding.caller]
+@<Write the boxes of the skipped inputs into the parameters@>@}
 
 \section{The numpy evaluator}
 

@@ -74,6 +74,11 @@ Field & Meaning \\
   boxes of the shape inputs giving the corners of an axis-aligned box that
   holds the node's solid (section~\ref{sec:bounds}); without them the node
   is taken to reach everywhere. \\
+\texttt{skip} & Optional, for a node with two shape inputs that it calls at
+  its own point: a formula over the parameters giving the margin by which the
+  second input's value must exceed the first's for the node's value to be the
+  first input's; a compiled map skips the second input where its box is that
+  far (chapter~\ref{chap:bounds}). \\
 \texttt{derived} & Optional: values that the forms read, computed once per
   frame on the CPU from the parameters and the boxes of the shape inputs. \\
 \texttt{warnings} & Optional: conditions under which the node cannot keep
@@ -946,6 +951,7 @@ class NodeDefinition:
     distance: str = None
     lipschitz: Formula = None
     bounds: tuple = None
+    skip: Formula = None
     derived: tuple = ()
     warnings: tuple = ()
     record: str = None
@@ -998,8 +1004,8 @@ and both forms, and every other node may have none of them.
 def from_document(cls, document):
     """Check a definition document (a Located value) and build its definition."""
     document.only("id", "name", "category", "description", "inputs", "output",
-                  "distance", "lipschitz", "bounds", "derived", "warnings", "record",
-                  "glsl", "glsl_helpers", "numpy")
+                  "distance", "lipschitz", "bounds", "skip", "derived", "warnings",
+                  "record", "glsl", "glsl_helpers", "numpy")
     identifier = document.field("id").check(_identifier)
     output = document.field("output").choice(None, *PORT_TYPES)
     inputs = _check_inputs(document.field("inputs"), output)
@@ -1012,8 +1018,8 @@ def from_document(cls, document):
     if output == "sdf":
         fields.update(_check_forms(document, inputs, record))
     else:
-        for key in ("distance", "lipschitz", "bounds", "derived", "warnings", "glsl",
-                    "glsl_helpers", "numpy"):
+        for key in ("distance", "lipschitz", "bounds", "skip", "derived", "warnings",
+                    "glsl", "glsl_helpers", "numpy"):
             if document.field(key, None).value is not None:
                 document.field(key).fail(f"only a node whose output is 'sdf' "
                                          f"has a {key}")
@@ -1274,6 +1280,12 @@ def _check_derived(document, parameters, ports):
             document.field("bounds").fail("expected two formulas, the low and the high "
                                           "corner")
         bounds = tuple(_formula(c, inputs=names, expression=True) for c in corners)
+    skip = None
+    if document.field("skip", None).value is not None:
+        if len(ports) != 2:
+            document.field("skip").fail("only a node with two shape inputs can skip "
+                                        "its second")
+        skip = _formula(document.field("skip"), inputs=parameters, expression=True)
     derived = []
     for item in document.field("derived", []).items():
         item.only("name", "type", "formula")
@@ -1289,7 +1301,8 @@ def _check_derived(document, parameters, ports):
         item.only("when", "text")
         warnings.append((_formula(item.field("when"), inputs=names, expression=True),
                          item.field("text").text()))
-    return dict(bounds=bounds, derived=tuple(derived), warnings=tuple(warnings))@| Derived @}
+    return dict(bounds=bounds, skip=skip, derived=tuple(derived),
+                warnings=tuple(warnings))@| Derived @}
 
 \section{The library}
 

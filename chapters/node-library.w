@@ -354,6 +354,7 @@ that a cut shows the material it cuts into.
   "output": "sdf",
   "distance": "bound",
   "bounds": ["min(a_low, b_low)", "max(a_high, b_high)"],
+  "skip": "0.0",
   "glsl": [
     "vec2 first = a(p);",
     "vec2 second = b(p);",
@@ -454,6 +455,7 @@ in each form and emitted once per shader however many smooth nodes use it.
   "output": "sdf",
   "distance": "bound",
   "bounds": ["min(a_low, b_low) - 0.25 * k", "max(a_high, b_high) + 0.25 * k"],
+  "skip": "k",
   "glsl_helpers": [
     {"name": "smin", "glsl": [
       "float smin(float x, float y, float k) {",

@@ -335,7 +335,10 @@ is a list of three parts; \texttt{\_minus} subtracts two of them part by
 part, in double precision where both are numbers, as binding does.  Only
 the live slots are kept; the others are in the constant array already.
 A derived value (section~\ref{sec:bounds}) is read from a variable of the
-setup, which the next section computes.
+setup, which the next section computes.  The box of an input that a union may skip
+(chapter~\ref{chap:bounds}) is, where it changes with time, the box of all
+space, which never skips: the export gives up that saving for animated
+boxes rather than compute them per frame in the shader.
 
 @d Write the live slots as expressions of time
 @{def live_slots(self):
@@ -361,6 +364,8 @@ setup, which the next section computes.
                                    fold.slot))
     for unfolding in self.topology.unfoldings:
         slots.update(enumerate(frames[unfolding.caller], unfolding.slot))
+    for skip in self.topology.skips:
+        slots.update(enumerate([-1e20] * 3 + [1e20] * 3 + [0.0], skip.slot))
     return {slot: slots[slot] for slot in self.compiled.live}
 
 def lipschitz(self, reached, node):

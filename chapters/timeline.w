@@ -581,6 +581,7 @@ that keeps the live slots as uniforms serves the whole film.
     for unfolding in self.unfoldings:
         if frames[unfolding.caller]:
             live.update(range(unfolding.slot, unfolding.slot + 3))
+    @<Mark the boxes of skipped inputs live where they change@>
     return tuple(sorted(live))@| live_slots @}
 
 The editor binds its scene at the playhead.  Its compiler keeps the time

@@ -11,7 +11,10 @@ from qde.render import Renderer, ShaderError, headless_context, render_reference
 from qde.compiler import SceneCompiler, compile_scene
 from qde.model import NodeLibrary, load_project
 
-PROJECTS = sorted((Path(__file__).resolve().parent.parent / "build" / "qde" / "projects").glob("*.json"))
+# The city (chapter "Bounding volumes") is too large a program to compile twice more here;
+# its own tests compare it with and without bounds.
+PROJECTS = sorted(path for path in (Path(__file__).resolve().parent.parent / "build" / "qde"
+                                    / "projects").glob("*.json") if path.name != "city.json")
 BUNDLED = [(path, scene.name) for path in PROJECTS for scene in load_project(path).scenes]
 WIDTH, HEIGHT = 160, 90
 
