@@ -37,6 +37,7 @@
 \InputIfFileExists{chapters/bib-intro.tex}{}{}
 \InputIfFileExists{chapters/bib-model.tex}{}{}
 \InputIfFileExists{chapters/bib-render.tex}{}{}
+\InputIfFileExists{chapters/bib-bounds.tex}{}{}
 \InputIfFileExists{chapters/bib-speed.tex}{}{}
 \InputIfFileExists{chapters/bib-hard.tex}{}{}
 \InputIfFileExists{chapters/bib-testing.tex}{}{}

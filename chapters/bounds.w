@@ -173,7 +173,10 @@ with the box's centre and half-size, so that a box that reaches $\pm10^{20}$
 along an axis loses nothing to rounding in float32.
 
 @d Write the distance to a box in GLSL
-@{BOX_DISTANCE = """float qde_box_distance(vec3 p, vec3 low, vec3 high) {
+@{BOX_DISTANCE = """#ifndef QDE_VOTE
+#define qde_any(x) (x)
+#endif
+float qde_box_distance(vec3 p, vec3 low, vec3 high) {
     vec3 d = max(low - p, p - high);
     return length(max(d, 0.0)) + min(max(d.x, max(d.y, d.z)), 0.0);
 }"""@| BOX_DISTANCE @}
@@ -209,10 +212,26 @@ deep.
 
 A step evaluates one value into a list of lines.  An input from outside the
 group is one call; a node of the group first evaluates its inputs, then
-calls its value function.  A skipping node opens the branch of the table of
-section~\ref{sec:skip} after its first input: the box distance, the test,
-and in the other arm the second input, whose value enters the node as
-$\max(b, B)$.
+calls its value function.  A skipping node opens a branch after its first
+input: its value starts as the first input's, and the second input is
+evaluated, entering the node as $\max(b, B)$, only where the test of
+section~\ref{sec:skip} fails.
+
+A processor does not run one pixel at a time.  A GPU runs a group of
+pixels in lockstep, and llvmpipe runs eight in the lanes of one vector
+register; a branch whose condition differs between the lanes of a group is
+run by all of them, with the results of the lanes that did not want it
+masked out.  llvmpipe goes further: it runs both arms of every branch whose
+condition it cannot prove to be the same in all lanes, so a plain
+\texttt{if} saves nothing there.  The test is therefore asked of the whole
+group, \texttt{anyInvocationARB} of the extension
+\texttt{GL\_ARB\_shader\_group\_vote} \cite{arb-group-vote}: the group
+skips the input when none of its pixels needs it, and otherwise all of them
+evaluate it.  That is exact as well, since for a pixel that could have
+skipped, $\operatorname{op}(a, b') = a$ by the table.  A condition that is
+the same in every lane is one that llvmpipe can branch on.  Where the
+driver lacks the extension (the Shadertoy export, written for WebGL), the
+vote is the pixel's own test.
 
 @d Evaluate a group's value, a skipped input in a branch
 @{def _value_steps(self, function, lines, state):
@@ -248,11 +267,10 @@ def _skip_steps(self, node_id, inputs, lines, state):
                  for c in (0, 1))
 
     def open_branch():
-        lines.extend([f"vec2 {mine};",
+        lines.extend([f"vec2 {mine} = {first};",
                       f"float {distance} = qde_box_distance(p, vec3({low}),",
                       f"                                    vec3({high}));",
-                      f"if ({distance} - qde_params[{slot + 6}] > {first}.x) {{",
-                      f"    {mine} = {first};", "} else {"])
+                      f"if (qde_any({distance} - qde_params[{slot + 6}] <= {first}.x)) {{"])
         return [self._value_steps(inputs[1], inner, state), close_branch]
 
     def close_branch():
@@ -511,20 +529,22 @@ is what this chapter says.
 
 @<Test the city@>@}
 
-The scenes are compiled once per module; the city is the largest
-program of the test suite, so it is traced small.
+The scenes are compiled once per module.  The whole city is a program that
+takes minutes to build on llvmpipe (section~\ref{sec:bounds-bench}), too long
+for every run of the tests, so the GPU's tests take its first row of
+blocks, a hundred primitives with a park, the lamps and the ground.
 
 @d Compile the three scenes with bounds and without
 @{PROJECTS = Path(qde.__file__).parent / "projects"
 SCENES = {"demo": ("demo.json", "Main"), "board": ("many.json", None),
-          "city": ("city.json", None)}
-SIZES = {"demo": (160, 90), "board": (160, 90), "city": (96, 54)}
+          "city": (None, None)}
+SIZES = {"demo": (160, 90), "board": (160, 90), "city": (128, 72)}
 
 
 @@functools.lru_cache(maxsize=None)
 def compiled(name, bounds):
     path, scene = SCENES[name]
-    scenes = load_project(PROJECTS / path).scenes
+    scenes = (load_project(PROJECTS / path) if path else city_project(rows=1)).scenes
     return compile_scene(scenes.find(scene) if scene else scenes.root, bounds=bounds)
 
 
@@ -741,7 +761,65 @@ def evaluations(measurement):
                 f"{{{fps[name, True] / fps[name, False]:.2f}}}" for name, *_ in CASES]
     commands.append(f"\\newcommand{{\\boundsCityFps}}{{{fps['city', True]:.1f}}}")
     write_file(OUTPUT.with_name("bounds_numbers.tex"), "\n".join(commands) + "\n")
-    print(f"wrote {OUTPUT}")@| write_tables @}
+    write_file(OUTPUT.with_name("bounds_table.tex"), table_rows(rows, results))
+    print(f"wrote {OUTPUT}")
+
+
+def table_rows(rows, results):
+    """The rows of the chapter's table: scene, size, primitives, and for each way
+    the frame rate and the evaluations per pixel, then the ratio of the rates."""
+    found = {(row[0], row[3]): (row, result) for row, result in zip(rows, results)}
+    lines = []
+    for name, width, height in CASES:
+        (_, _, _, _, primitives), plain = found[name, False]
+        bounded = found[name, True][1]
+        lines.append(f"{name} & ${width}\\times{height}$ & {primitives} & "
+                     f"{plain.fps_median:.2f} & {evaluations(plain):.1f} & "
+                     f"{bounded.fps_median:.2f} & {evaluations(bounded):.1f} & "
+                     f"{bounded.fps_median / plain.fps_median:.2f} \\\\")
+    return "\n".join(lines) + "\n"@| write_tables table_rows @}
+
+\input{bench/bounds_numbers.tex}
+
+\begin{table}[t]
+\centering
+\begin{tabular}{@@{}lrrrrrrr@@{}}
+\toprule
+& & & \multicolumn{2}{c}{without bounds} & \multicolumn{2}{c}{with bounds} & \\
+Scene & Size & Primitives & fps & evaluations & fps & evaluations & ratio \\
+\midrule
+\input{bench/bounds_table.tex}
+\bottomrule
+\end{tabular}
+\caption{Frame rates (medians of interleaved rounds) and map evaluations per
+pixel with bounding volumes and without, constant parameters, on the
+machine of the render benchmark; the ratio is that of the frame rates.}
+\label{tab:bounds}
+\end{table}
+
+\begin{figure}[t]
+\centering
+\includegraphics[width=0.62\textwidth]{figures/bounds.pdf}
+\caption{Frame rate against the number of primitives: the city's first 1, 2
+and 4 rows of blocks and the whole city, at $320\times180$, with bounding
+volumes and without.}
+\label{fig:bounds}
+\end{figure}
+
+Table~\ref{tab:bounds} gives the measurements.  With bounds the city runs
+at \boundsCityRatio{} times its frame rate without them
+(\boundsCityFps{} frames per second), the board at \boundsBoardRatio{} and
+the demo at \boundsDemoRatio{} times.  The evaluations per pixel are the
+same: the tracer takes the same steps, and the saving is inside each
+evaluation.  The board gains little because it is a chain: its 64 pieces
+hang one below the other from a chain of unions, each union's second input
+one piece, too small to skip (section~\ref{sec:skip-compiler}); a compiler
+that regrouped such a chain into a balanced tree, which the union's
+associativity permits, would give it the city's hierarchy, and is left for
+later.  Figure~\ref{fig:bounds} shows how the saving grows with the size of
+the city: without bounds the frame rate falls as the number of primitives
+grows, with them much more slowly, since a pixel evaluates the blocks near
+its rays and the boxes of the others.
 
 The figure reads the cities' table and draws the frame rate against the
 number of primitives, with bounds and without.

@@ -339,14 +339,25 @@ links them. It is the function whose cost the compile benchmark reports as
 \texttt{gl\_compile\_ms}: everything from the assembled text to a linked
 program. (llvmpipe generates the machine code of a shader lazily, at its
 first draw; the renderer's first frame after a new program pays for that.)
+Every program enables the vote of \texttt{GL\_ARB\_shader\_group\_vote}
+where the driver has it: a bounded map (chapter~\ref{chap:bounds}) asks
+whether any pixel of a group of pixels run together needs a sub-graph.
 
 @d Build a program from a prelude, a compiled map and a body
-@{def build_program(prelude, map_glsl, source_map, body):
+@{VOTE = """#extension GL_ARB_shader_group_vote : enable
+#ifdef GL_ARB_shader_group_vote
+#define QDE_VOTE
+#define qde_any(x) anyInvocationARB(x)
+#endif
+"""
+
+
+def build_program(prelude, map_glsl, source_map, body):
     """Compile and link the full-screen program `prelude + map_glsl + body`.
 
     Raises ShaderError naming the node (via the compiler's source_map) whose GLSL the
     first error lies in; no GL object is left behind when it does."""
-    head = "#version 330 core\n" + prelude + "\n"
+    head = "#version 330 core\n" + VOTE + prelude + "\n"
     first_map_line = head.count("\n") + 1
     map_text = map_glsl if map_glsl.endswith("\n") else map_glsl + "\n"
     source = head + map_text + body
@@ -354,7 +365,7 @@ first draw; the renderer's first frame after a new program pays for that.)
     def fail(log):
         return _shader_error(log, first_map_line, map_text.count("\n"), source_map)
     @<Compile the two shaders and link them@>
-    return ShaderProgram(program, re.findall(r"\buniform\s+\w+\s+(\w+)", source))@| build_program @}
+    return ShaderProgram(program, re.findall(r"\buniform\s+\w+\s+(\w+)", source))@| VOTE build_program @}
 
 Shader and program objects are deleted on every path out, so a broken map
 leaves nothing behind; the linked program keeps its compiled shaders alive
