@@ -71,7 +71,8 @@ THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor
 	$(BUILD)/figures/curves.pdf $(BUILD)/bench/player.csv $(BUILD)/figures/contact.png \
 	$(BUILD)/figures/tracing.pdf $(BUILD)/figures/cells.pdf \
 	$(BUILD)/bench/post.csv $(BUILD)/figures/post.png \
-	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv
+	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv \
+	$(BUILD)/bench/bounds.csv $(BUILD)/figures/bounds.pdf
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle scenes $(THESIS_INPUTS)
@@ -122,7 +123,7 @@ $(BUILD)/animation-editor.png: $(PACKAGE_FILES)
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
 BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.speed_error \
 	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark qde.bench.post \
-	qde.bench.shadertoy
+	qde.bench.shadertoy qde.bench.bounds
 
 bench: setup tangle scenes
 	@mkdir -p $(BUILD)/bench
@@ -161,6 +162,11 @@ $(BUILD)/figures/post.png: $(PACKAGE_FILES)
 $(BUILD)/figures/shadertoy.tex: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/figures
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.shadertoy_listing $@
+
+# The chapter on bounding volumes plots the frame rates that its benchmark measured.
+$(BUILD)/figures/bounds.pdf: $(BUILD)/bench/bounds.csv
+	@mkdir -p $(BUILD)/figures
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.bounds_figure $@
 
 $(BUILD)/bench/%.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench

@@ -137,7 +137,8 @@ from qde.compiler.topology import Topology
 from qde.foundation import Signal@}
 
 @d Imports of the topology module
-@{import dataclasses
+@{import collections
+import dataclasses
 import hashlib
 from dataclasses import dataclass
 

@@ -100,8 +100,9 @@ on a processor that runs pixels in lockstep a branch costs where
 neighbouring pixels disagree.  Skipping one primitive saves about what the
 test costs; the compiler therefore skips only an input whose sub-graph
 holds at least \texttt{SKIPPED\_PRIMITIVES} $= 2$ primitives (counted with
-repetition where the sub-graph shares nodes), which is also a property of
-the shape alone.  Each such node gets seven slots at the end of
+repetition where the sub-graph shares nodes) and that no other node calls:
+a shared input is evaluated for its other caller anyway
+(section~\ref{sec:sharing}).  Both are properties of the shape alone.  Each such node gets seven slots at the end of
 \texttt{qde\_params}: the box of its second input and the margin.
 \texttt{compile\_scene(scene, bounds=False)} makes none, and then the map
 is exactly the one of the previous chapters.
@@ -125,14 +126,16 @@ SKIPPED_PRIMITIVES = 2
 def _skips(nodes, count):
     """The skips of the reached nodes that may skip an input; the next free slot."""
     skips, primitives = [], {EMPTY: 0}
+    callers = collections.Counter(f for r in nodes for f in r.calls.values())
     for r in nodes:
         primitives[r.function] = (not r.calls) + sum(primitives[f]
                                                      for f in r.calls.values())
         if r.definition.skip is None or moved_point(r.definition) != "":
             continue
         port = r.definition.ports[1].name
-        if primitives[r.calls[port]] >= SKIPPED_PRIMITIVES:
-            skips.append(Skip(r.node_id, port, r.calls[port], count))
+        callee = r.calls[port]
+        if primitives[callee] >= SKIPPED_PRIMITIVES and callers[callee] == 1:
+            skips.append(Skip(r.node_id, port, callee, count))
             count += 7
     return tuple(skips), count@| Skip SKIPPED_PRIMITIVES @}
 
@@ -437,7 +440,7 @@ def city_project(library=None, rows=BLOCKS):
     city = CityBuilder(project.library, project.scenes.root.graph)
     random = Random(SEED)
     span = BLOCKS * BLOCK + (BLOCKS - 1) * STREET
-    rows = []
+    made = []
     for row in range(rows):
         parts = {kind: [] for kind in LOOKS}
         z = row * (BLOCK + STREET) - span / 2
@@ -448,7 +451,7 @@ def city_project(library=None, rows=BLOCKS):
         looks = [city.coloured(parts[kind], [min(1.0, c + tint * (kind == "body"))
                                              for c in colour], specular, shininess)
                  for kind, (colour, specular, shininess) in LOOKS.items()]
-        rows.append(city.balanced([look for look in looks if look]))
+        made.append(city.balanced([look for look in looks if look]))
     lamp = city.node("union", [city.placed("cylinder", (0.0, 0.5, 0.0), radius=0.04,
                                            half_height=0.5),
                                city.placed("sphere", (0.0, 1.05, 0.0), radius=0.09)])
@@ -459,7 +462,7 @@ def city_project(library=None, rows=BLOCKS):
                       shininess=48.0)
     ground = city.node("material", [city.node("plane")], colour=[0.22, 0.22, 0.24],
                        specular=0.1, shininess=8.0)
-    shape = city.node("union", [ground, city.balanced(rows + [lamps])])
+    shape = city.node("union", [ground, city.balanced(made + [lamps])])
     @<Place the camera and the lights of the city@>
     return project
 
