@@ -99,7 +99,7 @@ A skip is not free: the box distance costs about as much as a box, and
 on a processor that runs pixels in lockstep a branch costs where
 neighbouring pixels disagree.  Skipping one primitive saves about what the
 test costs; the compiler therefore skips only an input whose sub-graph
-holds at least \texttt{SKIPPED\_PRIMITIVES} $= 2$ primitives (counted with
+holds at least \texttt{SKIPPED\_PRIMITIVES} $= 8$ primitives (counted with
 repetition where the sub-graph shares nodes) and that no other node calls:
 a shared input is evaluated for its other caller anyway
 (section~\ref{sec:sharing}).  Both are properties of the shape alone.  Each such node gets seven slots at the end of
@@ -120,7 +120,7 @@ class Skip:
     slot: int
 
 
-SKIPPED_PRIMITIVES = 2
+SKIPPED_PRIMITIVES = 8
 
 
 def _skips(nodes, count):
@@ -500,7 +500,7 @@ for light in (sun, sky):
 \label{sec:bounds-tests}
 
 The tests hold the bounded map to what section~\ref{sec:skip} claims, on
-the demo, the board and the city, each compiled with bounds and without.
+the board and the city, each compiled with bounds and without.
 On points sampled in and around each scene's box, on the GPU: the bounded
 map is never below the unbounded one, it has the same sign, it equals it
 wherever the unbounded map is at most $0$, and no pair of samples shows a
@@ -532,7 +532,9 @@ is what this chapter says.
 
 @<Test the city@>@}
 
-The scenes are compiled once per module.  The whole city is a program that
+The scenes are compiled once per module.  The demo has no union whose
+second input holds eight primitives, so its bounded map is its unbounded
+one; the GPU's tests take the board and the city.  The whole city is a program that
 takes minutes to build on llvmpipe (section~\ref{sec:bounds-bench}), too long
 for every run of the tests, so the GPU's tests take its first row of
 blocks, a hundred primitives with a park, the lamps and the ground.
@@ -541,7 +543,8 @@ blocks, a hundred primitives with a park, the lamps and the ground.
 @{PROJECTS = Path(qde.__file__).parent / "projects"
 SCENES = {"demo": ("demo.json", "Main"), "board": ("many.json", None),
           "city": (None, None)}
-SIZES = {"demo": (160, 90), "board": (160, 90), "city": (128, 72)}
+SIZES = {"board": (160, 90), "city": (128, 72)}
+SKIPPING = list(SIZES)
 
 
 @@functools.lru_cache(maxsize=None)
@@ -561,7 +564,11 @@ def samples(scene, count=20000, seed=5):
     return points, points + random.uniform(-0.05, 0.05, (count, 3))@}
 
 @d Test the bounded map on sampled points
-@{@@pytest.mark.parametrize("name", list(SCENES))
+@{def test_the_demo_has_no_input_large_enough_to_skip():
+    assert compiled("demo", True).glsl == compiled("demo", False).glsl
+
+
+@@pytest.mark.parametrize("name", SKIPPING)
 def test_the_bounded_map_is_a_tighter_bound_of_the_same_sign(name):
     headless_context()
     plain, bounded = compiled(name, False), compiled(name, True)
@@ -579,7 +586,7 @@ def test_the_bounded_map_is_a_tighter_bound_of_the_same_sign(name):
     assert quotient[1].max() <= max(1.0, quotient[0].max()) + 1e-2@}
 
 @d Test that bounds keep the picture
-@{@@pytest.mark.parametrize("name", list(SCENES))
+@{@@pytest.mark.parametrize("name", SKIPPING)
 def test_bounds_keep_the_hit_mask_and_the_colours(name):
     headless_context()
     width, height = SIZES[name]
@@ -596,20 +603,27 @@ def test_bounds_keep_the_hit_mask_and_the_colours(name):
     assert plain.hit.mean() > 0.3@}
 
 A small scene shows the parts: a sphere at the origin and, as the second
-input of a union, a pair of spheres that a translation moves along $x$ from
-$4$ to $8$ over two seconds.
+input of a union, a row of eight spheres that a translation moves along $x$
+from $4$ to $8$ over two seconds.
 
 @d Test the parts of the bounds
 @{def far_pair(library):
-    """A union of a sphere and an animated translation of two spheres."""
+    """A union of a sphere and an animated translation of a row of eight spheres."""
     graph = NodeGraph()
     near = graph.add_node(library["sphere"]).id
-    pair = graph.add_node(library["union"]).id
-    for x in (-0.5, 0.5):
-        moved = graph.add_node(library["translate"], {"offset": [x, 0.0, 0.0]}).id
+    pair = None
+    for k in range(8):
+        moved = graph.add_node(library["translate"],
+                               {"offset": [-0.5 + k / 7.0, 0.0, 0.0]}).id
         ball = graph.add_node(library["sphere"], {"radius": 0.4}).id
         graph.connect(ball, moved, "shape")
-        graph.connect(moved, pair, "a" if x < 0 else "b")
+        if pair is None:
+            pair = moved
+            continue
+        joined = graph.add_node(library["union"]).id
+        graph.connect(pair, joined, "a")
+        graph.connect(moved, joined, "b")
+        pair = joined
     away = graph.add_node(library["translate"], {"offset": [4.0, 0.0, 0.0]}).id
     graph.set_curve(away, "offset", 0, Curve((Key(0.0, 4.0, "linear"),
                                               Key(2.0, 8.0, "linear"))))
@@ -624,9 +638,9 @@ $4$ to $8$ over two seconds.
 def test_without_bounds_the_map_skips_nothing_and_with_them_the_box_follows_time():
     library = NodeLibrary.load()
     graph, top = far_pair(library)
-    assert not Topology.of(graph, bounds=False).skips
-    assert "qde_box_distance" not in Topology.of(graph, bounds=False).glsl
-    topology = Topology.of(graph)
+    assert not Topology.of(graph).skips
+    assert "qde_box_distance" not in Topology.of(graph).glsl
+    topology = Topology.of(graph, bounds=True)
     (skip,) = topology.skips
     assert skip.node_id == top and skip.port == "b"
     for time, x in ((0.0, 4.0), (1.0, 6.0)):
@@ -687,7 +701,7 @@ Writes build/bench/bounds.csv, bounds_sizes.csv and bounds_numbers.tex."""
 @<Imports of the benchmark of bounding volumes@>
 
 CASES = (("demo", 640, 360), ("board", 640, 360), ("city", 320, 180))
-CITY_ROWS = (1, 2, 4)
+CITY_ROWS = (1, 2, 3)
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "bounds.csv"
 
 

@@ -118,11 +118,12 @@ section~\ref{sec:following}.
 @<Imports of the compilation module@>
 
 
-def compile_scene(scene, origin=None, bounds=True):
+def compile_scene(scene, origin=None, bounds=False):
     """Compile a scene's graph into GLSL, values, records and a numpy evaluator.
 
     The GLSL map takes points relative to origin, a point of world space; by default
-    the camera's position. With bounds False its unions evaluate every input."""
+    the camera's position. With bounds, its unions skip inputs whose boxes are far
+    (chapter on bounding volumes; it does not pay on llvmpipe)."""
     return Topology.of(scene.graph, bounds).bind(scene.graph, origin)
 
 
@@ -305,7 +306,7 @@ the camera; it may add slots and small functions of its own.
 
 @d Derive the topology of a graph
 @{@@classmethod
-def of(cls, graph, bounds=True):
+def of(cls, graph, bounds=False):
     """The topology of graph: what the output reaches and how it is laid out; with
     bounds, unions skip an input whose box is far (chapter on bounding volumes)."""
     nodes, records, functions, count, materials = [], [], {}, 0, 0
