@@ -95,17 +95,20 @@ occlusion rays ask the same map and so skip the same sub-graphs.
 Which unions may skip is topology: a reached node whose definition has a
 margin and which passes its point on unchanged (a combinator,
 section~\ref{sec:sharing}), with something connected to its second input.
-A skip is not free: the box distance costs about as much as a box, and
-on a processor that runs pixels in lockstep a branch costs where
-neighbouring pixels disagree.  Skipping one primitive saves about what the
-test costs; the compiler therefore skips only an input whose sub-graph
-holds at least \texttt{SKIPPED\_PRIMITIVES} $= 8$ primitives (counted with
-repetition where the sub-graph shares nodes) and that no other node calls:
-a shared input is evaluated for its other caller anyway
-(section~\ref{sec:sharing}).  Both are properties of the shape alone.  Each such node gets seven slots at the end of
-\texttt{qde\_params}: the box of its second input and the margin.
-\texttt{compile\_scene(scene, bounds=False)} makes none, and then the map
-is exactly the one of the previous chapters.
+A skip is not free: the box distance costs about as much as a box, a
+branch costs where neighbouring pixels disagree, and every branch makes
+the program larger and slower to compile.  Skipping one primitive saves
+about what the test costs; the compiler therefore skips only an input whose
+sub-graph holds at least \texttt{SKIPPED\_PRIMITIVES} $= 8$ primitives
+(counted with repetition where the sub-graph shares nodes) and that no other
+node calls: a shared input is evaluated for its other caller anyway
+(section~\ref{sec:sharing}).  Both are properties of the shape alone.  Each
+such node gets seven slots at the end of \texttt{qde\_params}: the box of
+its second input and the margin.  Bounds are asked for:
+\texttt{compile\_scene(scene, bounds=True)}.  By default, and with
+\texttt{bounds=False}, the compiler makes no skips, and the map is exactly
+the one of the previous chapters; section~\ref{sec:bounds-bench} says why
+the default is off.
 
 @d Find the inputs that a union may skip
 @{@@dataclass(frozen=True)
@@ -224,17 +227,19 @@ A processor does not run one pixel at a time.  A GPU runs a group of
 pixels in lockstep, and llvmpipe runs eight in the lanes of one vector
 register; a branch whose condition differs between the lanes of a group is
 run by all of them, with the results of the lanes that did not want it
-masked out.  llvmpipe goes further: it runs both arms of every branch whose
-condition it cannot prove to be the same in all lanes, so a plain
-\texttt{if} saves nothing there.  The test is therefore asked of the whole
-group, \texttt{anyInvocationARB} of the extension
+masked out.  The test is therefore asked of the whole group,
+\texttt{anyInvocationARB} of the extension
 \texttt{GL\_ARB\_shader\_group\_vote} \cite{arb-group-vote}: the group
 skips the input when none of its pixels needs it, and otherwise all of them
 evaluate it.  That is exact as well, since for a pixel that could have
-skipped, $\operatorname{op}(a, b') = a$ by the table.  A condition that is
-the same in every lane is one that llvmpipe can branch on.  Where the
-driver lacks the extension (the Shadertoy export, written for WebGL), the
-vote is the pixel's own test.
+skipped, $\operatorname{op}(a, b') = a$ by the table.  On a GPU the vote
+makes the branch the same for the whole group, so that the group jumps over
+the sub-graph.  llvmpipe, as section~\ref{sec:bounds-bench} measures, does
+not: it runs the arm of a conditional with its lanes masked, also when no
+lane is active, and only its loops end early when all their lanes are done,
+so on llvmpipe a skip saves nothing and costs its test and the masking.
+Where the driver lacks the extension (the Shadertoy export, written for
+WebGL), the vote is the pixel's own test.
 
 @d Evaluate a group's value, a skipped input in a branch
 @{def _value_steps(self, function, lines, state):
@@ -689,7 +694,7 @@ the median frame rate it gives the map evaluations per pixel: primary steps
 plus shadow steps, plus, for a pixel that hits, 4 for the normal and 5 for
 the ambient occlusion.  That count is nearly the same with and without
 bounds, since the tracer takes the same steps; what bounds change is the
-cost of one evaluation.  The figure measures cities of 1, 2, 4 and all 6
+cost of one evaluation.  The figure measures cities of 1, 2, 3 and all 6
 rows of blocks in the same way, at $320\times180$.
 
 @o qde/bench/bounds.py
@@ -818,25 +823,41 @@ machine of the render benchmark; the ratio is that of the frame rates.}
 \centering
 \includegraphics[width=0.62\textwidth]{figures/bounds.pdf}
 \caption{Frame rate against the number of primitives: the city's first 1, 2
-and 4 rows of blocks and the whole city, at $320\times180$, with bounding
+and 3 rows of blocks and the whole city, at $320\times180$, with bounding
 volumes and without.}
 \label{fig:bounds}
 \end{figure}
 
-Table~\ref{tab:bounds} gives the measurements.  With bounds the city runs
-at \boundsCityRatio{} times its frame rate without them
-(\boundsCityFps{} frames per second), the board at \boundsBoardRatio{} and
-the demo at \boundsDemoRatio{} times.  The evaluations per pixel are the
-same: the tracer takes the same steps, and the saving is inside each
-evaluation.  The board gains little because it is a chain: its 64 pieces
-hang one below the other from a chain of unions, each union's second input
-one piece, too small to skip (section~\ref{sec:skip-compiler}); a compiler
-that regrouped such a chain into a balanced tree, which the union's
-associativity permits, would give it the city's hierarchy, and is left for
-later.  Figure~\ref{fig:bounds} shows how the saving grows with the size of
-the city: without bounds the frame rate falls as the number of primitives
-grows, with them much more slowly, since a pixel evaluates the blocks near
-its rays and the boxes of the others.
+Table~\ref{tab:bounds} gives the measurements, and they are a negative
+result.  With bounds the city runs at \boundsCityRatio{} times its frame
+rate without them (\boundsCityFps{} frames per second), the board at
+\boundsBoardRatio{} times; the demo, which has no input large enough to
+skip, compiles to the same program both ways, and its ratio of
+\boundsDemoRatio{} is the noise of the machine.  The evaluations per pixel
+are the same both ways, as section~\ref{sec:skip} says they must be: the
+tracer takes the same steps.  What should have changed is the cost of one
+evaluation, and on llvmpipe it grows: the box tests and the masked branches
+are added, and nothing is taken away, because llvmpipe runs a conditional's
+arm whether or not any lane needs it (section~\ref{sec:skip-compiler}).
+Figure~\ref{fig:bounds} shows the same for cities of growing size: both
+curves fall with the number of primitives, the bounded one below the other.
+The same was seen, while this chapter was written and not by the
+benchmark, with the plain per-pixel \texttt{if} before the vote was added,
+and with a threshold of two primitives instead of eight, which made the
+loss larger and the programs slower to compile.
+
+So bounds are off by default.  The mechanism is kept, because it is exact
+(its tests hold), because on a GPU, whose groups of pixels branch as one,
+the skipped work is not run at all, and because the same boxes would serve
+a form of skipping that llvmpipe can run, a loop whose iterations visit
+only the sub-graphs near the point; none of this was measured here, for
+want of a GPU, and the thesis claims no speed-up from it.  The board gains
+nothing for another reason as well: it is a chain, its 64 pieces hang one
+below the other from a chain of unions, each union's second input one
+piece, too small to skip; regrouping such a chain into a balanced tree,
+which the union's associativity permits, is left for later.  The city's
+program is large, and the driver takes minutes to compile it on llvmpipe,
+with bounds or without; that is a matter for the compile time.
 
 The figure reads the cities' table and draws the frame rate against the
 number of primitives, with bounds and without.
