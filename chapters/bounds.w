@@ -262,9 +262,13 @@ WebGL), the vote is the pixel's own test.
         call = f"{_value_function(reached)}({', '.join(names[f] for f in inputs)})"
         return [self._value_steps(f, lines, state) for f in inputs] + [
             lambda: lines.append(f"vec2 {names[function]} = {call};") or []]
-    return step
+    return step@}
 
-def _skip_steps(self, node_id, inputs, lines, state):
+The branch is opened after the first input's lines and closed when the
+second input's lines, which go into a list of their own, are complete.
+
+@d Open and close the branch of a skipped input
+@{def _skip_steps(self, node_id, inputs, lines, state):
     """The steps of a node that skips its second input where that input's box is
     farther than its first input's value plus the margin."""
     names, slot = state[0], self.skips[node_id].slot
@@ -278,7 +282,8 @@ def _skip_steps(self, node_id, inputs, lines, state):
         lines.extend([f"vec2 {mine} = {first};",
                       f"float {distance} = qde_box_distance(p, vec3({low}),",
                       f"                                    vec3({high}));",
-                      f"if (qde_any({distance} - qde_params[{slot + 6}] <= {first}.x)) {{"])
+                      f"if (qde_any({distance} - qde_params[{slot + 6}]"
+                      f" <= {first}.x)) {{"])
         return [self._value_steps(inputs[1], inner, state), close_branch]
 
     def close_branch():
@@ -332,7 +337,10 @@ PARKS = {(1, 4), (2, 1), (3, 3), (4, 0), (5, 4), (0, 2), (4, 5)}
 @<Make the buildings and trees of a block@>
 
 
-@<Write the city where it changes@>@| BLOCKS BLOCK STREET SEED PARKS @}
+@<Write the city where it changes@>
+
+
+@<Write the city file only when its text changes@>@| BLOCKS BLOCK STREET SEED PARKS @}
 
 A \texttt{CityBuilder} holds the graph and adds nodes with a shape input
 already connected; \texttt{balanced} joins a list of shapes by a tree of
@@ -386,41 +394,52 @@ on its roof.  A park's six trees stand on a jittered three by two grid.
     slab = city.placed("box", centre, half_size=[BLOCK / 2, 0.06, BLOCK / 2])
     parts["lawn" if park else "pavement"].append(slab)
     if park:
-        for i in range(6):
-            tx = x + 0.8 + (i % 3) * 1.2 + random.uniform(-0.25, 0.25)
-            tz = z + 1.0 + (i // 3) * 2.0 + random.uniform(-0.4, 0.4)
-            size = random.uniform(0.35, 0.55)
-            parts["trunk"].append(city.placed("cylinder", (tx, 0.12 + size, tz),
-                                              radius=0.07, half_height=size))
-            crown = city.node("smooth_union", [
-                city.placed("sphere", (tx, 0.3 + 2.2 * size, tz), radius=size),
-                city.placed("sphere", (tx + 0.15, 0.3 + 2.8 * size, tz),
-                            radius=0.7 * size)],
-                k=0.25)
-            parts["crown"].append(crown)
+        park_trees(city, random, x, z, parts)
         return
-    across, along = random.randint(2, 3), random.randint(2, 3)
-    cell = ((BLOCK - 0.4) / across, (BLOCK - 0.4) / along)
-    downtown = 1.0 - math.hypot(x + BLOCK / 2, z + BLOCK / 2) / (BLOCKS * BLOCK)
-    for i in range(across * along):
-        bx = x + 0.2 + (i % across + 0.5) * cell[0]
-        bz = z + 0.2 + (i // across + 0.5) * cell[1]
-        half = [cell[0] * random.uniform(0.3, 0.42), 0.0,
-                cell[1] * random.uniform(0.3, 0.42)]
-        half[1] = random.uniform(0.3, 0.8) + 2.6 * downtown * random.random()
-        top = 0.12 + 2 * half[1]
-        parts["body"].append(city.placed("box", (bx, 0.12 + half[1], bz),
-                                         half_size=half))
-        if half[1] > 0.8:
-            parts["roof"].append(city.placed("box", (bx, top + 0.03, bz), half_size=[
-                half[0] + 0.04, 0.03, half[2] + 0.04]))
-        if half[1] > 1.2 and random.random() < 0.4:
-            tier = [0.6 * half[0], 0.3 * half[1], 0.6 * half[2]]
-            parts["body"].append(city.placed("box", (bx, top + tier[1], bz),
-                                             half_size=tier))
-        elif random.random() < 0.5:
-            parts["roof"].append(city.placed("cylinder", (bx, top + 0.16, bz),
-                                             radius=0.12, half_height=0.12))@| block_pieces @}
+    @<Put up the buildings of a block@>
+
+
+def park_trees(city, random, x, z, parts):
+    """Add the trees of the park whose corner is (x, z) to the lists of parts."""
+    for i in range(6):
+        tx = x + 0.8 + (i % 3) * 1.2 + random.uniform(-0.25, 0.25)
+        tz = z + 1.0 + (i // 3) * 2.0 + random.uniform(-0.4, 0.4)
+        size = random.uniform(0.35, 0.55)
+        parts["trunk"].append(city.placed("cylinder", (tx, 0.12 + size, tz),
+                                          radius=0.07, half_height=size))
+        crown = city.node("smooth_union", [
+            city.placed("sphere", (tx, 0.3 + 2.2 * size, tz), radius=size),
+            city.placed("sphere", (tx + 0.15, 0.3 + 2.8 * size, tz),
+                        radius=0.7 * size)],
+            k=0.25)
+        parts["crown"].append(crown)@| block_pieces park_trees @}
+
+The buildings stand on a grid of two or three lots each way, taller near
+the centre of the city.
+
+@d Put up the buildings of a block
+@{across, along = random.randint(2, 3), random.randint(2, 3)
+cell = ((BLOCK - 0.4) / across, (BLOCK - 0.4) / along)
+downtown = 1.0 - math.hypot(x + BLOCK / 2, z + BLOCK / 2) / (BLOCKS * BLOCK)
+for i in range(across * along):
+    bx = x + 0.2 + (i % across + 0.5) * cell[0]
+    bz = z + 0.2 + (i // across + 0.5) * cell[1]
+    half = [cell[0] * random.uniform(0.3, 0.42), 0.0,
+            cell[1] * random.uniform(0.3, 0.42)]
+    half[1] = random.uniform(0.3, 0.8) + 2.6 * downtown * random.random()
+    top = 0.12 + 2 * half[1]
+    parts["body"].append(city.placed("box", (bx, 0.12 + half[1], bz),
+                                     half_size=half))
+    if half[1] > 0.8:
+        parts["roof"].append(city.placed("box", (bx, top + 0.03, bz), half_size=[
+            half[0] + 0.04, 0.03, half[2] + 0.04]))
+    if half[1] > 1.2 and random.random() < 0.4:
+        tier = [0.6 * half[0], 0.3 * half[1], 0.6 * half[2]]
+        parts["body"].append(city.placed("box", (bx, top + tier[1], bz),
+                                         half_size=tier))
+    elif random.random() < 0.5:
+        parts["roof"].append(city.placed("cylinder", (bx, top + 0.16, bz),
+                                         radius=0.12, half_height=0.12))@}
 
 The rows of blocks run along $z$, the blocks of a row along $x$, the grid
 centred on the world's origin.  Each part of a row has its material, the
@@ -457,22 +476,16 @@ def city_project(library=None, rows=BLOCKS):
                                              for c in colour], specular, shininess)
                  for kind, (colour, specular, shininess) in LOOKS.items()]
         made.append(city.balanced([look for look in looks if look]))
-    lamp = city.node("union", [city.placed("cylinder", (0.0, 0.5, 0.0), radius=0.04,
-                                           half_height=0.5),
-                               city.placed("sphere", (0.0, 1.05, 0.0), radius=0.09)])
-    lamp = city.node("translate", [lamp], offset=[STREET / 2 - 0.2, 0.0, 0.0])
-    lamps = city.node("limited_repetition", [lamp], spacing=[1.0, 1.0, 2.5],
-                      limit=[0.0, 0.0, 6.0])
-    lamps = city.node("material", [lamps], colour=[0.9, 0.85, 0.6], specular=0.6,
-                      shininess=48.0)
-    ground = city.node("material", [city.node("plane")], colour=[0.22, 0.22, 0.24],
-                       specular=0.1, shininess=8.0)
+    @<Stand lamps along the middle street and lay the ground@>
     shape = city.node("union", [ground, city.balanced(made + [lamps])])
     @<Place the camera and the lights of the city@>
-    return project
+    return project@| city_project LOOKS @}
 
+The module's command writes the file through \texttt{write\_file}, and
+only when the text it would write differs from what the file holds.
 
-def main(arguments):
+@d Write the city file only when its text changes
+@{def main(arguments):
     """Write the city to the path of arguments[0] unless the file holds it already."""
     path = Path(arguments[0])
     text = json.dumps(project_document(city_project()), indent=2) + "\n"
@@ -481,11 +494,26 @@ def main(arguments):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])@| city_project LOOKS @}
+    main(sys.argv[1:])@}
+
+A lamp is a pole and a bulb, repeated thirteen times along the east side
+of the middle street; the ground is a plane of asphalt.
+
+@d Stand lamps along the middle street and lay the ground
+@{lamp = city.node("union", [city.placed("cylinder", (0.0, 0.5, 0.0), radius=0.04,
+                                       half_height=0.5),
+                           city.placed("sphere", (0.0, 1.05, 0.0), radius=0.09)])
+lamp = city.node("translate", [lamp], offset=[STREET / 2 - 0.2, 0.0, 0.0])
+lamps = city.node("limited_repetition", [lamp], spacing=[1.0, 1.0, 2.5],
+                  limit=[0.0, 0.0, 6.0])
+lamps = city.node("material", [lamps], colour=[0.9, 0.85, 0.6], specular=0.6,
+                  shininess=48.0)
+ground = city.node("material", [city.node("plane")], colour=[0.22, 0.22, 0.24],
+                   specular=0.1, shininess=8.0)@}
 
 The camera looks down on the city from above one corner, low enough for the
-streets to run into the distance; the sun stands high in the south-west and
-a blue sky light fills the shadows.
+streets to run into the distance; a sun shines from high above and
+behind the city, and a blue sky light fills the shadows.
 
 @d Place the camera and the lights of the city
 @{camera = city.node("camera", position=[-17.0, 9.5, 19.0], target=[1.5, 0.0, -1.0],
@@ -530,6 +558,9 @@ is what this chapter says.
 
 
 @<Test that bounds keep the picture@>
+
+
+@<Build a sphere and a far row of spheres@>
 
 
 @<Test the parts of the bounds@>
@@ -611,7 +642,7 @@ A small scene shows the parts: a sphere at the origin and, as the second
 input of a union, a row of eight spheres that a translation moves along $x$
 from $4$ to $8$ over two seconds.
 
-@d Test the parts of the bounds
+@d Build a sphere and a far row of spheres
 @{def far_pair(library):
     """A union of a sphere and an animated translation of a row of eight spheres."""
     graph = NodeGraph()
@@ -637,10 +668,13 @@ from $4$ to $8$ over two seconds.
     graph.connect(near, top, "a")
     graph.connect(away, top, "b")
     graph.connect(top, graph.add_node(library["output"]).id, "shape")
-    return graph, top
+    return graph, top@| far_pair @}
 
+Without bounds nothing is skipped; with them the union skips the row, whose
+box, written into the slots, follows the animation and is live.
 
-def test_without_bounds_the_map_skips_nothing_and_with_them_the_box_follows_time():
+@d Test the parts of the bounds
+@{def test_without_bounds_the_map_skips_nothing_and_with_them_the_box_follows_time():
     library = NodeLibrary.load()
     graph, top = far_pair(library)
     assert not Topology.of(graph).skips
@@ -719,11 +753,14 @@ OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "bounds.csv"
 @<Write the tables of bounding volumes@>
 
 
+@<Write the rows of the table of bounding volumes@>
+
+
 if __name__ == "__main__":
     main()@| CASES CITY_ROWS @}
 
 @d Load the scenes of the benchmark of bounding volumes
-@{def scene(name):
+@{def bench_scene(name):
     """The scene called name: demo, board or city."""
     projects = Path(qde.__file__).parent / "projects"
     if name == "demo":
@@ -735,13 +772,14 @@ if __name__ == "__main__":
 def evaluations(measurement):
     """Map evaluations per pixel: steps, shadow steps, normal and occlusion."""
     return (measurement.mean_steps + measurement.mean_shadow_steps
-            + 9.0 * measurement.hits)@| scene evaluations @}
+            + 9.0 * measurement.hits)@| bench_scene evaluations @}
 
 @d Measure every scene with bounds and without, interleaved
 @{def main():
     """Measure; write the tables and print them."""
     headless_context()
-    plans = [(name, width, height, scene(name)) for name, width, height in CASES]
+    plans = [(name, width, height, bench_scene(name))
+             for name, width, height in CASES]
     plans += [(f"city/{rows}", 320, 180, city_project(rows=rows).scenes.root)
               for rows in CITY_ROWS]
     configurations, rows = [], []
@@ -781,13 +819,16 @@ def evaluations(measurement):
     words = {"demo": "Demo", "board": "Board", "city": "City"}
     commands = [f"\\newcommand{{\\bounds{words[name]}Ratio}}"
                 f"{{{fps[name, True] / fps[name, False]:.2f}}}" for name, *_ in CASES]
-    commands.append(f"\\newcommand{{\\boundsCityFps}}{{{fps['city', True]:.1f}}}")
+    commands.append(f"\\newcommand{{\\boundsCityFps}}{{{fps['city', True]:.2f}}}")
     write_file(OUTPUT.with_name("bounds_numbers.tex"), "\n".join(commands) + "\n")
     write_file(OUTPUT.with_name("bounds_table.tex"), table_rows(rows, results))
-    print(f"wrote {OUTPUT}")
+    print(f"wrote {OUTPUT}")@| write_tables @}
 
+The chapter's table is written as its rows, which the chapter puts between
+its header and its rule.
 
-def table_rows(rows, results):
+@d Write the rows of the table of bounding volumes
+@{def table_rows(rows, results):
     """The rows of the chapter's table: scene, size, primitives, and for each way
     the frame rate and the evaluations per pixel, then the ratio of the rates."""
     found = {(row[0], row[3]): (row, result) for row, result in zip(rows, results)}
@@ -799,7 +840,7 @@ def table_rows(rows, results):
                      f"{plain.fps_median:.2f} & {evaluations(plain):.1f} & "
                      f"{bounded.fps_median:.2f} & {evaluations(bounded):.1f} & "
                      f"{bounded.fps_median / plain.fps_median:.2f} \\\\")
-    return "\n".join(lines) + "\n"@| write_tables table_rows @}
+    return "\n".join(lines) + "\n"@| table_rows @}
 
 \input{bench/bounds_numbers.tex}
 
@@ -810,7 +851,7 @@ def table_rows(rows, results):
 & & & \multicolumn{2}{c}{without bounds} & \multicolumn{2}{c}{with bounds} & \\
 Scene & Size & Primitives & fps & evaluations & fps & evaluations & ratio \\
 \midrule
-\input{bench/bounds_table.tex}
+\csname @@@@input\endcsname bench/bounds_table.tex
 \bottomrule
 \end{tabular}
 \caption{Frame rates (medians of interleaved rounds) and map evaluations per
@@ -883,7 +924,7 @@ def main(arguments=None):
         points = sorted((int(r["primitives"]), float(r["fps_median"]))
                         for r in rows if r["bounds"] == bounds)
         axes.plot(*zip(*points), mark, label=label, ms=3, lw=0.8)
-    axes.set(xlabel="primitives", ylabel="frames per second", yscale="log")
+    axes.set(xlabel="primitives", ylabel="frames per second", ylim=(0, None))
     axes.legend(frameon=False)
     figure.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)

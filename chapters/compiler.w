@@ -569,7 +569,9 @@ are two groups, and the shared part is evaluated once in each.
 
     @<Write the lazy evaluation of a group that skips inputs@>
 
-    @<Evaluate a group's value, a skipped input in a branch@>@| SharingPlan @}
+    @<Evaluate a group's value, a skipped input in a branch@>
+
+    @<Open and close the branch of a skipped input@>@| SharingPlan @}
 
 @d Find the combinators and inputs of a group
 @{def group(self, entry):
