@@ -13,6 +13,7 @@
 @i chapters/node-library.w
 @i chapters/compiler.w
 @i chapters/rendering.w
+@i chapters/bounds.w
 @i chapters/reference-renderer.w
 @i chapters/demo-project.w
 @i chapters/speed-and-error.w
@@ -37,6 +38,7 @@
 \InputIfFileExists{chapters/bib-intro.tex}{}{}
 \InputIfFileExists{chapters/bib-model.tex}{}{}
 \InputIfFileExists{chapters/bib-render.tex}{}{}
+\InputIfFileExists{chapters/bib-bounds.tex}{}{}
 \InputIfFileExists{chapters/bib-speed.tex}{}{}
 \InputIfFileExists{chapters/bib-hard.tex}{}{}
 \InputIfFileExists{chapters/bib-testing.tex}{}{}
@@ -58,6 +60,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-architecture.w
 @i chapters/appendix-model.w
 @i chapters/appendix-render.w
+@i chapters/appendix-bounds.w
 @i chapters/appendix-speed.w
 @i chapters/appendix-handwritten.w
 @i chapters/appendix-testing.w

@@ -137,7 +137,8 @@ from qde.compiler.topology import Topology
 from qde.foundation import Signal@}
 
 @d Imports of the topology module
-@{import dataclasses
+@{import collections
+import dataclasses
 import hashlib
 from dataclasses import dataclass
 
@@ -150,7 +151,8 @@ from qde.foundation import Camera, Material
 from qde.model.definitions import Derived, NodeDefinition@}
 
 @d Imports of the GLSL generator
-@{import functools
+@{import collections
+import functools
 import re
 import textwrap@}
 
