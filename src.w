@@ -13,6 +13,7 @@
 @i chapters/node-library.w
 @i chapters/compiler.w
 @i chapters/rendering.w
+@i chapters/bounds.w
 @i chapters/reference-renderer.w
 @i chapters/demo-project.w
 @i chapters/speed-and-error.w
@@ -38,6 +39,7 @@
 \InputIfFileExists{chapters/bib-model.tex}{}{}
 \InputIfFileExists{chapters/bib-render.tex}{}{}
 \InputIfFileExists{chapters/bib-compile.tex}{}{}
+\InputIfFileExists{chapters/bib-bounds.tex}{}{}
 \InputIfFileExists{chapters/bib-speed.tex}{}{}
 \InputIfFileExists{chapters/bib-hard.tex}{}{}
 \InputIfFileExists{chapters/bib-testing.tex}{}{}
@@ -59,6 +61,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-architecture.w
 @i chapters/appendix-model.w
 @i chapters/appendix-render.w
+@i chapters/appendix-bounds.w
 @i chapters/appendix-speed.w
 @i chapters/appendix-handwritten.w
 @i chapters/appendix-testing.w
