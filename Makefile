@@ -73,7 +73,8 @@ THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor
 	$(BUILD)/figures/demo-graph.pdf \
 	$(BUILD)/bench/post.csv $(BUILD)/figures/post.png \
 	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv $(BUILD)/bench/specialise.csv \
-	$(BUILD)/bench/handwritten.csv $(BUILD)/bench/bounds.csv $(BUILD)/figures/bounds.pdf
+	$(BUILD)/bench/handwritten.csv $(BUILD)/bench/bounds.csv $(BUILD)/figures/bounds.pdf \
+	$(BUILD)/bench/targets.csv
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
 pdf: setup tangle scenes $(THESIS_INPUTS)
@@ -124,7 +125,8 @@ $(BUILD)/animation-editor.png: $(PACKAGE_FILES)
 # Each benchmark writes its CSV into build/bench/ and names the machine it ran on.
 BENCHMARKS := qde.bench.compile qde.bench.loading qde.bench.render qde.bench.speed_error \
 	qde.bench.hard_cases qde.editor.benchmark qde.player.benchmark qde.bench.post \
-	qde.bench.shadertoy qde.bench.specialise qde.bench.handwritten qde.bench.bounds
+	qde.bench.shadertoy qde.bench.specialise qde.bench.handwritten qde.bench.bounds \
+	qde.bench.targets
 
 bench: setup tangle scenes
 	@mkdir -p $(BUILD)/bench
@@ -174,6 +176,12 @@ $(BUILD)/figures/shadertoy.tex: $(PACKAGE_FILES)
 $(BUILD)/figures/bounds.pdf: $(BUILD)/bench/bounds.csv
 	@mkdir -p $(BUILD)/figures
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.bounds_figure $@
+
+# The targets of interactive speed are gathered from the tables of the benchmarks that
+# measure them; the compile benchmark writes the compile times into compile_edit.csv.
+$(BUILD)/bench/targets.csv: $(BUILD)/bench/handwritten.csv $(BUILD)/bench/specialise.csv \
+		$(BUILD)/bench/bounds.csv $(BUILD)/bench/compile.csv
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.targets
 
 $(BUILD)/bench/%.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench

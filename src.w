@@ -19,6 +19,7 @@
 @i chapters/speed-and-error.w
 @i chapters/hard-cases.w
 @i chapters/handwritten.w
+@i chapters/interactive-speed.w
 @i chapters/testing.w
 @i chapters/application.w
 @i chapters/editor.w
@@ -64,6 +65,7 @@ each module, and other code that says nothing new about QDE.
 @i chapters/appendix-bounds.w
 @i chapters/appendix-speed.w
 @i chapters/appendix-handwritten.w
+@i chapters/appendix-interactive-speed.w
 @i chapters/appendix-testing.w
 @i chapters/appendix-application.w
 @i chapters/appendix-editor.w

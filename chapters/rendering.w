@@ -3128,6 +3128,7 @@ looked at costs nothing.
 @<Imports of the specialisation benchmark@>
 
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "specialise.csv"
+BOARD_PROJECT = Path(qde.__file__).parent / "projects" / "many.json"
 WIDTH, HEIGHT, RUNS = 640, 360, 9
 SELECTED = {"column": ("radius", 0.3), "spike": ("radius", 0.45),
             "crate": ("half_size", (0.3, 0.3, 0.3)), "ring": ("minor_radius", 0.17),
@@ -3159,21 +3160,33 @@ if __name__ == "__main__":
 @| OUTPUT @}
 
 Each path is a function that draws one frame into the bound target; the
-editor's changes the radius of the blend node first.
+editor's changes the radius of the blend node first.  The board of 65
+primitives (Chapter~\ref{chap:speed}) is drawn on the player's path as it
+was before this section, with the options as uniforms, and as it is now,
+so that Chapter~\ref{chap:interactive-speed} can say what the board gained.
 
 @d Make the paths of the specialisation benchmark
-@{def make_paths(scene):
-    """{path: (renderer, draw one frame)} for the demo scene `scene`."""
-    compiled = SceneAnimation(scene).at(0.0)
-    paths = {}
-    for name, parameters, options in (
-            ("uniform", False, False), ("constant", True, False),
-            ("player", True, True), ("player-lights", True, CONSTANT_OPTIONS - KINDS),
-            ("player+lights", True, CONSTANT_OPTIONS | LIGHTS),
-            ("player+materials", True, CONSTANT_OPTIONS | MATERIALS)):
+@{PATHS = (("uniform", False, False), ("constant", True, False), ("player", True, True),
+         ("player-lights", True, CONSTANT_OPTIONS - KINDS),
+         ("player+lights", True, CONSTANT_OPTIONS | LIGHTS),
+         ("player+materials", True, CONSTANT_OPTIONS | MATERIALS))
+BOARD_PATHS = (("board/constant", True, False), ("board/player", True, True))
+
+
+def drawn_paths(scene, configurations):
+    """{path: (renderer, draw one frame)} of scene for each (path, constant
+    parameters, constant options)."""
+    compiled, paths = SceneAnimation(scene).at(0.0), {}
+    for name, parameters, options in configurations:
         renderer = Renderer(constant_parameters=parameters, constant_options=options)
         renderer.set_scene(compiled)
         paths[name] = (renderer, functools.partial(renderer.draw, WIDTH, HEIGHT))
+    return paths
+
+
+def make_paths(scene):
+    """{path: (renderer, draw one frame)} for the demo scene `scene`."""
+    paths = drawn_paths(scene, PATHS)
     follower, editor = SceneCompiler(scene), Renderer(constant_parameters=True)
     follower.set_editing({"blend"})
     editor.set_scene(follower.compiled)
@@ -3186,7 +3199,7 @@ editor's changes the radius of the blend node first.
                              "compiled")
         editor.draw(WIDTH, HEIGHT)
     paths["editor"] = (editor, edit_and_draw)
-    return paths@| make_paths @}
+    return paths@| PATHS BOARD_PATHS drawn_paths make_paths @}
 
 @d Time the paths of the specialisation benchmark together
 @{def median_rates(paths):
@@ -3249,6 +3262,7 @@ benchmark does: \verb|\specialiseAt{path}{field}| with the fields
                f"{GL.glGetString(GL.GL_RENDERER).decode()}")
     print(f"machine: {machine}")
     paths = make_paths(load_project(DEMO_PROJECT).scenes.root)
+    paths.update(drawn_paths(load_project(BOARD_PROJECT).scenes.root, BOARD_PATHS))
     rates = median_rates(paths)
     selection_ms, first_edit_ms, by_selections, by_edits = selection_milliseconds(
         load_project(DEMO_PROJECT).scenes.root)
