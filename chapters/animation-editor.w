@@ -68,7 +68,7 @@ unit, so that a single key is framed too.
 """The arithmetic of the time panels, without Qt: axes, ruler ticks, frames,
 playback and the scene time at the playhead."""
 
-@<Imports of the timing module@>
+@<Import for the timing module@>
 
 
 @<Map values to pixels and back on an axis@>
@@ -434,7 +434,7 @@ clip stays where it was last allowed to be.
 """The time line dock: the transport, the ruler, the loop range and the clips of
 the track, edited through commands."""
 
-@<Imports of the time line dock@>
+@<Import for the time line dock@>
 
 DEFAULT_CLIP_SECONDS = 5.0
 RULER_HEIGHT, TRACK_HEIGHT = 24, 44
@@ -1169,7 +1169,7 @@ parameter's row, and \texttt{\_value}, the value an editor shows):
 """Key buttons beside the animatable inputs of the parameter view, and auto-key
 for the inputs that are animated."""
 
-@<Imports of the key buttons module@>
+@<Import for the key buttons module@>
 
 KEY_TIPS = {
     "here": "A key at the playhead: click to remove it",
@@ -1405,7 +1405,7 @@ the last allowed step put them.
 """The dope sheet and the curve view: the selected node's keys, edited through
 SetCurves commands."""
 
-@<Imports of the key views module@>
+@<Import for the key views module@>
 
 KEYS_MIME_TYPE = "application/x-qde-keys"
 KEY_REACH = 7
@@ -2313,7 +2313,7 @@ moves of the mouse is six undo steps.
 """The panels of chapter 'The animation editor': the arithmetic without a window,
 the time line, key buttons, dope sheet and curve view with real mouse and keys."""
 
-@<Imports of the animation editor tests@>
+@<Import for the animation editor tests@>
 
 
 @<Test the axis, the ruler and the steps of the playhead@>
@@ -2339,7 +2339,7 @@ the time line, key buttons, dope sheet and curve view with real mouse and keys."
 
 @<Test the panels joined in the editor's window@>@}
 
-@d Imports of the animation editor tests
+@d Import for the animation editor tests
 @{import json
 import types
 from pathlib import Path
@@ -2709,7 +2709,7 @@ Without a display it starts a virtual X server of its own.
 """python -m qde.editor.animation_figure PNG [PROJECT]: the editor with a film (the
 demo's by default) at a moment of it, a node with keys selected."""
 
-@<Imports of the animation figure@>
+@<Import for the animation figure@>
 
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
 

@@ -6,14 +6,14 @@ The arithmetic of \texttt{qde.editor.timing} needs nothing but the
 standard library; the widgets take Qt from its one door
 (section~\ref{sec:qt-door}) and the commands from the application layer.
 
-@d Imports of the timing module
+@d Import for the timing module
 @{import collections
 import dataclasses
 import math
 
 from qde.model import Tempo@}
 
-@d Imports of the time line dock
+@d Import for the time line dock
 @{import dataclasses
 
 from qde.app import animation
@@ -27,7 +27,7 @@ from qde.editor.timing import (DRAG_THRESHOLD, EDGE_PIXELS, Axis, clip_part,
                                snap_to_frame, time_text)
 from qde.model.timeline import Clip, TimelineError@}
 
-@d Imports of the key buttons module
+@d Import for the key buttons module
 @{import functools
 
 from qde.app import animation
@@ -39,7 +39,7 @@ from qde.model import GraphError
 from qde.model.curves import CurveError
 from qde.model.graph import ANIMATABLE_TYPES@}
 
-@d Imports of the key views module
+@d Import for the key views module
 @{import dataclasses
 import functools
 import json
@@ -61,7 +61,7 @@ from qde.model.graph import ANIMATABLE_TYPES@}
 The picture's program opens the editor's window as the editor's command
 line does (section~\ref{sec:editor-start}).
 
-@d Imports of the animation figure
+@d Import for the animation figure
 @{import os
 import sys
 from pathlib import Path

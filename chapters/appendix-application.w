@@ -21,23 +21,23 @@ from qde.app.recovery import Recovery
 __all__ = ["Command", "Document", "History", "NODES_MIME_TYPE", "Recovery",
            "commands", "copy_nodes", "read_nodes"]@}
 
-@d Imports of the history module
+@d Import for the history module
 @{from qde.foundation import Signal@}
 
-@d Imports of the commands module
+@d Import for the commands module
 @{from qde.app.animation import key_value
 from qde.app.clipboard import read_nodes
 from qde.app.history import Command
 from qde.model import GraphError, SceneError@}
 
-@d Imports of the clipboard module
+@d Import for the clipboard module
 @{import json
 
 from qde.model import GraphError, NodeGraph
 from qde.model.project import graph_document, read_graph
 from qde.storage.documents import Located@}
 
-@d Imports of the document module
+@d Import for the document module
 @{import itertools
 from pathlib import Path
 
@@ -45,7 +45,7 @@ from qde.app.history import History
 from qde.foundation import Signal
 from qde.model import Project, ProjectError, load_project, save_project@}
 
-@d Imports of the recovery module
+@d Import for the recovery module
 @{import os
 from pathlib import Path
 

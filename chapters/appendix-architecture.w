@@ -3,7 +3,7 @@
 The figure of the layers reads Python's syntax trees and draws with the
 thesis's plotting set-up.
 
-@d Imports of the layer figure
+@d Import for the layer figure
 @{import ast
 import sys
 from pathlib import Path

@@ -3,7 +3,7 @@
 The city generator builds its project with the domain's own classes and
 writes the file through \texttt{write\_file}, whole or not at all.
 
-@d Imports of the city generator
+@d Import for the city generator
 @{import json
 import math
 import sys
@@ -17,7 +17,7 @@ The tests of bounding volumes compare the GPU's map through
 \texttt{sample\_map} and the renderer's pictures; the small scene is built
 with the model's classes.
 
-@d Imports of the tests of bounding volumes
+@d Import for the tests of bounding volumes
 @{import functools
 import json
 import math
@@ -40,7 +40,7 @@ The benchmark imports the renderer first, so that PyOpenGL is set up for
 EGL, and measures with the render benchmark's interleaved rounds; the
 figure takes \texttt{pyplot} from the plots' own module.
 
-@d Imports of the benchmark of bounding volumes
+@d Import for the benchmark of bounding volumes
 @{from pathlib import Path
 
 from qde.render import (Renderer, ShadingOptions, TracingOptions,  # first: EGL
@@ -53,7 +53,7 @@ from qde.model import load_project
 from qde.model.city import city_project
 from qde.storage.files import write_csv, write_file@}
 
-@d Imports of the figure of bounding volumes
+@d Import for the figure of bounding volumes
 @{import csv
 import sys
 from pathlib import Path

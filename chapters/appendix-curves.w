@@ -3,7 +3,7 @@
 The curves module needs the standard library only, and the storage
 package's way of showing a value in a message.
 
-@d Imports of the curves module
+@d Import for the curves module
 @{import bisect
 import dataclasses
 import math
@@ -16,7 +16,7 @@ The tests of the curves use private functions of the module as well: the
 Hermite polynomial without the clamp and the solver of the Bézier
 parameter.
 
-@d Imports of the curve tests
+@d Import for the curve tests
 @{import itertools
 import math
 
@@ -32,7 +32,7 @@ set for files and the document's type, and uses two private functions of
 the curves module: the Hermite polynomial, for the Catmull--Rom curve, and
 the handles of a Bézier segment as the evaluation uses them.
 
-@d Imports of the figure of the curves
+@d Import for the figure of the curves
 @{"""python -m qde.bench.curve_plots [PATH]: the figure of chapter 'Animation curves',
 one curve per interpolation, written to build/figures/curves.pdf."""
 

@@ -7,7 +7,7 @@ import Qt only through \texttt{qde.editor.qt} (section~\ref{sec:qt-door}).
 @{# Tangled from chapters/appendix-editor.w: edit the chapter, not this file.
 """QDE's editor: the user-interface layer (Qt, through qde.editor.qt only)."""@}
 
-@d Imports of the main window module
+@d Import for the main window module
 @{import functools
 import tempfile
 import time
@@ -32,7 +32,7 @@ from qde.model import GraphError, ProjectError
 from qde.render import VIEW_KINDS, Renderer, ShaderError
 from qde.storage.files import write_file@}
 
-@d Imports of the editor command
+@d Import for the editor command
 @{import argparse
 import os
 import sys
@@ -46,12 +46,12 @@ from qde.editor.qt import QtCore, QtWidgets, use_gl33_core
 from qde.editor.window import MainWindow
 from qde.storage.files import FileWriteError@}
 
-@d Imports of the display module
+@d Import for the display module
 @{import os
 import shutil
 import subprocess@}
 
-@d Imports of the editor benchmark
+@d Import for the editor benchmark
 @{import math
 import os
 import statistics

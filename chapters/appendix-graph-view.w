@@ -5,13 +5,13 @@ door, \texttt{qde.editor.qt}, and the application layer's commands from
 \texttt{qde.app}; it never imports the model to change it, only to name the
 errors that a refused command raises.
 
-@d Imports of the node items module
+@d Import for the node items module
 @{from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt@}
 
-@d Imports of the node search module
+@d Import for the node search module
 @{from qde.editor.qt import QtCore, QtGui, QtWidgets, Qt, Signal@}
 
-@d Imports of the graph view module
+@d Import for the graph view module
 @{import math
 
 from qde.app import NODES_MIME_TYPE, commands, copy_nodes
@@ -47,7 +47,7 @@ The tests of the view (section~\ref{sec:graph-view-tests}) skip themselves
 where PyQt is missing, before any module of the editor is imported; the
 mouse of the user comes from the test harness.
 
-@d Imports of the tests of the graph view
+@d Import for the tests of the graph view
 @{from pathlib import Path
 
 import pytest

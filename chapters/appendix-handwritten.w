@@ -1,6 +1,6 @@
 \section{The hand-written shader}
 
-@d Imports of the hand-written shader's benchmark
+@d Import for the hand-written shader's benchmark
 @{import functools
 import os
 import re
@@ -22,7 +22,7 @@ from qde.compiler import compile_scene
 from qde.model import load_project
 from qde.storage.files import write_csv, write_file@}
 
-@d Imports of the tests of the hand-written shader
+@d Import for the tests of the hand-written shader
 @{import pytest
 
 from qde.render import Renderer, headless_context  # first: it chooses EGL for OpenGL

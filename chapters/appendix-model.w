@@ -15,7 +15,7 @@ from qde.foundation.values import Camera, Light, Material
 __all__ = ["EFFECT_TYPES", "Bloom", "Camera", "ColourGrade", "FilmGrain", "Light",
            "Material", "Signal", "Vignette"]@}
 
-@d Imports of the value types
+@d Import for the value types
 @{from dataclasses import dataclass@}
 
 \section{The model package}
@@ -43,7 +43,7 @@ __all__ = ["Clip", "Connection", "Curve", "CurveError", "DefinitionError",
            "SceneGraph", "Tempo", "Timeline", "TimelineError", "load_definition",
            "load_project", "save_project"]@}
 
-@d Imports of the formula language
+@d Import for the formula language
 @{import ast
 import functools
 import math
@@ -52,7 +52,7 @@ import re
 
 import numpy@}
 
-@d Imports of the definitions module
+@d Import for the definitions module
 @{import dataclasses
 import math
 import re
@@ -63,7 +63,7 @@ from qde.foundation import EFFECT_TYPES, Camera, Light, Material
 from qde.model.formulas import CONSTANTS, FUNCTIONS, Formula, FormulaError
 from qde.storage.documents import DocumentError, finite_number, read_document, shown@}
 
-@d Imports of the graph module
+@d Import for the graph module
 @{import math
 import re
 from dataclasses import dataclass
@@ -72,14 +72,14 @@ from qde.foundation import Signal
 from qde.model.curves import Curve
 from qde.storage.documents import shown@}
 
-@d Imports of the scenes module
+@d Import for the scenes module
 @{from dataclasses import dataclass
 
 from qde.foundation import Signal
 from qde.model.graph import NodeGraph
 from qde.storage.documents import shown, visible@}
 
-@d Imports of the project module
+@d Import for the project module
 @{from qde.model.curves import Curve, CurveError, Key
 from qde.model.definitions import NodeLibrary
 from qde.model.graph import GraphError
@@ -101,7 +101,7 @@ from qde.storage.documents import (DocumentError, Located, read_document, shown,
 
 __all__ = ["DocumentError", "Located", "read_document", "shown", "write_document"]@}
 
-@d Imports of the documents module
+@d Import for the documents module
 @{import json
 from pathlib import Path
 
@@ -123,20 +123,20 @@ from qde.compiler.compiled import CompiledScene
 
 __all__ = ["CompiledScene", "Film", "SceneAnimation", "SceneCompiler", "compile_scene"]@}
 
-@d Imports of the compiled scene
+@d Import for the compiled scene
 @{from dataclasses import dataclass, field
 
 import numpy
 
 from qde.foundation import Camera@}
 
-@d Imports of the compilation module
+@d Import for the compilation module
 @{import numpy
 
 from qde.compiler.topology import Topology
 from qde.foundation import Signal@}
 
-@d Imports of the topology module
+@d Import for the topology module
 @{import collections
 import dataclasses
 import hashlib
@@ -150,13 +150,13 @@ from qde.compiler.glsl import EMPTY, generate_glsl, glsl_names, moved_point
 from qde.foundation import Camera, Material
 from qde.model.definitions import Derived, NodeDefinition@}
 
-@d Imports of the GLSL generator
+@d Import for the GLSL generator
 @{import collections
 import functools
 import re
 import textwrap@}
 
-@d Imports of the evaluator
+@d Import for the evaluator
 @{import numpy
 
 from qde.compiler.glsl import EMPTY@}
@@ -166,7 +166,7 @@ from qde.compiler.glsl import EMPTY@}
 The benchmark of section~\ref{sec:compile-benchmark} uses the compiler,
 the model and, to time the driver, the renderer.
 
-@d Imports of the compile benchmark
+@d Import for the compile benchmark
 @{import os
 import statistics
 import subprocess

@@ -4,14 +4,14 @@ The scene tree, the parameter view and the parameter editors take Qt from
 the one door of section~\ref{sec:qt-door} and the commands from the
 application layer.
 
-@d Imports of the scene tree module
+@d Import for the scene tree module
 @{from qde.app import commands
 from qde.editor.following import follow
 from qde.editor.keys import ClaimedKeys
 from qde.editor.qt import QAction, Qt, QtCore, QtGui, QtWidgets, Signal
 from qde.model import SceneError@}
 
-@d Imports of the parameter view module
+@d Import for the parameter view module
 @{import functools
 import html
 
@@ -24,7 +24,7 @@ from qde.model import GraphError@}
 The colour editor takes the display's gamma from the renderer's shading
 options, so that its swatch shows a colour as the rendered image does.
 
-@d Imports of the parameter editors module
+@d Import for the parameter editors module
 @{import functools
 import math
 import re
@@ -36,7 +36,7 @@ The tests of the panels (section~\ref{sec:panels-tests}) import the widgets
 they drive and the model's types of a definition, for a node type of their
 own.
 
-@d Imports of the tests of the panels
+@d Import for the tests of the panels
 @{from pathlib import Path
 
 import pytest

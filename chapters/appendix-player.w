@@ -10,12 +10,12 @@ OpenGL, so that PyOpenGL is set up for EGL.
 @{# Tangled from chapters/appendix-player.w: edit the chapter, not this file.
 """QDE's player: a film in a window, or exported headless as frames or video."""@}
 
-@d Imports of the player's timing module
+@d Import for the player's timing module
 @{import math
 import re
 from fractions import Fraction@}
 
-@d Imports of the film renderer
+@d Import for the film renderer
 @{import numpy as np
 
 from qde.render import Renderer  # first: it sets PyOpenGL up for EGL
@@ -24,7 +24,7 @@ from OpenGL import GL
 
 from qde.compiler import Film@}
 
-@d Imports of the video module
+@d Import for the video module
 @{import os
 import shutil
 import subprocess
@@ -35,7 +35,7 @@ import numpy as np
 
 from qde.player.timing import PlayerError@}
 
-@d Imports of the export module
+@d Import for the export module
 @{import dataclasses
 import io
 import multiprocessing
@@ -58,7 +58,7 @@ from qde.player.timing import (Interrupted, PlayerError, frame_count, frame_span
 from qde.player.video import VideoWriter, find_ffmpeg
 from qde.storage.files import write_file@}
 
-@d Imports of the player window
+@d Import for the player window
 @{import math
 import sys
 import time
@@ -69,7 +69,7 @@ from qde.editor.qt import QOpenGLWidget, Qt, QtCore, QtWidgets, Signal, use_gl33
 from qde.player.film import FilmRenderer
 from qde.player.timing import PlayerError, frame_count, frame_time@}
 
-@d Imports of the player command
+@d Import for the player command
 @{import argparse
 import os
 import sys
@@ -79,7 +79,7 @@ from qde.model import load_project
 from qde.player.timing import (Interrupted, PlayerError, frame_count, parse_fps,
                                parse_range, parse_size)@}
 
-@d Imports of the contact sheet
+@d Import for the contact sheet
 @{import io
 import sys
 import tempfile
@@ -94,7 +94,7 @@ from qde.player.export import ExportJob, export, frame_path
 from qde.player.timing import frame_time
 from qde.storage.files import write_file@}
 
-@d Imports of the player benchmark
+@d Import for the player benchmark
 @{import os
 import statistics
 import subprocess

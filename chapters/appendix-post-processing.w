@@ -5,7 +5,7 @@ The imports of the modules of chapter~\ref{chap:post-processing}. The
 benchmark, the figure and the tests import \texttt{qde.render} before
 anything from OpenGL, so that PyOpenGL chooses the EGL platform.
 
-@d Imports of the post-processing passes
+@d Import for the post-processing passes
 @{"""Post-processing: the effect chain as full-screen passes over float targets."""
 
 import os
@@ -20,7 +20,7 @@ from qde.render.program import build_program
 from qde.render.target import FloatTarget
 from qde.storage.cube import CubeError, read_cube@}
 
-@d Imports of the post-processing reference
+@d Import for the post-processing reference
 @{"""The post-processing effects in numpy float64, oracle of the GL passes."""
 
 import numpy as np
@@ -28,7 +28,7 @@ import numpy as np
 from qde.foundation import Bloom, ColourGrade, FilmGrain, Vignette
 from qde.storage.cube import read_cube@}
 
-@d Imports of the post-processing tests
+@d Import for the post-processing tests
 @{"""Tests of the post-processing effects: nodes, passes, reference, chain."""
 
 import json
@@ -54,7 +54,7 @@ from qde.model import Curve, Key, load_project, save_project
 from qde.model.definitions import PORT_TYPES, DefinitionError, load_definition
 from qde.storage.cube import CubeError, read_cube@}
 
-@d Imports of the post-processing figure
+@d Import for the post-processing figure
 @{import dataclasses
 import io
 import sys
@@ -71,7 +71,7 @@ from qde.foundation import EFFECT_TYPES
 from qde.model import load_project
 from qde.storage.files import write_file@}
 
-@d Imports of the post-processing benchmark
+@d Import for the post-processing benchmark
 @{import os
 import statistics
 import time

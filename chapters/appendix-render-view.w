@@ -7,7 +7,7 @@ that PyOpenGL is set up for EGL, which also reaches Qt's GLX context
 (Section~\ref{sec:renderer}); Qt comes through its one door
 (Section~\ref{sec:qt-door}).
 
-@d Imports of the progressive module
+@d Import for the progressive module
 @{"""Progressive rendering of one view: a preview at once, then exact bands in a budget."""
 
 import math
@@ -19,7 +19,7 @@ from OpenGL import GL
 from qde.render.options import ShadingOptions, TracingOptions, View
 from qde.render.target import FloatTarget@}
 
-@d Imports of the orbit module
+@d Import for the orbit module
 @{"""The editor camera: orbit, pan and dolly of a Camera, as pure functions."""
 
 import dataclasses
@@ -27,7 +27,7 @@ import math
 
 import numpy as np@}
 
-@d Imports of the render view module
+@d Import for the render view module
 @{"""The render view: the current scene drawn progressively in a QOpenGLWidget."""
 
 import dataclasses

@@ -46,20 +46,20 @@ def __getattr__(name):
 
 \subsection{Imports}
 
-@d Imports of the context module
+@d Import for the context module
 @{"""Headless OpenGL contexts through EGL on Mesa's surfaceless platform."""
 
 import ctypes
 
 from OpenGL import EGL, platform@}
 
-@d Imports of the target module
+@d Import for the target module
 @{"""Off-screen RGBA32F framebuffers that read back into numpy."""
 
 import numpy as np
 from OpenGL import GL@}
 
-@d Imports of the program module
+@d Import for the program module
 @{"""Full-screen shader programs around a compiled map, with errors that name the node."""
 
 import re
@@ -67,7 +67,7 @@ import re
 import numpy as np
 from OpenGL import GL@}
 
-@d Imports of the sampling module
+@d Import for the sampling module
 @{"""Evaluate a compiled scene's GLSL map at given points on the GPU."""
 
 import numpy as np
@@ -77,26 +77,26 @@ from qde.render.context import headless_context
 from qde.render.program import build_program
 from qde.render.target import FloatTarget@}
 
-@d Imports of the options module
+@d Import for the options module
 @{"""The options of a frame: how rays are traced, how hits are lit, what a pixel shows."""
 
 import dataclasses@}
 
-@d Imports of the camera module
+@d Import for the camera module
 @{"""The camera frame shared by the GL renderer and the reference renderer."""
 
 import dataclasses
 
 import numpy as np@}
 
-@d Imports of the lighting module
+@d Import for the lighting module
 @{"""Lights and materials in the terms of the tracer's shader."""
 
 import numpy as np
 
 from qde.foundation import Material@}
 
-@d Imports of the frame module
+@d Import for the frame module
 @{"""Rendered frames: colour and raw per-pixel data, and PNG output."""
 
 import dataclasses
@@ -107,7 +107,7 @@ from PIL import Image
 
 from qde.storage.files import write_file@}
 
-@d Imports of the renderer module
+@d Import for the renderer module
 @{"""The sphere-tracing renderer: one full-screen pass around a compiled map."""
 
 import collections
@@ -128,7 +128,7 @@ from qde.render.post import PostChain
 from qde.render.program import build_program
 from qde.render.target import FloatTarget@}
 
-@d Imports of the reference renderer
+@d Import for the reference renderer
 @{"""The reference renderer: the sphere tracer in numpy float64, oracle of the GL one."""
 
 import numpy as np
@@ -142,7 +142,7 @@ PyOpenGL chooses its platform when \texttt{OpenGL.GL} is first imported, so
 the two front ends import \texttt{qde.render} (which chooses EGL) before
 anything from OpenGL.
 
-@d Imports of the rendering command
+@d Import for the rendering command
 @{"""python -m qde.render PROJECT.json --scene NAME --size 640x360 --time 0 -o out.png
 (or --shadertoy out.glsl)"""
 
@@ -159,7 +159,7 @@ from qde.compiler import SceneAnimation
 from qde.model import ProjectError, load_project
 from qde.storage.files import write_file@}
 
-@d Imports of the render benchmark
+@d Import for the render benchmark
 @{"""python -m qde.bench.render: frame rates and step counts of the demo scene.
 
 Writes build/bench/render.csv and the numbers of the thesis, render_numbers.tex."""
@@ -184,7 +184,7 @@ from qde.model import load_project@}
 The figure of sphere tracing traces with the reference renderer's own loop and draws
 with the plots' module.
 
-@d Imports of the tracing figure
+@d Import for the tracing figure
 @{import sys
 
 import numpy as np
@@ -195,7 +195,7 @@ from qde.model import NodeLibrary, SceneGraph
 from qde.render.options import TracingOptions
 from qde.render.reference import trace_rays@}
 
-@d Imports of the specialisation benchmark
+@d Import for the specialisation benchmark
 @{"""python -m qde.bench.specialise: the demo's frame rate on the specialised paths.
 
 Writes build/bench/specialise.csv and the numbers of the thesis,

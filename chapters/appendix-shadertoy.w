@@ -1,6 +1,6 @@
 \section{The Shadertoy export}
 
-@d Imports of the Shadertoy export
+@d Import for the Shadertoy export
 @{import ast
 import dataclasses
 import math
@@ -20,7 +20,7 @@ from qde.render.options import ShadingOptions, TracingOptions, View
 from qde.render.renderer import (TRACER_BODY, frame_uniforms,
                                  with_constant_parameters)@}
 
-@d Imports of the Shadertoy listing
+@d Import for the Shadertoy listing
 @{import sys
 from pathlib import Path
 
@@ -29,7 +29,7 @@ from qde.app.shadertoy import shadertoy_shader
 from qde.model import load_project
 from qde.storage.files import write_file@}
 
-@d Imports of the tests of the Shadertoy export
+@d Import for the tests of the Shadertoy export
 @{import ast
 from pathlib import Path
 
@@ -46,7 +46,7 @@ from qde.compiler import SceneAnimation
 from qde.model import load_project
 from qde.render.__main__ import main as render_command@}
 
-@d Imports of the Shadertoy benchmark
+@d Import for the Shadertoy benchmark
 @{import os
 import statistics
 import time as time_module

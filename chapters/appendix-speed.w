@@ -15,7 +15,7 @@ that PyOpenGL is set up for EGL (Section~\ref{sec:headless}), and takes
 \texttt{pyplot} from the plots' own module, which has chosen the back end
 and the type (chapter~\ref{chap:speed}).
 
-@d Imports of the speed-against-error benchmark
+@d Import for the speed-against-error benchmark
 @{"""python -m qde.bench.speed_error: speed against error of the tracing options.
 
 Writes build/bench/speed_error.csv, plots, pictures and the numbers of the thesis."""
@@ -51,7 +51,7 @@ Rows 1 to 7 of the board of Section~\ref{sec:speed-scenes} repeat the
 pattern of row 0: eight pieces, each with its translation, seven unions and
 one material.
 
-@d Nodes of row 1 of the board
+@d Add the nodes of row 1 of the board
 @{{"id": "r1c0", "type": "sphere", "inputs": {"radius": 0.344}},
 {"id": "r1c0_at", "type": "translate", "inputs": {"offset": [-3.15, 0.344, -2.25]}},
 {"id": "r1c1", "type": "box", "inputs": {"half_size": [0.24, 0.15, 0.24]}},
@@ -77,7 +77,7 @@ one material.
 {"id": "r1_look", "type": "material",
  "inputs": {"colour": [0.16, 0.42, 0.78], "specular": 0.6, "shininess": 60.0}}@}
 
-@d Connections of row 1 of the board
+@d Connect row 1 of the board
 @{{"from": "r1c0", "to": "r1c0_at", "input": "shape"},
 {"from": "r1c1", "to": "r1c1_at", "input": "shape"},
 {"from": "r1c2", "to": "r1c2_at", "input": "shape"},
@@ -102,7 +102,7 @@ one material.
 {"from": "r1c7_at", "to": "r1_u7", "input": "b"},
 {"from": "r1_u7", "to": "r1_look", "input": "shape"}@}
 
-@d Nodes of row 2 of the board
+@d Add the nodes of row 2 of the board
 @{{"id": "r2c0", "type": "box", "inputs": {"half_size": [0.24, 0.199, 0.24]}},
 {"id": "r2c0_at", "type": "translate", "inputs": {"offset": [-3.15, 0.199, -1.35]}},
 {"id": "r2c1", "type": "cone", "inputs": {"radius": 0.3, "height": 0.486}},
@@ -128,7 +128,7 @@ one material.
 {"id": "r2_look", "type": "material",
  "inputs": {"colour": [0.9, 0.68, 0.2], "specular": 0.7, "shininess": 80.0}}@}
 
-@d Connections of row 2 of the board
+@d Connect row 2 of the board
 @{{"from": "r2c0", "to": "r2c0_at", "input": "shape"},
 {"from": "r2c1", "to": "r2c1_at", "input": "shape"},
 {"from": "r2c2", "to": "r2c2_at", "input": "shape"},
@@ -153,7 +153,7 @@ one material.
 {"from": "r2c7_at", "to": "r2_u7", "input": "b"},
 {"from": "r2_u7", "to": "r2_look", "input": "shape"}@}
 
-@d Nodes of row 3 of the board
+@d Add the nodes of row 3 of the board
 @{{"id": "r3c0", "type": "cone", "inputs": {"radius": 0.3, "height": 0.381}},
 {"id": "r3c0_at", "type": "translate", "inputs": {"offset": [-3.15, 0.19, -0.45]}},
 {"id": "r3c1", "type": "capsule", "inputs": {"half_height": 0.279, "radius": 0.16}},
@@ -179,7 +179,7 @@ one material.
 {"id": "r3_look", "type": "material",
  "inputs": {"colour": [0.3, 0.62, 0.55], "specular": 0.35, "shininess": 24.0}}@}
 
-@d Connections of row 3 of the board
+@d Connect row 3 of the board
 @{{"from": "r3c0", "to": "r3c0_at", "input": "shape"},
 {"from": "r3c1", "to": "r3c1_at", "input": "shape"},
 {"from": "r3c2", "to": "r3c2_at", "input": "shape"},
@@ -204,7 +204,7 @@ one material.
 {"from": "r3c7_at", "to": "r3_u7", "input": "b"},
 {"from": "r3_u7", "to": "r3_look", "input": "shape"}@}
 
-@d Nodes of row 4 of the board
+@d Add the nodes of row 4 of the board
 @{{"id": "r4c0", "type": "capsule", "inputs": {"half_height": 0.243, "radius": 0.16}},
 {"id": "r4c0_at", "type": "translate", "inputs": {"offset": [-3.15, 0.403, 0.45]}},
 {"id": "r4c1", "type": "torus",
@@ -230,7 +230,7 @@ one material.
 {"id": "r4_look", "type": "material",
  "inputs": {"colour": [0.78, 0.3, 0.16], "specular": 0.45, "shininess": 40.0}}@}
 
-@d Connections of row 4 of the board
+@d Connect row 4 of the board
 @{{"from": "r4c0", "to": "r4c0_at", "input": "shape"},
 {"from": "r4c1", "to": "r4c1_at", "input": "shape"},
 {"from": "r4c2", "to": "r4c2_at", "input": "shape"},
@@ -255,7 +255,7 @@ one material.
 {"from": "r4c7_at", "to": "r4_u7", "input": "b"},
 {"from": "r4_u7", "to": "r4_look", "input": "shape"}@}
 
-@d Nodes of row 5 of the board
+@d Add the nodes of row 5 of the board
 @{{"id": "r5c0", "type": "torus",
  "inputs": {"major_radius": 0.26, "minor_radius": 0.09}},
 {"id": "r5c0_at", "type": "translate", "inputs": {"offset": [-3.15, 0.09, 1.35]}},
@@ -281,7 +281,7 @@ one material.
 {"id": "r5_look", "type": "material",
  "inputs": {"colour": [0.16, 0.42, 0.78], "specular": 0.6, "shininess": 60.0}}@}
 
-@d Connections of row 5 of the board
+@d Connect row 5 of the board
 @{{"from": "r5c0", "to": "r5c0_at", "input": "shape"},
 {"from": "r5c1", "to": "r5c1_at", "input": "shape"},
 {"from": "r5c2", "to": "r5c2_at", "input": "shape"},
@@ -306,7 +306,7 @@ one material.
 {"from": "r5c7_at", "to": "r5_u7", "input": "b"},
 {"from": "r5_u7", "to": "r5_look", "input": "shape"}@}
 
-@d Nodes of row 6 of the board
+@d Add the nodes of row 6 of the board
 @{{"id": "r6c0", "type": "rounded_box",
  "inputs": {"half_size": [0.26, 0.111, 0.26], "radius": 0.06}},
 {"id": "r6c0_at", "type": "translate", "inputs": {"offset": [-3.15, 0.111, 2.25]}},
@@ -332,7 +332,7 @@ one material.
 {"id": "r6_look", "type": "material",
  "inputs": {"colour": [0.9, 0.68, 0.2], "specular": 0.7, "shininess": 80.0}}@}
 
-@d Connections of row 6 of the board
+@d Connect row 6 of the board
 @{{"from": "r6c0", "to": "r6c0_at", "input": "shape"},
 {"from": "r6c1", "to": "r6c1_at", "input": "shape"},
 {"from": "r6c2", "to": "r6c2_at", "input": "shape"},
@@ -357,7 +357,7 @@ one material.
 {"from": "r6c7_at", "to": "r6_u7", "input": "b"},
 {"from": "r6_u7", "to": "r6_look", "input": "shape"}@}
 
-@d Nodes of row 7 of the board
+@d Add the nodes of row 7 of the board
 @{{"id": "r7c0", "type": "cylinder", "inputs": {"radius": 0.34, "half_height": 0.05}},
 {"id": "r7c0_at", "type": "translate", "inputs": {"offset": [-3.15, 0.05, 3.15]}},
 {"id": "r7c1", "type": "cylinder", "inputs": {"radius": 0.22, "half_height": 0.345}},
@@ -383,7 +383,7 @@ one material.
 {"id": "r7_look", "type": "material",
  "inputs": {"colour": [0.3, 0.62, 0.55], "specular": 0.35, "shininess": 24.0}}@}
 
-@d Connections of row 7 of the board
+@d Connect row 7 of the board
 @{{"from": "r7c0", "to": "r7c0_at", "input": "shape"},
 {"from": "r7c1", "to": "r7c1_at", "input": "shape"},
 {"from": "r7c2", "to": "r7c2_at", "input": "shape"},

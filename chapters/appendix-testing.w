@@ -4,7 +4,7 @@ The tests import the renderer first, so that PyOpenGL is set up for EGL
 (Section~\ref{sec:headless}), and build their scenes from the built-in
 library.
 
-@d Imports of the tests against the truth
+@d Import for the tests against the truth
 @{"""Tests against the truth (chapter "Tests against the truth"): distances, colours and
 pixels derived by hand from the definitions, for every node, the terms of the shading
 and the camera; each one holds for the numpy form and for the GLSL form on the GPU."""
@@ -22,14 +22,14 @@ import pytest
 from qde.compiler import compile_scene
 from qde.model import NodeLibrary, SceneGraph
 
-LIBRARY = NodeLibrary.load()@| LIBRARY @}
+LIBRARY = NodeLibrary.load()@}
 
 \section{The mutation runner}
 
 The runner needs no renderer of its own: every set of tests runs in a
 process of its own.
 
-@d Imports of the mutation runner
+@d Import for the mutation runner
 @{"""python -m qde.bench.mutate [NAME ...]: mutation testing (chapter "Tests against the
 truth"). Applies each plausible bug of the table to a copy of the tangled tree, runs
 the tests that cover it, and writes build/bench/mutate.csv and mutate.tex."""

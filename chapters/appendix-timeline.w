@@ -1,6 +1,6 @@
 \section{The time line and the animation commands}
 
-@d Imports of the time line of a project
+@d Import for the time line of a project
 @{import bisect
 import math
 from dataclasses import dataclass
@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from qde.foundation import Signal
 from qde.storage.documents import shown@}
 
-@d Imports of the animation commands
+@d Import for the animation commands
 @{import dataclasses
 
 from qde.app.history import Command

@@ -44,10 +44,10 @@ the document hands out once per press of the mouse
 @{# Tangled from chapters/application.w: edit the chapter, not this file.
 """Undoable commands and the linear history that runs, undoes and redoes them."""
 
-@<Imports of the history module@>
+@<Import for the history module@>
 
 
-@<The command that every change of a project is@>
+@<Make every change of a project a command@>
 
 
 class History:
@@ -67,7 +67,7 @@ class History:
     @<Say what undo and redo would do, and whether the document is saved@>
 @| History @}
 
-@d The command that every change of a project is
+@d Make every change of a project a command
 @{class Command:
     """One undoable change of a project: do() makes it (again), undo() takes it
     back."""
@@ -172,7 +172,7 @@ file after an undo is the file of before, byte for byte.
 """The undoable commands of the editor: every change of a project is one of
 these."""
 
-@<Imports of the commands module@>
+@<Import for the commands module@>
 
 
 @<Add a node, and remove it again@>
@@ -381,7 +381,7 @@ graph has one, and a pasted second one would be refused.
 """Nodes on the clipboard: a part of a scene, as the text of a project file's
 scene."""
 
-@<Imports of the clipboard module@>
+@<Import for the clipboard module@>
 
 NODES_MIME_TYPE = "application/x-qde-nodes"
 
@@ -630,7 +630,7 @@ Edit menu may have to change.
 """The open document: a project with its file, history, current scene and
 selection."""
 
-@<Imports of the document module@>
+@<Import for the document module@>
 
 
 class Document:
@@ -797,7 +797,7 @@ not in its file yet.
 @{# Tangled from chapters/application.w: edit the chapter, not this file.
 """Recovery files: autosaves of the open document, offered again after a crash."""
 
-@<Imports of the recovery module@>
+@<Import for the recovery module@>
 
 
 class Recovery:
@@ -837,7 +837,7 @@ class Recovery:
 def discard(self):
     """Remove this process's recovery file (on a clean exit, or when all is saved)."""
     self.path.unlink(missing_ok=True)
-    self._revision = None@| autosave discard @}
+    self._revision = None@}
 
 @d Find the recovery files that crashed editors left
 @{def orphans(self):
@@ -878,7 +878,7 @@ def restore(path, library=None):
     restored = Document(read_project(document.field("project"), library),
                         original.text() if original.value is not None else None)
     restored.history.set_clean(False)
-    return restored@| restore @}
+    return restored@}
 
 \section{How the application layer is tested}
 \label{sec:application-tests}
@@ -895,7 +895,7 @@ the last, saving and recovery under \texttt{SIGKILL}.
 """The application layer of chapter 'The application layer': commands, history,
 documents, clipboard and recovery, without a window."""
 
-@<Imports of the application tests@>
+@<Import for the application tests@>
 
 
 @<Test the history's undo, redo, merging and saved state@>
@@ -918,7 +918,7 @@ documents, clipboard and recovery, without a window."""
 The document is compared as the file it would save, so that ``the same
 document'' means the same bytes.
 
-@d Imports of the application tests
+@d Import for the application tests
 @{import collections
 import json
 import os

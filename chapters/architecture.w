@@ -114,7 +114,7 @@ imports.
 between them, read from the tangled code, drawn as chapter 'Architecture' shows them
 (by default build/figures/layers.pdf)."""
 
-@<Imports of the layer figure@>
+@<Import for the layer figure@>
 
 PACKAGE = Path(qde.__file__).parent
 @<Give each package its layer@>
@@ -193,7 +193,7 @@ def package_imports(package=PACKAGE):
             imported = box_of(target, Path(target)) if target.startswith("qde.") else None
             if importer and imported and imported != importer:
                 pairs.add((importer, imported))
-    return sorted(pairs)@| imported_modules modules package_imports @}
+    return sorted(pairs)@| imported_modules package_imports @}
 
 The figure places each layer on a row of its own, the lowest at the
 bottom, and each package at a fixed place on its row.  An arrow runs from a
@@ -233,7 +233,7 @@ def main(arguments=None):
     axes.set_ylim(-0.7, 1.4 * 4 + 0.7)
     axes.axis("off")
     save_figure(figure, figure_path(arguments, "layers.pdf"))
-    return 0@| PLACES place main @}
+    return 0@}
 
 \section{The tests of the layers}
 

@@ -325,7 +325,7 @@ pieces.
 """python -m qde.model.city PATH: write the bundled city, a project of five hundred
 primitives, to PATH (only when its text changes)."""
 
-@<Imports of the city generator@>
+@<Import for the city generator@>
 
 BLOCKS, BLOCK, STREET, SEED = 6, 4.0, 1.4, 11
 PARKS = {(1, 4), (2, 1), (3, 3), (4, 0), (5, 4), (0, 2), (4, 5)}
@@ -549,7 +549,7 @@ is what this chapter says.
 @{# Tangled from chapters/bounds.w: edit the chapter, not this file.
 """The bounded map against the unbounded one, and the city."""
 
-@<Imports of the tests of bounding volumes@>
+@<Import for the tests of bounding volumes@>
 
 @<Compile the three scenes with bounds and without@>
 
@@ -737,7 +737,7 @@ rows of blocks in the same way, at $320\times180$.
 
 Writes build/bench/bounds.csv, bounds_sizes.csv and bounds_numbers.tex."""
 
-@<Imports of the benchmark of bounding volumes@>
+@<Import for the benchmark of bounding volumes@>
 
 CASES = (("demo", 640, 360), ("board", 640, 360), ("city", 320, 180))
 CITY_ROWS = (1, 2, 3)
@@ -772,7 +772,7 @@ if __name__ == "__main__":
 def evaluations(measurement):
     """Map evaluations per pixel: steps, shadow steps, normal and occlusion."""
     return (measurement.mean_steps + measurement.mean_shadow_steps
-            + 9.0 * measurement.hits)@| bench_scene evaluations @}
+            + 9.0 * measurement.hits)@| bench_scene @}
 
 @d Measure every scene with bounds and without, interleaved
 @{def main():
@@ -907,7 +907,7 @@ number of primitives, with bounds and without.
 @{# Tangled from chapters/bounds.w: edit the chapter, not this file.
 """python -m qde.bench.bounds_figure PATH: frame rate against primitive count."""
 
-@<Imports of the figure of bounding volumes@>
+@<Import for the figure of bounding volumes@>
 
 
 def main(arguments=None):

@@ -69,16 +69,16 @@ Field & Meaning \\
 @{# Tangled from chapters/compiler.w: edit the chapter, not this file.
 """The compiled scene: what the compiler hands to the renderer."""
 
-@<Imports of the compiled scene@>
+@<Import for the compiled scene@>
 
 
-@<The compiled scene@>@}
+@<Hold a compiled scene@>@}
 
 The numpy map is the one field that is a function.  It is stored as a
 private field and called through \texttt{evaluate}, which checks the points
 and always returns a fresh $(N,2)$ float64 array.
 
-@d The compiled scene
+@d Hold a compiled scene
 @{@@dataclass(frozen=True, eq=False)
 class CompiledScene:
     """A compiled scene: GLSL map, uniform values, records and the same map in numpy."""
@@ -115,7 +115,7 @@ section~\ref{sec:following}.
 @{# Tangled from chapters/compiler.w: edit the chapter, not this file.
 """Compiling a scene, once or as it changes."""
 
-@<Imports of the compilation module@>
+@<Import for the compilation module@>
 
 
 def compile_scene(scene, origin=None, bounds=False):
@@ -145,13 +145,13 @@ again (section~\ref{sec:following}).
 @{# Tangled from chapters/compiler.w: edit the chapter, not this file.
 """The topology of a graph: reached nodes, their order, parameter slots and GLSL."""
 
-@<Imports of the topology module@>
+@<Import for the topology module@>
 
 
-@<A reached distance node@>
+@<Describe a reached distance node@>
 
 
-@<The topology, derived from a graph and bound to its values@>
+@<Derive the topology of a graph and bind it to the graph's values@>
 
 
 @<Find the nodes that the output reaches@>
@@ -178,7 +178,7 @@ The class \texttt{Topology} holds the first half; its two methods derive it
 from a graph and bind a graph's current values to it.  The functions after
 it in the module are the steps of the derivation.
 
-@d The topology, derived from a graph and bound to its values
+@d Derive the topology of a graph and bind it to the graph's values
 @{@@dataclass(frozen=True)
 class Topology:
     """What the compiler derives from a graph's shape alone; it binds the values."""
@@ -210,7 +210,7 @@ For each reached distance node the topology records the name of its
 generated GLSL function, the function that each of its shape inputs calls,
 the slots of its parameters and, for a material node, its material index.
 
-@d A reached distance node
+@d Describe a reached distance node
 @{@@dataclass(frozen=True)
 class ReachedNode:
     """A distance node that the output reaches, as the compiler places it."""
@@ -386,7 +386,7 @@ exponent of \texttt{1e20} is not taken for a name.
 @{# Tangled from chapters/compiler.w: edit the chapter, not this file.
 """GLSL generation: generated names substituted into the nodes' forms, and qde_map."""
 
-@<Imports of the GLSL generator@>
+@<Import for the GLSL generator@>
 
 EMPTY = "qde_empty"
 
@@ -1038,7 +1038,7 @@ file rather than failing somewhere downstream.
 @{# Tangled from chapters/compiler.w: edit the chapter, not this file.
 """The numpy evaluator: the graph of the GLSL as Python functions of point arrays."""
 
-@<Imports of the evaluator@>
+@<Import for the evaluator@>
 
 
 def build_evaluator(topology, environments):
@@ -1236,7 +1236,7 @@ both are cheap.
 """python -m qde.bench.compile: compile time and shader size, 10 to 5000 nodes, the
 demo's topology edit and Mesa's disk cache."""
 
-@<Imports of the compile benchmark@>
+@<Import for the compile benchmark@>
 
 SIZES = (10, 100, 1000, 5000)
 DRIVER_RUNS = {10: 3, 100: 3, 1000: 3, 5000: 1}
@@ -1466,7 +1466,7 @@ def driver_once(size):
             ("compile_500_reachable_ms", at_500[4]["uniform"]),
             ("compile_500_reachable_constant_ms", at_500[4]["constant"]),
             ("disk_cache_first_ms", first_ms), ("disk_cache_second_ms", second_ms)]
-    write_results(rows, edit)@| main @}
+    write_results(rows, edit)@}
 
 The driver is timed four ways on each scene: the tracer and the map alone,
 each with uniform and with constant parameters, one after the other in
@@ -1542,7 +1542,7 @@ def write_results(rows, edit):
     for n, r, p, c, times in rows:
         print(n, r, f"{p:.1f}", c, *map(_shown, times.values()))
     for name, value in edit:
-        print(f"{name} {value:.1f} ms")@| write_results @}
+        print(f"{name} {value:.1f} ms")@}
 
 The edit of the benchmark must be a topology edit that leaves the picture
 alone, or it would time something else; a test checks both on the demo,

@@ -55,19 +55,19 @@ its components anyway.
 """Animation curves: keys in time, the interpolation from each key to the next, and
 what a curve does before its first and after its last key."""
 
-@<Imports of the curves module@>
+@<Import for the curves module@>
 
 INTERPOLATIONS = ("constant", "linear", "smooth", "bezier")
 EXTRAPOLATIONS = ("hold", "cycle")
 
 
-@<The curve error@>
+@<Name the place of a bad curve@>
 
 
-@<The key@>
+@<Hold one key of a curve@>
 
 
-@<The curve@>
+@<Evaluate a curve through its keys@>
 
 
 @<Check the parts of a curve@>
@@ -111,7 +111,7 @@ the right one forward ($\Delta t \ge 0$).  A handle that is
 matters only when the segment before it is a Bézier, its right one only
 when its own interpolation is.
 
-@d The key
+@d Hold one key of a curve
 @{@@dataclass(frozen=True)
 class Key:
     """A value at a time (seconds), and how the curve goes on to the next key.
@@ -135,7 +135,7 @@ file in front, as in
 \texttt{keys out of order (2.0 after 3.0)}
 \end{quote}
 
-@d The curve error
+@d Name the place of a bad curve
 @{class CurveError(ValueError):
     """A curve, or an edit of one, that is refused; names the place in the curve."""
 
@@ -152,7 +152,7 @@ for a binary search, and the slopes of the smooth interpolation at the keys
 (section~\ref{sec:smooth}).  Neither is part of the curve's value: two
 curves are equal when their keys and extrapolations are.
 
-@d The curve
+@d Evaluate a curve through its keys
 @{@@dataclass(frozen=True)
 class Curve:
     """Keys at strictly increasing times (at least one), held or cycled outside."""
@@ -262,7 +262,7 @@ typed as $1$ show as $0.9999999999999998$.
 
 @<Bring a time into the span of the keys@>
 
-@<Interpolate between two keys@>@| value @}
+@<Interpolate between two keys@>@}
 
 Holding is the value of the end key.  Cycling takes the time modulo the
 period $P = t_n - t_0$, $t' = t_0 + ((t - t_0) \bmod P)$.  Python's
@@ -631,7 +631,7 @@ equal value, and a fall.
 
 @o qde/bench/curve_plots.py
 @{# Tangled from chapters/curves.w: edit the chapter, not this file.
-@<Imports of the figure of the curves@>
+@<Import for the figure of the curves@>
 
 KEY_TIMES = (1.0, 2.0, 3.0, 4.5)
 KEY_VALUES = (0.0, 2.0, 2.0, 0.5)
@@ -746,7 +746,7 @@ values at the keys; one message for each refusal; and the edits.
 """The curves of chapter 'Animation curves': each interpolation against values
 computed by hand, no overshoot, continuity, extrapolation, refusals and edits."""
 
-@<Imports of the curve tests@>
+@<Import for the curve tests@>
 
 
 @<Draw random curves for the tests@>
@@ -963,10 +963,10 @@ Every refusal of a curve, each with its one message; the place and the
 reason are also apart, for the reader of project files.
 
 @d Test the message of every refused curve
-@{@<Refusals of the construction of a curve@>
+@{@<Refuse to construct a curve from bad keys@>
 
 
-@<Refusals of the edits of a curve@>
+@<Refuse bad edits of a curve@>
 
 
 @@pytest.mark.parametrize("make, message", REFUSED + REFUSED_EDITS)
@@ -978,7 +978,7 @@ def test_every_refusal_has_its_message(make, message):
     if refusal.value.place:
         assert (refusal.value.place, refusal.value.reason) == (place, reason)@}
 
-@d Refusals of the construction of a curve
+@d Refuse to construct a curve from bad keys
 @{REFUSED = [
     (lambda: Curve(()), "keys: a curve has at least one key, not ()"),
     (lambda: Curve((1.0,)), "keys[0]: expected a Key, got 1.0"),
@@ -1009,7 +1009,7 @@ def test_every_refusal_has_its_message(make, message):
      "time: expected a finite number, got nan"),
 ]@}
 
-@d Refusals of the edits of a curve
+@d Refuse bad edits of a curve
 @{TWO = Curve((Key(0, 0), Key(1, 1)))
 REFUSED_EDITS = [
     (lambda: TWO.without_keys([2]), "no key 2 in a curve of 2 keys"),

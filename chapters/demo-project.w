@@ -114,28 +114,28 @@ inputs, so that the two shapes of a union arrive one above the other.
 @o qde/projects/demo.json
 @{{
   "version": 2,
-  "timeline": @<The demo film's time line@>,
+  "timeline": @<Lay out the demo film's time line@>,
   "scenes": [
     {"name": "Main", "parent": null,
      "nodes": [
-       @<Nodes of the demo's ground@>,
-       @<Nodes of the demo's centrepiece@>,
-       @<Nodes of the demo's ring and pill@>,
-       @<Nodes of the demo's back row@>,
-       @<Nodes of the demo's row of beads@>,
-       @<Nodes that join the demo's shapes@>,
-       @<The demo's camera, lights and output@>
+       @<Add the nodes of the demo's ground@>,
+       @<Add the nodes of the demo's centrepiece@>,
+       @<Add the nodes of the demo's ring and pill@>,
+       @<Add the nodes of the demo's back row@>,
+       @<Add the nodes of the demo's row of beads@>,
+       @<Add the nodes that join the demo's shapes@>,
+       @<Add the demo's camera, lights and output@>
      ],
      "connections": [
-       @<Connections of the demo's ground and centrepiece@>,
-       @<Connections of the demo's ring and pill@>,
-       @<Connections of the demo's back row@>,
-       @<Connections of the demo's row of beads@>,
-       @<Connections that join the demo's shapes@>,
-       @<Connections of the demo's camera and lights@>
+       @<Connect the demo's ground and centrepiece@>,
+       @<Connect the demo's ring and pill@>,
+       @<Connect the demo's back row@>,
+       @<Connect the demo's row of beads@>,
+       @<Join the demo's shapes@>,
+       @<Connect the demo's camera and lights@>
      ]},
-    @<The demo's scene of operations@>,
-    @<The demo's scene of replications@>
+    @<Add the demo's scene of operations@>,
+    @<Add the demo's scene of replications@>
   ]
 }
 @}
@@ -146,7 +146,7 @@ Everything stands on the plane $y = 0$, an exact distance. Its material is
 a warm grey without much of a highlight, so that the shadows and the
 ambient occlusion on it read clearly.
 
-@d Nodes of the demo's ground
+@d Add the nodes of the demo's ground
 @{{"id": "ground", "type": "plane", "position": [0, 0],
  "inputs": {"normal": [0.0, 1.0, 0.0], "offset": 0.0}},
 {"id": "ground_look", "type": "material", "position": [150, 0],
@@ -162,9 +162,9 @@ collar between the two. The smooth union is a bound, not an exact
 distance, which the tracer handles as any other bound. A glossy
 terracotta shows the highlight of the point light on the dome.
 
-@d Nodes of the demo's centrepiece
+@d Add the nodes of the demo's centrepiece
 @{{"id": "dome", "type": "sphere", "position": [0, 100], "inputs": {"radius": 0.62},
- "animation": @<The breathing of the demo's dome@>},
+ "animation": @<Let the demo's dome breathe@>},
 {"id": "dome_place", "type": "translate", "position": [150, 100],
  "inputs": {"offset": [0.0, 0.95, 0.0]}},
 {"id": "plinth", "type": "rounded_box", "position": [0, 200],
@@ -175,7 +175,7 @@ terracotta shows the highlight of the point light on the dome.
 {"id": "blend_look", "type": "material", "position": [450, 150],
  "inputs": {"colour": [0.78, 0.30, 0.16], "specular": 0.45, "shininess": 40.0}}@}
 
-@d Connections of the demo's ground and centrepiece
+@d Connect the demo's ground and centrepiece
 @{{"from": "ground", "to": "ground_look", "input": "shape"},
 {"from": "dome", "to": "dome_place", "input": "shape"},
 {"from": "plinth", "to": "plinth_place", "input": "shape"},
@@ -190,25 +190,25 @@ golden capsule leans at $35^\circ$, turned about the $z$ axis before it is
 moved into place (transforms apply to the shape they receive, so the order
 of the chain is rotate, then translate). Both are exact distances.
 
-@d Nodes of the demo's ring and pill
+@d Add the nodes of the demo's ring and pill
 @{{"id": "ring", "type": "torus", "position": [0, 300],
  "inputs": {"major_radius": 0.5, "minor_radius": 0.15}},
 {"id": "ring_place", "type": "translate", "position": [150, 300],
  "inputs": {"offset": [1.85, 0.15, 0.55]},
- "animation": @<The hops of the demo's ring@>},
+ "animation": @<Let the demo's ring hop@>},
 {"id": "ring_look", "type": "material", "position": [300, 300],
  "inputs": {"colour": [0.16, 0.42, 0.78], "specular": 0.6, "shininess": 60.0}},
 {"id": "pill", "type": "capsule", "position": [0, 400],
  "inputs": {"half_height": 0.45, "radius": 0.22}},
 {"id": "pill_tilt", "type": "rotate", "position": [150, 400],
  "inputs": {"axis": [0.0, 0.0, 1.0], "angle": 35.0},
- "animation": @<The tilts of the demo's pill@>},
+ "animation": @<Tilt the demo's pill@>},
 {"id": "pill_place", "type": "translate", "position": [300, 400],
  "inputs": {"offset": [-1.75, 0.55, 0.6]}},
 {"id": "pill_look", "type": "material", "position": [450, 400],
  "inputs": {"colour": [0.90, 0.68, 0.20], "specular": 0.7, "shininess": 80.0}}@}
 
-@d Connections of the demo's ring and pill
+@d Connect the demo's ring and pill
 @{{"from": "ring", "to": "ring_place", "input": "shape"},
 {"from": "ring_place", "to": "ring_look", "input": "shape"},
 {"from": "pill", "to": "pill_tilt", "input": "shape"},
@@ -222,7 +222,7 @@ from the camera, stand a cylinder (back left), a box turned by $30^\circ$
 about the vertical (back right) and a cone (right), united and given one
 sea-green material: one material node colours a whole sub-graph.
 
-@d Nodes of the demo's back row
+@d Add the nodes of the demo's back row
 @{{"id": "column", "type": "cylinder", "position": [0, 500],
  "inputs": {"radius": 0.28, "half_height": 0.55}},
 {"id": "column_place", "type": "translate", "position": [150, 500],
@@ -242,7 +242,7 @@ sea-green material: one material node colours a whole sub-graph.
 {"id": "back_look", "type": "material", "position": [750, 650],
  "inputs": {"colour": [0.30, 0.62, 0.55], "specular": 0.35, "shininess": 24.0}}@}
 
-@d Connections of the demo's back row
+@d Connect the demo's back row
 @{{"from": "column", "to": "column_place", "input": "shape"},
 {"from": "spike", "to": "spike_place", "input": "shape"},
 {"from": "crate", "to": "crate_turn", "input": "shape"},
@@ -261,7 +261,7 @@ along $x$ and limits $(3, 0, 0)$, that is $2\cdot 3 + 1 = 7$ copies along
 $x$ and one along $y$ and $z$ (Section~\ref{sec:repetition}). The graph holds
 one sphere; the shader evaluates it at the nearest cells only.
 
-@d Nodes of the demo's row of beads
+@d Add the nodes of the demo's row of beads
 @{{"id": "bead", "type": "sphere", "position": [0, 800], "inputs": {"radius": 0.16}},
 {"id": "beads", "type": "limited_repetition", "position": [150, 800],
  "inputs": {"spacing": [0.55, 1.0, 1.0], "limit": [3.0, 0.0, 0.0]}},
@@ -270,7 +270,7 @@ one sphere; the shader evaluates it at the nearest cells only.
 {"id": "beads_look", "type": "material", "position": [450, 800],
  "inputs": {"colour": [0.85, 0.85, 0.82], "specular": 0.8, "shininess": 100.0}}@}
 
-@d Connections of the demo's row of beads
+@d Connect the demo's row of beads
 @{{"from": "bead", "to": "beads", "input": "shape"},
 {"from": "beads", "to": "beads_place", "input": "shape"},
 {"from": "beads_place", "to": "beads_look", "input": "shape"}@}
@@ -280,14 +280,14 @@ one sphere; the shader evaluates it at the nearest cells only.
 A union takes two shapes, so the six coloured groups are joined by a chain
 of five unions, the ground first.
 
-@d Nodes that join the demo's shapes
+@d Add the nodes that join the demo's shapes
 @{{"id": "join_1", "type": "union", "position": [900, 100], "inputs": {}},
 {"id": "join_2", "type": "union", "position": [950, 200], "inputs": {}},
 {"id": "join_3", "type": "union", "position": [1000, 300], "inputs": {}},
 {"id": "join_4", "type": "union", "position": [1050, 400], "inputs": {}},
 {"id": "join_5", "type": "union", "position": [1100, 500], "inputs": {}}@}
 
-@d Connections that join the demo's shapes
+@d Join the demo's shapes
 @{{"from": "ground_look", "to": "join_1", "input": "a"},
 {"from": "blend_look", "to": "join_1", "input": "b"},
 {"from": "join_1", "to": "join_2", "input": "a"},
@@ -311,21 +311,21 @@ bluish directional light shines from the front right and casts a second,
 cool shadow of each object to the left. Where the two shadows overlap
 the ground is darkest.
 
-@d The demo's camera, lights and output
+@d Add the demo's camera, lights and output
 @{{"id": "camera", "type": "camera", "position": [1100, 0],
  "inputs": {"position": [4.4, 2.7, 5.6], "target": [0.0, 0.45, -0.1],
             "up": [0.0, 1.0, 0.0], "fov_degrees": 40.0},
- "animation": @<The flight of the demo's camera@>},
+ "animation": @<Fly the demo's camera@>},
 {"id": "sun", "type": "point_light", "position": [1100, 700],
  "inputs": {"position": [-4.0, 6.0, 2.5], "colour": [1.0, 0.93, 0.82],
             "intensity": 1.15},
- "animation": @<The course of the demo's sun@>},
+ "animation": @<Move the demo's sun along its course@>},
 {"id": "sky_light", "type": "directional_light", "position": [1100, 800],
  "inputs": {"direction": [-0.7, -0.6, -0.5], "colour": [0.55, 0.65, 1.0],
             "intensity": 0.4}},
 {"id": "out", "type": "output", "position": [1300, 300], "inputs": {}}@}
 
-@d Connections of the demo's camera and lights
+@d Connect the demo's camera and lights
 @{{"from": "camera", "to": "out", "input": "camera"},
 {"from": "sun", "to": "out", "input": "lights"},
 {"from": "sky_light", "to": "out", "input": "lights"}@}
@@ -342,7 +342,7 @@ behind them a twisted box and a torus made smaller by a uniform scale.
 One light from the front left and a directional light from the right
 light them.
 
-@D The demo's scene of operations
+@D Add the demo's scene of operations
 @{{"name": "Operations", "parent": "Main",
  "nodes": [
    {"id": "ground", "type": "plane", "position": [0, 0],
@@ -387,14 +387,14 @@ light them.
     "inputs": {"colour": [0.90, 0.68, 0.20], "specular": 0.7, "shininess": 80.0}},
    {"id": "twist", "type": "twisted_box", "position": [0, 800],
     "inputs": {"half_size": [0.22, 0.6, 0.22], "twist": 1.5},
-    "animation": @<The wringing of the demo's twisted box@>},
+    "animation": @<Wring the demo's twisted box@>},
    {"id": "twist_place", "type": "translate", "position": [150, 800],
     "inputs": {"offset": [-1.4, 0.6, -1.5]}},
    {"id": "hoop", "type": "torus", "position": [0, 900],
     "inputs": {"major_radius": 0.55, "minor_radius": 0.2}},
    {"id": "hoop_shrink", "type": "scale", "position": [150, 900],
     "inputs": {"factor": 0.8},
-    "animation": @<The swelling of the demo's hoop@>},
+    "animation": @<Let the demo's hoop swell@>},
    {"id": "hoop_place", "type": "translate", "position": [300, 900],
     "inputs": {"offset": [1.4, 0.16, -1.5]}},
    {"id": "back", "type": "union", "position": [450, 850], "inputs": {}},
@@ -408,7 +408,7 @@ light them.
    {"id": "camera", "type": "camera", "position": [1000, 0],
     "inputs": {"position": [0.5, 3.4, 4.6], "target": [0.0, 0.3, -0.6],
                "up": [0.0, 1.0, 0.0], "fov_degrees": 45.0},
-    "animation": @<The dolly of the camera of operations@>},
+    "animation": @<Dolly the camera of operations@>},
    {"id": "lamp", "type": "point_light", "position": [1000, 700],
     "inputs": {"position": [-3.5, 5.0, 3.5], "colour": [1.0, 0.93, 0.82],
                "intensity": 1.1}},
@@ -467,7 +467,7 @@ repetition every $1.2$ units along $x$ and $z$ (and every $1000$ along $y$,
 which keeps a single layer on the ground), shifted so that no bead
 touches the ring or the blocks.
 
-@D The demo's scene of replications
+@D Add the demo's scene of replications
 @{{"name": "Replication", "parent": "Main",
  "nodes": [
    {"id": "ground", "type": "plane", "position": [0, 0],
@@ -480,7 +480,7 @@ touches the ring or the blocks.
     "inputs": {"offset": [1.3, 0.47, 0.0]}},
    {"id": "pillars", "type": "polar_repetition", "position": [300, 100],
     "inputs": {"count": 8},
-    "animation": @<The growing ring of pillars@>},
+    "animation": @<Grow the ring of pillars@>},
    {"id": "pillars_look", "type": "material", "position": [450, 100],
     "inputs": {"colour": [0.90, 0.68, 0.20], "specular": 0.7, "shininess": 80.0}},
    {"id": "block", "type": "box", "position": [0, 200],
@@ -496,7 +496,7 @@ touches the ring or the blocks.
     "inputs": {"spacing": [1.2, 1000.0, 1.2]}},
    {"id": "field_place", "type": "translate", "position": [300, 300],
     "inputs": {"offset": [0.6, 0.15, 0.6]},
-    "animation": @<The drift of the field of beads@>},
+    "animation": @<Let the field of beads drift@>},
    {"id": "field_look", "type": "material", "position": [450, 300],
     "inputs": {"colour": [0.85, 0.85, 0.82], "specular": 0.8, "shininess": 100.0}},
    {"id": "join_1", "type": "union", "position": [600, 100], "inputs": {}},
@@ -505,7 +505,7 @@ touches the ring or the blocks.
    {"id": "camera", "type": "camera", "position": [700, 0],
     "inputs": {"position": [3.2, 2.4, 4.2], "target": [0.0, 0.3, 0.0],
                "up": [0.0, 1.0, 0.0], "fov_degrees": 45.0},
-    "animation": @<The orbit of the camera of replications@>},
+    "animation": @<Orbit the camera of replications@>},
    {"id": "lamp", "type": "point_light", "position": [700, 400],
     "inputs": {"position": [-3.0, 5.5, 3.0], "colour": [1.0, 0.93, 0.82],
                "intensity": 1.1}},
@@ -550,7 +550,7 @@ where every curve has the value that the node's input holds, so the still
 pictures of the scenes, which the tests and the thesis show, are the first
 frames of their clips.
 
-@d The demo film's time line
+@d Lay out the demo film's time line
 @{{"fps": 30, "tempo": {"bpm": 120, "beats_per_bar": 4}, "loop": null,
  "clips": [{"scene": "Main", "start": 0, "duration": 8, "offset": 0},
            {"scene": "Operations", "start": 8, "duration": 6, "offset": 0},
@@ -564,7 +564,7 @@ every second; the pill snaps from one tilt to the next on constant keys;
 and the sun moves across the sky at a constant speed, on a linear curve,
 so that the shadows sweep the ground.
 
-@d The flight of the demo's camera
+@d Fly the demo's camera
 @{{"position": [
   {"keys": [{"time": 0, "value": 4.4}, {"time": 4, "value": 0.0},
             {"time": 8, "value": -3.6}]},
@@ -573,28 +573,28 @@ so that the shadows sweep the ground.
   {"keys": [{"time": 0, "value": 5.6}, {"time": 4, "value": 7.1},
             {"time": 8, "value": 6.2}]}]}@}
 
-@d The breathing of the demo's dome
+@d Let the demo's dome breathe
 @{{"radius": [
   {"keys": [{"time": 0, "value": 0.62, "interpolation": "bezier"},
             {"time": 2, "value": 0.72, "interpolation": "bezier"},
             {"time": 4, "value": 0.62, "interpolation": "bezier"}],
    "after": "cycle"}]}@}
 
-@d The hops of the demo's ring
+@d Let the demo's ring hop
 @{{"offset": [null,
   {"keys": [{"time": 0, "value": 0.15}, {"time": 0.5, "value": 0.55},
             {"time": 1, "value": 0.15}],
    "after": "cycle"},
   null]}@}
 
-@d The tilts of the demo's pill
+@d Tilt the demo's pill
 @{{"angle": [
   {"keys": [{"time": 0, "value": 35, "interpolation": "constant"},
             {"time": 2, "value": 0, "interpolation": "constant"},
             {"time": 4, "value": -35, "interpolation": "constant"},
             {"time": 6, "value": 0, "interpolation": "constant"}]}]}@}
 
-@d The course of the demo's sun
+@d Move the demo's sun along its course
 @{{"position": [
   {"keys": [{"time": 0, "value": -4.0, "interpolation": "linear"},
             {"time": 8, "value": 4.0, "interpolation": "linear"}]},
@@ -605,7 +605,7 @@ twisted box wrings itself one way and back on smooth keys, which changes
 its Lipschitz factor with it, and the hoop swells on a B\'ezier curve whose
 handles are set, slow out of the first key and quick into the next.
 
-@d The dolly of the camera of operations
+@d Dolly the camera of operations
 @{{"position": [
   {"keys": [{"time": 0, "value": 0.5, "interpolation": "linear"},
             {"time": 6, "value": -1.5, "interpolation": "linear"}]},
@@ -613,12 +613,12 @@ handles are set, slow out of the first key and quick into the next.
             {"time": 6, "value": 2.6, "interpolation": "linear"}]},
   null]}@}
 
-@d The wringing of the demo's twisted box
+@d Wring the demo's twisted box
 @{{"twist": [
   {"keys": [{"time": 0, "value": 1.5}, {"time": 3, "value": -1.5},
             {"time": 6, "value": 1.5}]}]}@}
 
-@d The swelling of the demo's hoop
+@d Let the demo's hoop swell
 @{{"factor": [
   {"keys": [{"time": 0, "value": 0.8, "interpolation": "bezier",
              "right": [2.0, 0.0]},
@@ -633,7 +633,7 @@ and the field of beads drifts one cell of $1.2$ units every two seconds,
 a linear curve that cycles, seamless because the repetition looks the same
 one cell on.
 
-@d The orbit of the camera of replications
+@d Orbit the camera of replications
 @{{"position": [
   {"keys": [{"time": 0, "value": 3.2}, {"time": 3, "value": -1.0},
             {"time": 6, "value": -4.2}]},
@@ -642,12 +642,12 @@ one cell on.
   {"keys": [{"time": 0, "value": 4.2}, {"time": 3, "value": 5.2},
             {"time": 6, "value": 3.0}]}]}@}
 
-@d The growing ring of pillars
+@d Grow the ring of pillars
 @{{"count": [
   {"keys": [{"time": 0, "value": 8, "interpolation": "linear"},
             {"time": 6, "value": 12, "interpolation": "linear"}]}]}@}
 
-@d The drift of the field of beads
+@d Let the field of beads drift
 @{{"offset": [
   {"keys": [{"time": 0, "value": 0.6, "interpolation": "linear"},
             {"time": 2, "value": 1.8, "interpolation": "linear"}],

@@ -167,7 +167,7 @@ a test can give it its own.
 @{# Tangled from chapters/editor.w: edit the chapter, not this file.
 """The editor's main window: five dockable panels around one open document."""
 
-@<Imports of the main window module@>
+@<Import for the main window module@>
 
 AUTOSAVE_SECONDS = 30
 RECENT_FILES = 8
@@ -301,7 +301,7 @@ def _edit_selection(self):
 
 def say(self, message, seconds=8):
     """Show message in the status bar for seconds (0: until the next message)."""
-    self.statusBar().showMessage(message, 1000 * seconds)@| set_document say @}
+    self.statusBar().showMessage(message, 1000 * seconds)@| set_document @}
 
 The status bar says what is happening: messages of the panels on the left,
 and on the right the frame rate the render view really reaches and the
@@ -499,7 +499,7 @@ def may_leave_document(self):
     if not self.document.modified:
         return True
     answer = self.ask_save_changes()
-    return answer == "discard" or (answer == "save" and self.save())@| save save_as @}
+    return answer == "discard" or (answer == "save" and self.save())@| save_as @}
 
 An exported picture is the scene through its own camera, not the editor's
 view camera, rendered in full at the size the user asks for, with the
@@ -605,7 +605,7 @@ def ask_restore(self, path):
 def tell(self, title, message):
     """Show an error message; it is also left in the status bar."""
     self.say(message)
-    QtWidgets.QMessageBox.warning(self, title, message)@| ask_save_changes tell @}
+    QtWidgets.QMessageBox.warning(self, title, message)@| ask_save_changes @}
 
 \subsection{Autosave and recovery}
 
@@ -644,7 +644,7 @@ def offer_recovery(self):
             self.tell("Cannot restore the work", str(error))
     for orphan in orphans:
         orphan.unlink(missing_ok=True)
-    return restored@| offer_recovery autosave @}
+    return restored@| offer_recovery @}
 
 \subsection{Layout, recent files and closing}
 
@@ -698,7 +698,7 @@ def _show_recent(self):
         action = self.recent_menu.addAction(path)
         action.triggered.connect(functools.partial(self.open_file, path))
     self.recent_menu.setEnabled(
-        bool(self.recent_files()))@| recent_files closeEvent @}
+        bool(self.recent_files()))@| recent_files @}
 
 \subsection{The camera and the About box}
 
@@ -737,7 +737,7 @@ def _gl_string(self, name):
     try:
         return (GL.glGetString(name) or b"(no GL context yet)").decode()
     finally:
-        self.render_view.doneCurrent()@| versions gl_renderer @}
+        self.render_view.doneCurrent()@| gl_renderer @}
 
 \section{Starting the editor}
 \label{sec:editor-start}
@@ -766,7 +766,7 @@ line and status~1.
 @{# Tangled from chapters/editor.w: edit the chapter, not this file.
 """python -m qde.editor [PROJECT.json] [--screenshot PNG]: start QDE's editor."""
 
-@<Imports of the editor command@>
+@<Import for the editor command@>
 
 
 @<Parse the editor command's arguments@>
@@ -883,7 +883,7 @@ program that started it.  The test harness uses the same class.
 @{# Tangled from chapters/editor.w: edit the chapter, not this file.
 """A virtual X server (Xvfb) for a run with no display."""
 
-@<Imports of the display module@>
+@<Import for the display module@>
 
 
 class VirtualDisplay:
@@ -981,7 +981,7 @@ still falls short of a drag's smoothness.
 """How responsive the editor is: edits to frames on screen, stalls during a drag
 (build/bench/editor.csv and editor_numbers.tex)."""
 
-@<Imports of the editor benchmark@>
+@<Import for the editor benchmark@>
 
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "editor.csv"
@@ -1159,7 +1159,7 @@ tests the window and a whole session.
 @{# Tangled from chapters/editor.w: edit the chapter, not this file.
 """The editor's window, driven as a user drives it (chapter 'The editor')."""
 
-@<Imports of the editor tests@>
+@<Import for the editor tests@>
 
 
 @<Make a window with settings and a recovery folder of its own@>
@@ -1185,7 +1185,7 @@ tests the window and a whole session.
 
 @<Test the editor's command line@>@}
 
-@d Imports of the editor tests
+@d Import for the editor tests
 @{import json
 import os
 import shutil

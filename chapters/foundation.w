@@ -83,7 +83,7 @@ highlight and its shininess, the exponent that makes it small and sharp.
 @{# Tangled from chapters/foundation.w: edit the chapter, not this file.
 """Small value types that cross the layers: materials, cameras and lights."""
 
-@<Imports of the value types@>
+@<Import for the value types@>
 
 
 @@dataclass(frozen=True)
@@ -95,10 +95,10 @@ class Material:
     shininess: float = 32.0
 
 
-@<The camera@>
+@<Hold a camera's place and lens@>
 
 
-@<The light@>@}
+@<Hold a light's kind, place and colour@>@}
 
 A camera looks from its \emph{position} towards its \emph{target}; the
 \emph{up} vector fixes the roll around that line of sight, and the vertical
@@ -106,7 +106,7 @@ field of view, in degrees, fixes how much of the world the image holds.  The
 default camera stands a little above the ground and looks at the origin, so
 that a scene without a camera node still shows what lies at its centre.
 
-@d The camera
+@d Hold a camera's place and lens
 @{@@dataclass(frozen=True)
 class Camera:
     """A pinhole camera from position to target; fov_degrees: vertical field of view."""
@@ -124,7 +124,7 @@ lights in one loop, and a point light uses its \texttt{position} where a
 directional light uses its \texttt{direction}, the direction in which its
 light travels.  Each light has a colour and an intensity that scales it.
 
-@d The light
+@d Hold a light's kind, place and colour
 @{@@dataclass(frozen=True)
 class Light:
     """A point light (shining from position) or a directional one (along direction)."""

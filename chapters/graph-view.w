@@ -60,7 +60,7 @@ the curves between columns, and even the output node, with three ports, is
 shorter than a row.  The view draws a unit of the model as one pixel at
 zoom~1.
 
-@d Measures and colours of the node graph
+@d Choose the measures and colours of the node graph
 @{NODE_WIDTH = 128.0
 HEADER_HEIGHT = 32.0
 ROW_HEIGHT = 18.0
@@ -79,8 +79,7 @@ OUTLINE_COLOUR = "#121212"
 SELECTED_COLOUR = "#ffb347"
 ERROR_COLOUR = "#e0443e"
 TEXT_COLOUR = "#e8e8e8"
-DIM_TEXT_COLOUR = "#a8acb0"@| NODE_WIDTH HEADER_HEIGHT PORT_COLOURS CATEGORY_COLOURS
-ERROR_COLOUR @}
+DIM_TEXT_COLOUR = "#a8acb0"@| NODE_WIDTH HEADER_HEIGHT PORT_COLOURS CATEGORY_COLOURS ERROR_COLOUR @}
 
 The items draw their text in the application's font, at sizes of their own.
 
@@ -95,9 +94,9 @@ The items draw their text in the application's font, at sizes of their own.
 @{# Tangled from chapters/graph-view.w: edit the chapter, not this file.
 """Node graph items: node boxes, their ports and the edges between them."""
 
-@<Imports of the node items module@>
+@<Import for the node items module@>
 
-@<Measures and colours of the node graph@>
+@<Choose the measures and colours of the node graph@>
 
 
 @<Choose a font for the node graph@>
@@ -231,7 +230,7 @@ its text, shadow and ports again at every step of the mouse.
 def itemChange(self, change, value):
     if change == QtWidgets.QGraphicsItem.GraphicsItemChange.ItemSelectedHasChanged:
         self.setZValue(3 if self.error else 2 if value else 1)
-    return super().itemChange(change, value)@| inputs output @}
+    return super().itemChange(change, value)@}
 
 The box is as tall as its rows; what the item covers reaches a little
 further, over the discs on both edges and over an error message below the
@@ -268,7 +267,7 @@ def input_anchor(self, name):
 
 def output_anchor(self):
     """Where a connection out of the node starts, in the scene."""
-    return self.output.scenePos()@| box input_anchor output_anchor @}
+    return self.output.scenePos()@| input_anchor output_anchor @}
 
 The box is drawn in three layers: a soft shadow, the body, and the header,
 which is the part of the rounded body above the header's lower edge, so that
@@ -457,9 +456,9 @@ one Qt signal, \texttt{status\_message}, with a line for the status bar.
 @{# Tangled from chapters/graph-view.w: edit the chapter, not this file.
 """The node graph view: a scene's graph in QDE's own items, edited by commands."""
 
-@<Imports of the graph view module@>
+@<Import for the graph view module@>
 
-@<Measures of the graph view@>
+@<Choose the measures of the graph view@>
 
 
 @<Remember the state of a gesture@>
@@ -559,7 +558,7 @@ def detach(self):
         self._graph.changed.disconnect(self._follow)
         self._graph = None
 
-@<Set the view up for looking at a graph@>@| detach search @}
+@<Set the view up for looking at a graph@>@}
 
 The view is drawn antialiased, and whole: the grid behind the graph moves
 with it, so Qt's partial updates would leave seams.  It zooms and pans by
@@ -718,7 +717,7 @@ def _select(self, node_ids):
 
 def select_all(self):
     """Select every node of the scene."""
-    self._select(self._nodes)@| select_all @}
+    self._select(self._nodes)@}
 
 \section{Looking around: zoom, pan, frame}
 \label{sec:looking-around}
@@ -731,7 +730,7 @@ notch of the wheel (120 eighths of a degree) zooms by
 $1.0015^{120} \approx 1.2$; the zoom stays between 0.2, where a hundred
 nodes fit in a panel, and 3, where a port's disc is 30 pixels wide.
 
-@d Measures of the graph view
+@d Choose the measures of the graph view
 @{BACKGROUND_COLOUR = "#1e1f21"
 GRID_COLOURS = ((20.0, "#26282b"), (100.0, "#2f3236"))
 MIN_ZOOM, MAX_ZOOM, FRAME_ZOOM = 0.2, 3.0, 1.25
@@ -808,7 +807,7 @@ def _restore_view(self, scene):
 def resizeEvent(self, event):
     super().resizeEvent(event)
     if self._fitting:
-        self._frame(list(self._nodes.values()))@| frame_selection frame_all @}
+        self._frame(list(self._nodes.values()))@| frame_selection @}
 
 Behind the graph lies a dark grid of two weights, a fine line every 20
 units and a stronger one every 100, which gives a sense of scale and of
@@ -1218,7 +1217,7 @@ the user clicks elsewhere.  It knows nothing of documents; it emits
 @{# Tangled from chapters/graph-view.w: edit the chapter, not this file.
 """The "add node" popup: the node library by category, searched by typing."""
 
-@<Imports of the node search module@>
+@<Import for the node search module@>
 
 CATEGORY_ORDER = ("primitive", "operation", "transform", "replication", "material",
                   "scene", "post")
@@ -1241,7 +1240,7 @@ class NodeSearch(QtWidgets.QFrame):
 
     @<Steer the list from the search field@>
 
-    @<Pop the search up at the cursor@>@| NodeSearch chosen @}
+    @<Pop the search up at the cursor@>@| NodeSearch @}
 
 The list is a tree one level deep: a heading for each category, which cannot
 be chosen, and below it the category's node types by name.  The keyboard
@@ -1271,7 +1270,7 @@ field passes the arrow keys, Enter and Esc on to it.
     self.field.textChanged.connect(self._filter)
     self.field.installEventFilter(self)
     self.list.itemActivated.connect(self._choose)
-    self.list.itemClicked.connect(self._choose)@| field list @}
+    self.list.itemClicked.connect(self._choose)@}
 
 The popup opens over the graph, so it takes the graph's dark colours and the
 blue of a selection, whatever style the rest of the application has.
@@ -1354,7 +1353,7 @@ def _filter(self, text):
 def _fit(self, rows):
     row = max(self.list.sizeHintForRow(0), 16)
     self.list.setFixedHeight(min(MOST_ROWS, max(rows, 1)) * row + 6)
-    self.adjustSize()@| matches @}
+    self.adjustSize()@}
 
 @d Steer the list from the search field
 @{def eventFilter(self, watched, event):
@@ -1401,7 +1400,7 @@ where it would run over the edge of the screen.
     self.move(place.topLeft())
     self.show()
     self.activateWindow()
-    self.field.setFocus(Qt.FocusReason.PopupFocusReason)@| popup @}
+    self.field.setFocus(Qt.FocusReason.PopupFocusReason)@}
 
 \section{Deleting, duplicating, copying and pasting}
 
@@ -1433,8 +1432,7 @@ def _paste_text(self, text):
     command = self._do(commands.PasteNodes, self._model_scene, text, self._library)
     if command is not None and command.node_ids:
         self._select(command.node_ids)
-        self.ensureVisible(self._nodes[command.node_ids[-1]], 40, 40)@| delete_selection
-duplicate @}
+        self.ensureVisible(self._nodes[command.node_ids[-1]], 40, 40)@| delete_selection @}
 
 Copy puts the same text on the system clipboard, twice: under QDE's own
 MIME type, which a paste prefers, and as plain text, which a user can paste
@@ -1468,7 +1466,7 @@ def paste(self):
     if data is not None and data.hasFormat(NODES_MIME_TYPE):
         self._paste_text(bytes(data.data(NODES_MIME_TYPE)).decode("utf-8"))
     elif data is not None and data.hasText():
-        self._paste_text(data.text())@| copy cut paste @}
+        self._paste_text(data.text())@}
 
 \section{Compile errors}
 \label{sec:compile-errors}
@@ -1547,7 +1545,7 @@ event with the buttons, through the same event delivery as a real one.
 """The node graph view, driven like a user drives it: real key presses, clicks and
 drags."""
 
-@<Imports of the tests of the graph view@>
+@<Import for the tests of the graph view@>
 
 DEMO = Path(qde.__file__).resolve().parent / "projects" / "demo.json"
 LEFT, MIDDLE, RIGHT = (Qt.MouseButton.LeftButton, Qt.MouseButton.MiddleButton,

@@ -89,7 +89,7 @@ float sdCone(vec3 p)
         * clamp(dot(vec2(0.0, 0.5) - q, vec2(-0.4, 1.0)) / 1.16, 0.0, 1.0);
     float s = (cb.x < 0.0 && ca.y < 0.0) ? -1.0 : 1.0;
     return s * sqrt(min(dot(ca, ca), dot(cb, cb)));
-}@| closer smin sdBox sdCone @}
+}@| closer sdBox sdCone @}
 
 The rounded plinth (half size $0.62 \times 0.32 \times 0.62$, radius 0.08)
 is the box shrunk by its radius, $0.54 \times 0.24 \times 0.54$, minus the
@@ -121,7 +121,7 @@ radius.
     vec3 s = p - vec3(0.0, 0.16, 1.9);
     s.x -= 0.55 * clamp(round(s.x / 0.55), -3.0, 3.0);
     return closer(res, vec2(length(s) - 0.16, 6.0));
-}@| map @}
+}@}
 
 \section{Shading as QDE shades}
 
@@ -203,7 +203,7 @@ vec3 shade(vec3 p, vec3 n, vec3 rd, float m, float fp)
         col += light(n, rd, toSky, albedo, hl, vec3(0.22, 0.26, 0.40),
                      softShadow(o, toSky, 100.0, fp));
     return col;
-}@| skyColour light shade @}
+}@| skyColour shade @}
 
 The camera looks from $(4.4, 2.7, 5.6)$ at $(0, 0.45, -0.1)$ with a
 vertical field of view of 40°, $\tan 20° = 0.36397023$; a pixel spans
@@ -241,7 +241,7 @@ $\tau(t) = (e^{-0.015\,t} - e^{-1.5}) / (1 - e^{-1.5})$.
         col = mix(col, lit, fog);
     }
     fragColour = vec4(pow(clamp(col, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
-}@| main @}
+}@}
 
 \section{Tuning the step budget}
 
@@ -417,7 +417,7 @@ handwritten_numbers.tex). The hand-written shader's primary step budget is the
 smallest multiple of 8 whose picture reaches TARGET_PSNR dB against the converged
 reference; its shadow budget is QDE's default, 16."""
 
-@<Imports of the hand-written shader's benchmark@>
+@<Import for the hand-written shader's benchmark@>
 
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "handwritten.csv"
 SHADER = (Path(__file__).parent / "handwritten.glsl").read_text()
@@ -447,7 +447,7 @@ _STEPS = re.compile(r"^#define STEPS \d+$", re.MULTILINE)
 
 
 if __name__ == "__main__":
-    main()@| OUTPUT SHADER TARGET_PSNR STEP_CANDIDATES @}
+    main()@| SHADER TARGET_PSNR STEP_CANDIDATES @}
 
 Each shader draws into a target of its own, as many colour attachments as it
 writes; a round draws each once, so that a disturbance of the shared machine
@@ -511,7 +511,7 @@ def evaluations(frame, shading):
     """The mean map evaluations per pixel of a frame of the player."""
     shaded = 4.0 + (5.0 if shading.occlusion_strength > 0.0 else 0.0)
     return float(frame.steps.mean() + frame.shadow_steps.mean()
-                 + shaded * frame.hit.mean())@| PLAYER_VARIANTS demo_with_eight_cells evaluations @}
+                 + shaded * frame.hit.mean())@| PLAYER_VARIANTS demo_with_eight_cells @}
 
 @d Tune, measure and write the comparison
 @{def main():
@@ -558,7 +558,7 @@ def evaluations(frame, shading):
     write_csv(OUTPUT, [("shader", "width", "height", "fps_median", "psnr_db", "steps"),
                        *((name, width, height, f"{rate:.2f}", f"{quality:.2f}", steps)
                          for name, width, height, rate, quality, steps, _ in table)])
-    print(f"wrote {OUTPUT}")@| main @}
+    print(f"wrote {OUTPUT}")@}
 
 The numbers of the thesis are \LaTeX{} commands: \verb|\handAt{shader}{field}|
 for the fields \texttt{fps}, \texttt{psnr} and \texttt{steps} of each row,
@@ -595,7 +595,7 @@ the ratio of the player to the tuned hand and the verdict on the target.
         for field, value in fields:
             lines.append(f"\\expandafter\\def\\csname hand:{name}:{field}"
                          f"\\endcsname{{{value}}}")
-    write_file(path, "\n".join(lines) + "\n")@| write_numbers @}
+    write_file(path, "\n".join(lines) + "\n")@}
 
 \section{Tests of the hand-written shader}
 
@@ -609,7 +609,7 @@ one before it, and refuse when none does.
 
 @o tests/test_handwritten.py
 @{# Tangled from chapters/handwritten.w: edit the chapter, not this file.
-@<Imports of the tests of the hand-written shader@>
+@<Import for the tests of the hand-written shader@>
 
 
 def test_the_hand_written_shader_draws_the_demo_as_qde_does():

@@ -92,7 +92,7 @@ The grid of option sets is the product of the three factors $\omega$, the
 candidate rule off and on, and the three pairs of budget and threshold.
 Most scenes are lit by one sun from above.
 
-@d The grid of tracing options
+@d Build the grid of tracing options
 @{LIBRARY = NodeLibrary.load()
 WIDTH, HEIGHT = 160, 90
 OMEGAS = (1.0, 1.2, 1.6)
@@ -101,7 +101,7 @@ TRACINGS = [TracingOptions(max_steps=steps, epsilon=epsilon, omega=omega,
                            best_candidate=candidate)
             for steps, epsilon in BUDGETS for omega in OMEGAS
             for candidate in (False, True)]
-SUN = ("directional_light", {"direction": (-0.3, -1.0, -0.5)})@| TRACINGS BUDGETS OMEGAS SUN @}
+SUN = ("directional_light", {"direction": (-0.3, -1.0, -0.5)})@| BUDGETS OMEGAS SUN @}
 
 A broken version of a node is a node of its own: a copy of the built-in
 definition, under the id \texttt{broken\_}\emph{id}, with some text of
@@ -174,7 +174,7 @@ The references need each pixel's ray exactly as the renderers trace it:
 the camera frame and the unit directions come from the reference renderer
 (Chapter~\ref{chap:reference}).
 
-@d The rays of the pixels
+@d Find the rays of the pixels
 @{def rays(compiled, size=(WIDTH, HEIGHT)):
     """The camera frame and the unit directions (H, W, 3) of the pixels' rays, as both
     renderers trace them."""
@@ -230,7 +230,7 @@ shader and the double precision of the walk.
 for a ray that ran out of steps with the candidate rule on, the larger of
 $\varepsilon$ and the pixel's cone $\theta$.
 
-@d The threshold of each pixel
+@d Find the threshold of each pixel
 @{def thresholds(frame, tracing, pixel_angle):
     """Per pixel, the relative distance below which the tracer may report a hit:
     epsilon, or the pixel's cone for a ray that ran out of steps with the
@@ -390,7 +390,7 @@ $(0, 2, 0)$ towards a point just below the horizon.
 Equation~\eqref{eq:plane-steps} takes its factor from the reference
 renderer's \texttt{relaxation}, the numpy form of the shader's.
 
-@d The plane and its predicted steps
+@d Predict the steps to a plane
 @{def plane_scene():
     scene = Build()
     return compile_scene(scene.finish(scene.node("plane"), (0.0, 2.0, 0.0),
@@ -409,7 +409,7 @@ One traced frame gives all the counts the test and the text need: the
 pixels that break each rule of the test, the size of the band, the misses
 by rays that spent their budget, and the steps predicted and taken.
 
-@d The counts of a traced plane
+@d Count the steps of a traced plane
 @{@@dataclasses.dataclass(frozen=True)
 class PlaneCase:
     """A traced plane against the analytic one; counts of pixels unless named
@@ -537,7 +537,7 @@ where row and column add up to an even number, opened spherical shells
 elsewhere, each turned and then placed on a cone of directions around the
 view axis at its row's distance.
 
-@d The grid of thin shells
+@d Build the grid of thin shells
 @{THICKNESSES, DISTANCES = (1e-3, 3e-3, 1e-2), (5.0, 15.0, 50.0)
 
 
@@ -656,7 +656,7 @@ coarse thresholds, of a slightly fat silhouette).
 disc. The analytic test solves the quadratic; a ray meets the ellipsoid
 if the quadratic has a root and its larger root lies in front of the eye.
 
-@d The scaled sphere and the analytic ellipsoid
+@d Build the scaled sphere and the analytic ellipsoid
 @{def ellipsoid(factors, library=LIBRARY, kind="non_uniform_scale"):
     scene = Build(library)
     eye = (3.0, 2.0, 5.0) if factors[2] > 1.0 else (2.0, 0.6, 2.2)
@@ -671,7 +671,7 @@ def meets_ellipsoid(eye, directions, axes, scale=1.0):
     a, b = (along * along).sum(-1), 2.0 * along @@ origin
     c = origin @@ origin - scale * scale
     discriminant = b * b - 4.0 * a * c
-    return (discriminant >= 0.0) & (-b + np.sqrt(np.maximum(discriminant, 0.0)) >= 0.0)@| ellipsoid meets_ellipsoid @}
+    return (discriminant >= 0.0) & (-b + np.sqrt(np.maximum(discriminant, 0.0)) >= 0.0)@| meets_ellipsoid @}
 
 The inflated ellipsoid takes the largest threshold of the frame and the
 distance to the far side of the ellipsoid, with the 5\,\% of
@@ -806,7 +806,7 @@ grouped or with a translation per shape; \texttt{turned} puts a rotation
 about the $y$ axis above the group and turns the camera and the lights
 with it.
 
-@d The small scene moved far away
+@d Move the small scene far away
 @{def far_scene(offset, grouped=True, turned=False):
     """A plane, a sphere, a box and a torus, and the camera and a point light, all moved
     by offset: as one group under a translation, or each shape by a translation of
@@ -961,7 +961,7 @@ $\hardAcneGrazingTwoPredicted$ and $\hardAcneGrazingOnePredicted$).
 by elevation and azimuth; the shadow view gives their factors at the hit
 pixels.
 
-@d The lit ground and its shadow factors
+@d Light the ground and read its shadow factors
 @{def lit_ground(elevations=(90.0, 45.0, 20.0), azimuths=(0.0, 30.0, 200.0)):
     """The ground plane alone under directional lights at the given elevations and
     azimuths (degrees)."""
@@ -984,7 +984,7 @@ def ground_shadow_factors(draw, tracing, compiled=None):
 The sphere is lit from the right, without ambient light and fog; each row
 through it is read from its brightest pixel towards the dark side.
 
-@d The sphere lit from the side and its rows
+@d Light a sphere from the side and read its rows
 @{def lit_sphere():
     scene = Build()
     ball = scene.node("material", scene.node("sphere", radius=1.0),
@@ -1011,7 +1011,7 @@ Where the estimate breaks, the ground is lit by one light at a low
 elevation; the median factor of its hit pixels is compared with
 $S(k\sin\alpha)$.
 
-@d The ground under a grazing light
+@d Build the ground under a grazing light
 @{def smoothstep(x):
     x = np.clip(x, 0.0, 1.0)
     return x * x * (3.0 - 2.0 * x)
@@ -1079,7 +1079,7 @@ four cells on either side, and beyond that the node warns.
 \paragraph{The measurement.} The repetition and the nine boxes share the
 box, its offset, the spacing and the view.
 
-@d The repeated box and the nine boxes
+@d Build the repeated box and its nine copies
 @{SPACING, LIMIT = (2.0, 2.0, 2.0), (1.0, 0.0, 1.0)
 ONE_CELL = (("round((p - box_centre) / spacing)", "round(p / spacing)"),
             ("vec2(min(inner, others), own.y)", "own"))
@@ -1102,7 +1102,7 @@ def nine_boxes():
     cells = [np.multiply((i, 0, k), SPACING) for i in (-1, 0, 1) for k in (-1, 0, 1)]
     boxes = [scene.node("translate", scene.node("box", half_size=CELL_BOX),
                         offset=tuple(np.add(CELL_OFFSET, cell))) for cell in cells]
-    return compile_scene(scene.finish(scene.union(*boxes), EYE, TARGET, lights=[SUN]))@| repeated nine_boxes ONE_CELL GAP @}
+    return compile_scene(scene.finish(scene.union(*boxes), EYE, TARGET, lights=[SUN]))@| nine_boxes ONE_CELL GAP @}
 
 @d Compare the repetition with the nine boxes
 @{def repetition_map_error(compiled):
@@ -1182,7 +1182,7 @@ its own formula, for the half-size and the twist of the test:
 $L = \tfrac12\bigl(\lvert k\rvert r + \sqrt{(kr)^2 + 4}\bigr)$ with $r$ the
 radius of the box's cross-section, $\lVert(x, z)\rVert$.
 
-@d The twisted box and its Lipschitz factor
+@d Build the twisted box with its Lipschitz factor
 @{TWIST_HALF_SIZE, TWIST = (0.5, 1.2, 0.5), 4.0
 TWIST_SIZE, TWIST_REACH = (96, 54), 20.0
 WITHOUT_FACTOR = ("d / lipschitz", "d")
@@ -1199,7 +1199,7 @@ def twist_lipschitz(half_size=TWIST_HALF_SIZE, twist=TWIST):
     """The twisted box's Lipschitz factor by the node's formula: (|k| r + sqrt((k r)^2 +
     4)) / 2, r = |(x, z)|."""
     radius = np.hypot(half_size[0], half_size[2])
-    return 0.5 * (abs(twist) * radius + np.sqrt((twist * radius) ** 2 + 4.0))@| twisted twist_lipschitz WITHOUT_FACTOR @}
+    return 0.5 * (abs(twist) * radius + np.sqrt((twist * radius) ** 2 + 4.0))@| twist_lipschitz WITHOUT_FACTOR @}
 
 The careful references are traced once per threshold, without shadows;
 each traced frame is compared with the reference of its threshold.
@@ -1311,7 +1311,7 @@ shape; on the box it is the normal of the face the point lies outside of
 most, and a point counts as away from the edges when its second-largest
 coordinate beyond the box is more than three tetrahedron reaches inside.
 
-@d The spheres and the box with their analytic normals
+@d Build the spheres and the box with their analytic normals
 @{BALLS = ((np.array([-1.3, 0.2, -1.0]), 1.5), (np.array([0.3, 1.0, 1.0]), 0.4))
 BLOCK_CENTRE, BLOCK = np.array([1.4, 0.0, 0.0]), np.array([0.6, 0.5, 0.7])
 
@@ -1449,7 +1449,7 @@ place, so that an interrupted run leaves no half-written file behind.
 
 def write_rows(numbers, path):
     """One row name,value per number, written atomically."""
-    write_csv(path, [("name", "value"), *((name, value) for name, value, _ in numbers)])@| write_numbers write_rows @}
+    write_csv(path, [("name", "value"), *((name, value) for name, value, _ in numbers)])@}
 
 The benchmark runs the cases one after another, printing the time so far
 after each, names the machine, and writes the commands and then the CSV
@@ -1493,8 +1493,8 @@ The module gathers the fragments of this chapter in its order: first the
 tools that every case uses, from the grid of options to the formatting of
 numbers, then the cases one section after another.
 
-@d The tools that every hard case uses
-@{@<The grid of tracing options@>
+@d Provide the tools that every hard case uses
+@{@<Build the grid of tracing options@>
 
 
 @<Build a scene as nested calls@>
@@ -1509,10 +1509,10 @@ numbers, then the cases one section after another.
 @<Refuse a frame with NaN, infinity or a ray past its budget@>
 
 
-@<The rays of the pixels@>
+@<Find the rays of the pixels@>
 
 
-@<The threshold of each pixel@>
+@<Find the threshold of each pixel@>
 
 
 @<Walk a ray for its closest relative approach@>
@@ -1526,43 +1526,43 @@ numbers, then the cases one section after another.
 The first four cases are about stepping along a ray: the plane, the thin
 shells, the scaled sphere and the scene far from the origin.
 
-@d The cases of planes, shells, scales and distance
-@{@<The case of the plane@>
+@d Gather the cases of planes, shells, scales and distance
+@{@<Test the case of the plane@>
 
 
-@<The case of the thin shells@>
+@<Test the case of the thin shells@>
 
 
-@<The case of the scaled sphere@>
+@<Test the case of the scaled sphere@>
 
 
-@<The case of the scene far from the origin@>@}
+@<Test the case of the scene far from the origin@>@}
 
 The other four are about shading and about distances that are bounds
 (the camera inside a solid is a test only and quotes no numbers):
 shadow acne, the limited repetition, the twisted box and the normals.
 
-@d The cases of shadows, bounds and normals
-@{@<The case of shadow acne@>
+@d Gather the cases of shadows, bounds and normals
+@{@<Test the case of shadow acne@>
 
 
-@<The case of the limited repetition@>
+@<Test the case of the limited repetition@>
 
 
-@<The case of the twisted box@>
+@<Test the case of the twisted box@>
 
 
-@<The case of the normals@>@}
+@<Test the case of the normals@>@}
 
 Each case is its scene, its comparison and its numbers, in the order of
 its section.
 
 
-@d The case of the plane
-@{@<The plane and its predicted steps@>
+@d Test the case of the plane
+@{@<Predict the steps to a plane@>
 
 
-@<The counts of a traced plane@>
+@<Count the steps of a traced plane@>
 
 
 @<Trace the plane and compare it with the analytic one@>
@@ -1570,8 +1570,8 @@ its section.
 
 @<Measure the plane for the text@>@}
 
-@d The case of the thin shells
-@{@<The grid of thin shells@>
+@d Test the case of the thin shells
+@{@<Build the grid of thin shells@>
 
 
 @<Compare the relaxed shells with the plain ones@>
@@ -1579,8 +1579,8 @@ its section.
 
 @<Measure the shells for the text@>@}
 
-@d The case of the scaled sphere
-@{@<The scaled sphere and the analytic ellipsoid@>
+@d Test the case of the scaled sphere
+@{@<Build the scaled sphere and the analytic ellipsoid@>
 
 
 @<Count the traced hits against the ellipsoid@>
@@ -1588,8 +1588,8 @@ its section.
 
 @<Measure the ellipsoids for the text@>@}
 
-@d The case of the scene far from the origin
-@{@<The small scene moved far away@>
+@d Test the case of the scene far from the origin
+@{@<Move the small scene far away@>
 
 
 @<Compare the moved scenes with the unmoved one@>
@@ -1597,20 +1597,20 @@ its section.
 
 @<Measure the far scenes for the text@>@}
 
-@d The case of shadow acne
-@{@<The lit ground and its shadow factors@>
+@d Test the case of shadow acne
+@{@<Light the ground and read its shadow factors@>
 
 
-@<The sphere lit from the side and its rows@>
+@<Light a sphere from the side and read its rows@>
 
 
-@<The ground under a grazing light@>
+@<Build the ground under a grazing light@>
 
 
 @<Measure shadow acne for the text@>@}
 
-@d The case of the limited repetition
-@{@<The repeated box and the nine boxes@>
+@d Test the case of the limited repetition
+@{@<Build the repeated box and its nine copies@>
 
 
 @<Compare the repetition with the nine boxes@>
@@ -1618,8 +1618,8 @@ its section.
 
 @<Measure the repetition for the text@>@}
 
-@d The case of the twisted box
-@{@<The twisted box and its Lipschitz factor@>
+@d Test the case of the twisted box
+@{@<Build the twisted box with its Lipschitz factor@>
 
 
 @<Trace the twisted box carefully and compare@>
@@ -1627,8 +1627,8 @@ its section.
 
 @<Measure the twisted box for the text@>@}
 
-@d The case of the normals
-@{@<The spheres and the box with their analytic normals@>
+@d Test the case of the normals
+@{@<Build the spheres and the box with their analytic normals@>
 
 
 @<Measure the angle of each estimated normal@>
@@ -1638,7 +1638,7 @@ its section.
 
 The imports put \texttt{qde.render} first, for the reason given above.
 
-@d Imports of the hard-case measurements
+@d Import for the hard-case measurements
 @{import dataclasses
 import json
 import os
@@ -1663,16 +1663,16 @@ from qde.storage.files import write_csv, write_file@}
 @{# Tangled from chapters/hard-cases.w: edit the chapter, not this file.
 """The measurements of the chapter "Hard cases": scenes, references, the numbers."""
 
-@<Imports of the hard-case measurements@>
+@<Import for the hard-case measurements@>
 
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench"
-@<The tools that every hard case uses@>
+@<Provide the tools that every hard case uses@>
 
 
-@<The cases of planes, shells, scales and distance@>
+@<Gather the cases of planes, shells, scales and distance@>
 
 
-@<The cases of shadows, bounds and normals@>
+@<Gather the cases of shadows, bounds and normals@>
 
 
 @<Write the numbers and their rows@>

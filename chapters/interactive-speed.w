@@ -107,7 +107,7 @@ class Rows(dict):
         self.path = path
 
     def __missing__(self, name):
-        raise MissingMeasurement(f"{self.path}: no row {name!r}")@| MissingMeasurement table Rows @}
+        raise MissingMeasurement(f"{self.path}: no row {name!r}")@| MissingMeasurement Rows @}
 
 Each target names its table, its rows and how they combine.  The ratio
 against the hand-written shader counts only at equal or better accuracy:
@@ -147,7 +147,7 @@ def met(name, value, target, unit, accurate=True):
     """Whether a value meets its target: a time at most, anything else at least."""
     if name == "player_vs_handwritten" and not accurate:
         return False
-    return value <= target if unit == "ms" else value >= target@| TARGETS measured met @}
+    return value <= target if unit == "ms" else value >= target@}
 
 The table names each target by the name it has in
 \texttt{targets.csv}, says in a few words what it measures, and gives the
@@ -187,4 +187,4 @@ def main():
     write_file(BENCH / "targets_numbers.tex", "\n".join(commands) + "\n")
     for name, value, target, unit in rows[1:]:
         print(f"{name:28} {value:>10} {unit:5} target {target}")
-    return 0@| WHAT main @}
+    return 0@| WHAT @}

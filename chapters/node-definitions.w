@@ -129,7 +129,7 @@ the same type, so a camera can never be plugged into a union.  A port takes
 one connection, unless it is marked \texttt{"many": true}; the output node's
 lights port is such a port.
 
-@d Types of inputs and outputs
+@d List the types of inputs and outputs
 @{PARAMETER_TYPES = {"float": 1, "int": 1, "bool": 1, "enum": 1,
                    "vec2": 2, "vec3": 3, "vec4": 4, "colour": 3, "file": 0}
 PORT_TYPES = ("sdf", "camera", "light", "post")
@@ -143,7 +143,7 @@ plane's normal, a rotation's axis, a light's direction, a camera's up) is
 marked \texttt{"direction": true}: it must be longer than $10^{-6}$, since a
 zero direction has no meaning and would make every pixel NaN.
 
-@d The input of a node type
+@d Describe an input of a node type
 @{@@dataclass(frozen=True)
 class Input:
     """An input of a node type: a parameter, which holds a value, or a port."""
@@ -316,14 +316,14 @@ A formula is parsed by Python's ast module, checked against a short list of allo
 constructs and translated into closures over numpy.  Nothing is run by exec or eval.
 """
 
-@<Imports of the formula language@>
+@<Import for the formula language@>
 
 
 class FormulaError(ValueError):
     """A formula that the language refuses; the message names the line."""
 
 
-@<The functions and constants a formula may use@>
+@<List the functions and constants a formula may use@>
 
 
 class Formula:
@@ -385,7 +385,7 @@ scalars and vectors whose components add up, and \texttt{vec3(s)} repeats a
 single scalar, as GLSL does.  Each entry gives the function and how many
 arguments it takes.
 
-@d The functions and constants a formula may use
+@d List the functions and constants a formula may use
 @{def _components(value):
     value = numpy.asarray(value, dtype=float)
     return value.reshape(1) if value.ndim == 0 else value
@@ -412,12 +412,12 @@ def _length(value):
     return numpy.sqrt(numpy.sum(value * value, axis=-1, keepdims=True))
 
 
-@<The table of built-in functions@>
+@<Tabulate the built-in functions@>
 
 
-@<The operators of the formula language@>@}
+@<List the operators of the formula language@>@}
 
-@d The table of built-in functions
+@d Tabulate the built-in functions
 @{FUNCTIONS = {
     "abs": (numpy.abs, 1, 1), "sign": (numpy.sign, 1, 1),
     "floor": (numpy.floor, 1, 1), "ceil": (numpy.ceil, 1, 1),
@@ -627,7 +627,7 @@ def combine(self, function, operands, bound):
     parts = [self.expression(operand, bound) for operand in operands]
     return lambda environment: function(*[part(environment) for part in parts])@}
 
-@d The operators of the formula language
+@d List the operators of the formula language
 @{_BINARY = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul,
            ast.Div: operator.truediv, ast.FloorDiv: operator.floordiv,
            ast.Pow: numpy.power, ast.Mod: FUNCTIONS["mod"][0]}
@@ -709,7 +709,7 @@ read and write document files; the model uses it, as the layers allow.
 """Documents: JSON files, read with the place of every value so that errors can name it,
 and written atomically."""
 
-@<Imports of the documents module@>
+@<Import for the documents module@>
 
 
 class DocumentError(ValueError):
@@ -731,7 +731,7 @@ class DocumentError(ValueError):
 @<Write a document to a file atomically@>
 
 
-@<A value from a document with its place@>@| DocumentError @}
+@<Read a value from a document with its place@>@| DocumentError @}
 
 A located value knows its value, its path in the document, the file, and
 the error class to raise, so that a definition file fails with a
@@ -740,7 +740,7 @@ the error class to raise, so that a definition file fails with a
 the \texttt{ValueError} of any checking function into a failure at the
 place.
 
-@d A value from a document with its place
+@d Read a value from a document with its place
 @{_REQUIRED = object()
 
 
@@ -776,7 +776,7 @@ long: \texttt{expected a number, got 'big'}.
         text = repr(value)
     except ValueError:
         text = f"an {type(value).__name__} too long to show"
-    return text if len(text) <= 40 else text[:37] + "..."@| shown @}
+    return text if len(text) <= 40 else text[:37] + "..."@}
 
 A number of a document is an \texttt{int} or a \texttt{float} of Python,
 but not a \texttt{bool} (which Python counts as a number), not one of the
@@ -907,23 +907,23 @@ compiler can use.
 @{# Tangled from chapters/node-definitions.w: edit the chapter, not this file.
 """Node definitions: the description of a kind of node, loaded from JSON and checked."""
 
-@<Imports of the definitions module@>
+@<Import for the definitions module@>
 
 
 class DefinitionError(DocumentError):
     """A definition file that QDE refuses; the message names the file and the field."""
 
 
-@<Types of inputs and outputs@>
+@<List the types of inputs and outputs@>
 
 
-@<Names that no input may have@>
+@<Reserve the names that no input may have@>
 
 
-@<The input of a node type@>
+@<Describe an input of a node type@>
 
 
-@<The node definition@>
+@<Describe a kind of node@>
 
 
 @<Check the inputs of a definition file@>
@@ -937,7 +937,7 @@ class DefinitionError(DocumentError):
 A definition records what the file said, in checked form, plus the file it
 came from, so that the renderer can name it when its GLSL fails to compile.
 
-@d The node definition
+@d Describe a kind of node
 @{@@dataclass(frozen=True, eq=False)
 class NodeDefinition:
     """One kind of node: inputs, output and the two forms of its distance function."""
@@ -1033,7 +1033,7 @@ material.  The compiler substitutes an input's name wherever it occurs in the
 GLSL form, so an input called \texttt{length} would break every call of
 \texttt{length}.
 
-@d Names that no input may have
+@d Reserve the names that no input may have
 @{_GLSL_WORDS = frozenset("""
     attribute bool break bvec2 bvec3 bvec4 const continue discard do else false float
     for if in inout int ivec2 ivec3 ivec4 mat2 mat3 mat4 out return struct true uniform

@@ -27,17 +27,17 @@ once (chapter~\ref{chap:compiler}).
 @{# Tangled from chapters/node-graph.w: edit the chapter, not this file.
 """Node graphs: the nodes of a scene and their connections, kept acyclic."""
 
-@<Imports of the graph module@>
+@<Import for the graph module@>
 
 
 class GraphError(ValueError):
     """A change that the graph refuses; the graph is left as it was."""
 
 
-@<Connections and changes@>
+@<Describe connections and changes@>
 
 
-@<The node@>
+@<Hold a node's values and place@>
 
 
 @<Keep an animated value in its parameter's range@>
@@ -83,7 +83,7 @@ the values of its parameters and a position in the editor's view of the
 graph.  Nothing of it can be changed except through the graph, so a node
 offers its state for reading only; \texttt{values} returns a copy.
 
-@d The node
+@d Hold a node's values and place
 @{class Node:
     """An instance of a definition: id, parameter values, place in the graph view."""
 
@@ -121,7 +121,7 @@ families the compiler cares about: a change of the graph's shape (a node
 added or removed, a connection made or broken) may need a new shader, a
 change of a value or a position never does.
 
-@d Connections and changes
+@d Describe connections and changes
 @{@@dataclass(frozen=True)
 class Connection:
     """The output of node source feeds the port called input of node target."""
@@ -179,7 +179,7 @@ def connections_into(self, node_id, input=None):
 
 def sink(self):
     """The output node, where the graph ends; None while the graph has none."""
-    return next((n for n in self._nodes.values() if n.definition.output is None), None)@| connections_into sink @}
+    return next((n for n in self._nodes.values() if n.definition.output is None), None)@| connections_into @}
 
 \section{Changing a graph}
 
@@ -272,7 +272,7 @@ checks, without recording anything: the reason is the message that
         self._check_connection(source, target, input)
     except GraphError as error:
         return str(error)
-    return None@| refusal @}
+    return None@}
 
 @d Refuse a connection to an unknown node or port
 @{giver, taker = self.node(source), self.node(target)

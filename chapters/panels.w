@@ -33,7 +33,7 @@ without rebuilding the whole tree and losing what the user has folded.
 @{# Tangled from chapters/panels.w: edit the chapter, not this file.
 """The scene tree: a project's scenes, which the user changes through commands."""
 
-@<Imports of the scene tree module@>
+@<Import for the scene tree module@>
 
 SCENE_MIME_TYPE = "application/x-qde-scene"
 
@@ -319,7 +319,7 @@ def rename_selected(self):
     """Open the name of the selected scene for editing."""
     item = self.currentItem()
     if item is not None:
-        self.editItem(item, 0)@| rename rename_selected @}
+        self.editItem(item, 0)@| rename_selected @}
 
 Deleting a scene deletes the scenes below it.  The root is refused before
 anything is asked.  A scene that holds nodes, its own or those of the
@@ -353,7 +353,7 @@ def confirm_delete(self, scene, count):
         f"Delete the scene {scene.name!r}{what}, with {_nodes(count)}?\n"
         "Edit \N{RIGHTWARDS ARROW} Undo brings it back.",
         buttons.Yes | buttons.No, buttons.No)
-    return answer == buttons.Yes@| delete_selected confirm_delete @}
+    return answer == buttons.Yes@| confirm_delete @}
 
 Every command of the tree goes through one method, which turns a refusal of
 the model into a line for the status bar.
@@ -567,7 +567,7 @@ from anywhere else, goes to the one editor that shows it.
 @{# Tangled from chapters/panels.w: edit the chapter, not this file.
 """The parameter view: the selected node's parameters as editors made from its type."""
 
-@<Imports of the parameter view module@>
+@<Import for the parameter view module@>
 
 
 class ParameterView(QtWidgets.QScrollArea):
@@ -747,10 +747,10 @@ Type & Editor \\
 @{# Tangled from chapters/panels.w: edit the chapter, not this file.
 """Editors of parameter values, one class per parameter type, chosen by one table."""
 
-@<Imports of the parameter editors module@>
+@<Import for the parameter editors module@>
 
 
-@<The editor of a parameter@>
+@<Edit one parameter@>
 
 
 @<Enter a number within a parameter's range@>
@@ -796,7 +796,7 @@ set by the program just as for one set by the user, and this one flag is
 what keeps the view from answering the model's announcements with new
 commands.
 
-@d The editor of a parameter
+@d Edit one parameter
 @{class ParameterEditor(QtWidgets.QWidget):
     """The editor of one parameter: show_value(value) in, edited(value, merge_key) out."""
 
@@ -827,7 +827,7 @@ commands.
         if not self._showing:
             self.edited.emit(value, merge_key)
 
-    @<Add a widget to an editor and keep the wheel for scrolling@>@| ParameterEditor show_value focus_widget edited @}
+    @<Add a widget to an editor and keep the wheel for scrolling@>@| ParameterEditor show_value focus_widget @}
 
 An editor sits in a scroll area, and Qt's fields, sliders and lists take
 the mouse wheel whenever the pointer is over them: scrolling down a long
@@ -1247,7 +1247,7 @@ view").
 Driven through the real widgets with key and mouse events under Xvfb; the model is
 checked after every step, and undo and redo must keep the widgets in step with it."""
 
-@<Imports of the tests of the panels@>
+@<Import for the tests of the panels@>
 
 DEMO = Path(qde.__file__).resolve().parent / "projects" / "demo.json"
 EDITING = QtWidgets.QAbstractItemView.State.EditingState

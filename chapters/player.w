@@ -70,7 +70,7 @@ of the settings that feed it, as plain functions with no GL and no Qt.
 @{# Tangled from chapters/player.w: edit the chapter, not this file.
 """Frame arithmetic of the player: rates, sizes, ranges and frame times."""
 
-@<Imports of the player's timing module@>
+@<Import for the player's timing module@>
 
 
 class PlayerError(ValueError):
@@ -231,7 +231,7 @@ renderers' counts; the tests check that it does not grow during playback.
 """The film drawn by one renderer per scene, every program built before the first
 frame."""
 
-@<Imports of the film renderer@>
+@<Import for the film renderer@>
 
 
 class FilmRenderer:
@@ -369,8 +369,7 @@ def has_frame(path, size):
     except OSError:
         return False
     return (len(head) == 24 and head[:8] == PNG_SIGNATURE and head[12:16] == b"IHDR"
-            and struct.unpack(">II", head[16:24]) == tuple(size))@| frame_path
-write_png has_frame PNG_SIGNATURE @}
+            and struct.unpack(">II", head[16:24]) == tuple(size))@| frame_path write_png has_frame PNG_SIGNATURE @}
 
 \subsection{The video through ffmpeg}
 
@@ -426,7 +425,7 @@ the one line the player reports when ffmpeg fails.
 @{# Tangled from chapters/player.w: edit the chapter, not this file.
 """H.264 video written by ffmpeg from raw RGB frames."""
 
-@<Imports of the video module@>
+@<Import for the video module@>
 
 
 @<Find the ffmpeg to encode with@>
@@ -573,7 +572,7 @@ video's folder writable, and ffmpeg found.
 @{# Tangled from chapters/player.w: edit the chapter, not this file.
 """Headless export of a film: a PNG sequence, an H.264 video, or both."""
 
-@<Imports of the export module@>
+@<Import for the export module@>
 
 
 @<Hold the settings of an export@>
@@ -649,7 +648,7 @@ order and named at the end.
             writer.finish()
         progress.end()
         return len(missing)
-    @<Clean up after an export that did not finish@>@| export @}
+    @<Clean up after an export that did not finish@>@}
 
 Whatever stops the export early, the pool is stopped, the unfinished video
 removed, and the temporary files of the frames that were still being
@@ -814,7 +813,7 @@ benchmark measure.
 @{# Tangled from chapters/player.w: edit the chapter, not this file.
 """The player's window: a film in real time, frames dropped rather than slowed."""
 
-@<Imports of the player window@>
+@<Import for the player window@>
 
 SEEK_SECONDS = 1.0
 
@@ -1057,7 +1056,7 @@ alone leaves the window as small as it was.
     application.processEvents()
     if window.error is not None:
         raise PlayerError(window.error)
-    return 0@| play @}
+    return 0@}
 
 \section{The command}
 \label{sec:player-command}
@@ -1073,7 +1072,7 @@ argument parser's own two-line messages are replaced by such a line too.
 @{# Tangled from chapters/player.w: edit the chapter, not this file.
 """python -m qde.player PROJECT.json: play a film, or export it as frames or video."""
 
-@<Imports of the player command@>
+@<Import for the player command@>
 
 
 @<Parse the player's arguments@>
@@ -1098,7 +1097,7 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())@| main @}
+    sys.exit(main())@}
 
 @d Parse the player's arguments
 @{class ArgumentError(PlayerError):
@@ -1261,7 +1260,7 @@ missing: make pdf}}
 """python -m qde.player.contact OUTPUT.png: twelve exported frames of the demo film,
 tiled four by three with their times."""
 
-@<Imports of the contact sheet@>
+@<Import for the contact sheet@>
 
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
 COLUMNS, ROWS, SIZE, LABEL, GAP = 4, 3, (320, 180), 30, 6
@@ -1358,7 +1357,7 @@ run by tens of percent with the other work on it.
 """How fast the player plays and exports the demo film (build/bench/player.csv and
 player_numbers.tex)."""
 
-@<Imports of the player benchmark@>
+@<Import for the player benchmark@>
 
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "player.csv"
@@ -1566,7 +1565,7 @@ with two processes, so that the pool is what most tests check.
 """Headless export: frames as qde.render draws them, videos of every frame, ranges
 that join, interruptions that lose nothing, and one line for every error."""
 
-@<Imports and helpers of the export tests@>
+@<Import for the export tests and define their helpers@>
 
 
 @<Test that the export writes every frame of the film@>
@@ -1589,7 +1588,7 @@ that join, interruptions that lose nothing, and one line for every error."""
 
 @<Test that a bad project is named and that the export needs no Qt@>@}
 
-@d Imports and helpers of the export tests
+@d Import for the export tests and define their helpers
 @{import json
 import os
 import signal
@@ -1849,7 +1848,7 @@ pauses it, Home, → and ← seek, and Esc ends \texttt{main} with status 0.
 """The player's window under Xvfb: it plays, pauses, seeks and quits on Esc with
 exit status 0, and a scene change stalls no frame."""
 
-@<Imports and helpers of the window tests@>
+@<Import for the window tests and define their helpers@>
 
 
 @<Test that the window plays, seeks and quits on Esc@>
@@ -1860,7 +1859,7 @@ exit status 0, and a scene change stalls no frame."""
 
 @<Test that the window loops and shows its rate@>@}
 
-@d Imports and helpers of the window tests
+@d Import for the window tests and define their helpers
 @{import json
 import statistics
 from pathlib import Path

@@ -43,16 +43,16 @@ definition files.
 from dataclasses import dataclass
 
 
-@<The bloom and the colour grade as values@>
+@<Describe the bloom and the colour grade as values@>
 
 
-@<The vignette and the film grain as values@>
+@<Describe the vignette and the film grain as values@>
 
 
 EFFECT_TYPES = {"bloom": Bloom, "colour_grade": ColourGrade, "vignette": Vignette,
                 "film_grain": FilmGrain}@| EFFECT_TYPES @}
 
-@d The bloom and the colour grade as values
+@d Describe the bloom and the colour grade as values
 @{@@dataclass(frozen=True)
 class Bloom:
     """Light above threshold, blurred over a mip chain (radius: Gaussian sigma in
@@ -76,7 +76,7 @@ class ColourGrade:
     gain: tuple = (1.0, 1.0, 1.0)
     lut: str = ""@| Bloom ColourGrade @}
 
-@d The vignette and the film grain as values
+@d Describe the vignette and the film grain as values
 @{@@dataclass(frozen=True)
 class Vignette:
     """Darkens towards the corners: by intensity beyond radius, over softness (both
@@ -340,10 +340,10 @@ operation for operation.
 
 @o qde/render/post.py
 @{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
-@<Imports of the post-processing passes@>
+@<Import for the post-processing passes@>
 
 POST_BODY = (Path(__file__).parent / "post.glsl").read_text()
-@<The numbers of the passes@>
+@<Number the passes@>
 
 
 class PostChain:
@@ -380,7 +380,7 @@ class PostChain:
             GL.glDeleteTextures([texture])
         GL.glDeleteVertexArrays(1, [self._vertex_array])@| PostChain POST_BODY @}
 
-@d The numbers of the passes
+@d Number the passes
 @{ENCODE, BLOOM_THRESHOLD, BLOOM_DOWNSAMPLE, BLOOM_BLUR, BLOOM_UPSAMPLE, BLOOM_ADD, \
     GRADE, VIGNETTE, GRAIN = range(9)@| ENCODE BLOOM_THRESHOLD BLOOM_DOWNSAMPLE BLOOM_BLUR BLOOM_UPSAMPLE BLOOM_ADD GRADE VIGNETTE GRAIN @}
 
@@ -405,7 +405,7 @@ binds a target of its own, and bound again for the encoding.
             current = target.texture(0)
     GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, destination)
     GL.glViewport(*viewport)
-    self._pass(ENCODE, current, post_gamma=("float", gamma))@| apply @}
+    self._pass(ENCODE, current, post_gamma=("float", gamma))@}
 
 A pass binds its source texture to unit 0 and, for the passes that combine
 two images, a second one to unit 1; the samplers read texels, so the
@@ -456,22 +456,22 @@ uniform sampler2D post_other;
 uniform int post_pass;
 uniform float post_time;
 uniform float post_gamma;
-@<Uniforms of the effects@>
+@<Declare the uniforms of the effects@>
 
 out vec4 post_colour;
 
 @<Read texels clamped and interpolated@>
 
-@<The bloom in GLSL@>
+@<Bloom the image in GLSL@>
 
-@<The colour grade in GLSL@>
+@<Grade the colours in GLSL@>
 
-@<The vignette and the grain in GLSL@>
+@<Vignette and grain the image in GLSL@>
 
 @<Choose the pass of the fragment@>
 @}
 
-@d Uniforms of the effects
+@d Declare the uniforms of the effects
 @{uniform float post_threshold;
 uniform float post_radius;
 uniform vec2 post_direction;
@@ -601,7 +601,7 @@ In GLSL the three kinds of bloom pass are three functions. The direction
 of a blur, $(1, 0)$ or $(0, 1)$, comes as a \texttt{vec2}, the kind of
 vector \texttt{ShaderProgram.set} sends, and is turned into texel steps.
 
-@d The bloom in GLSL
+@d Bloom the image in GLSL
 @{vec3 post_downsample(ivec2 at, bool threshold)
 {
     vec3 sum = vec3(0.0);
@@ -657,7 +657,7 @@ $l = 0$, $g = \gamma = 1$ change nothing (but negative values, which the
 tracer never writes, to zero). Last comes the look-up table of
 Section~\ref{sec:cube}, if the grade names one.
 
-@d The colour grade in GLSL
+@d Grade the colours in GLSL
 @{@<Look a colour up in the LUT@>
 
 vec3 post_grade(vec3 c)
@@ -718,7 +718,7 @@ integer hash has another merit here: numpy's \texttt{uint32} arithmetic
 wraps exactly as GLSL's \texttt{uint} does, so the reference reproduces the
 grain bit for bit.
 
-@d The vignette and the grain in GLSL
+@d Vignette and grain the image in GLSL
 @{float post_vignette(vec2 position)
 {
     vec2 size = vec2(textureSize(post_source, 0));
@@ -813,7 +813,7 @@ def _lut_uniforms(self, path):
     GL.glBindTexture(GL.GL_TEXTURE_3D, texture)
     GL.glActiveTexture(GL.GL_TEXTURE0)
     return {"post_lut_size": ("int", size), "post_lut_low": ("vec3", low),
-            "post_lut_high": ("vec3", high)}@| prepare @}
+            "post_lut_high": ("vec3", high)}@}
 
 \section{The reference in numpy}
 \label{sec:post-reference}
@@ -828,12 +828,12 @@ the end; in between, every step is the formula of its GL pass in float64.
 
 @o qde/render/post_reference.py
 @{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
-@<Imports of the post-processing reference@>
+@<Import for the post-processing reference@>
 
 BLOOM_LEVELS = 5
 
 
-@<The sizes of the bloom's levels@>
+@<Size the bloom's levels@>
 
 
 def apply_effects_reference(linear, effects, gamma, time):
@@ -851,16 +851,16 @@ def apply_effects_reference(linear, effects, gamma, time):
 @<Halve blur and interpolate images in numpy@>
 
 
-@<The bloom in numpy@>
+@<Bloom the image in numpy@>
 
 
-@<The grade the vignette and the grain in numpy@>
+@<Grade, vignette and grain the image in numpy@>
 
 
 _REFERENCE_EFFECTS = {Bloom: _bloom, ColourGrade: _grade, Vignette: _vignette,
                       FilmGrain: _grain}@| apply_effects_reference BLOOM_LEVELS @}
 
-@d The sizes of the bloom's levels
+@d Size the bloom's levels
 @{def bloom_sizes(width, height):
     """(width, height) of each level of the bloom's mip chain, finest first."""
     sizes = []
@@ -899,7 +899,7 @@ def _resize(image, height, width):
         image = low + w * (high - low)
     return image@}
 
-@d The bloom in numpy
+@d Bloom the image in numpy
 @{def _bloom(bloom, image, time, gamma):
     levels, previous = [], np.maximum(image - bloom.threshold, 0.0)
     for _ in bloom_sizes(image.shape[1], image.shape[0]):
@@ -911,7 +911,7 @@ def _resize(image, height, width):
         total = level + _resize(total, *level.shape[:2])
     return image + bloom.intensity / len(levels) * _resize(total, *image.shape[:2])@}
 
-@d The grade the vignette and the grain in numpy
+@d Grade, vignette and grain the image in numpy
 @{def _grade(grade, image, time, gamma):
     c = image * 2.0 ** grade.exposure
     c = 0.18 * (np.maximum(c, 0.0) / 0.18) ** grade.contrast
@@ -996,7 +996,7 @@ one line.
 
 @o tests/test_post.py
 @{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
-@<Imports of the post-processing tests@>
+@<Import for the post-processing tests@>
 
 
 @<Build scenes and images for the post-processing tests@>
@@ -1429,7 +1429,7 @@ grade, vignette and grain (right).}
 @{# Tangled from chapters/post-processing.w: edit the chapter, not this file.
 """python -m qde.bench.post_figure OUT.png: the demo before and after its effect chain."""
 
-@<Imports of the post-processing figure@>
+@<Import for the post-processing figure@>
 
 
 def demo_with_chain(chain):
@@ -1520,12 +1520,12 @@ first: fewer levels, or a smaller radius.
 """python -m qde.bench.post: ms per frame of each post-processing effect at 640x360
 and 1280x720 (build/bench/post.csv and post_numbers.tex)."""
 
-@<Imports of the post-processing benchmark@>
+@<Import for the post-processing benchmark@>
 
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "post.csv"
 SIZES, ROUNDS, FIGURE_SIZE = ((640, 360), (1280, 720)), 15, (640, 360)
-@<The chain of the demo's figure@>
+@<Choose the chain of the demo's figure@>
 
 
 @<Time the effects in turns at one size@>
@@ -1537,7 +1537,7 @@ SIZES, ROUNDS, FIGURE_SIZE = ((640, 360), (1280, 720)), 15, (640, 360)
 if __name__ == "__main__":
     main()@| DEMO_CHAIN FIGURE_SIZE @}
 
-@d The chain of the demo's figure
+@d Choose the chain of the demo's figure
 @{DEMO_CHAIN = (Bloom(threshold=0.75, intensity=1.2, radius=2.5),
               ColourGrade(exposure=0.1, contrast=1.15, saturation=1.25,
                           lift=(0.01, 0.0, -0.01), gamma=(1.0, 1.0, 1.0),

@@ -31,19 +31,19 @@ the rest. The arrays below are therefore indexed by ray, and
 
 @o qde/render/reference.py
 @{# Tangled from chapters/reference-renderer.w: edit the chapter, not this file.
-@<Imports of the reference renderer@>
+@<Import for the reference renderer@>
 
 
 @<Render a frame with the reference renderer@>
 
 
-@<The primary rays of all pixels@>
+@<Find the primary rays of all pixels@>
 
 
 @<Trace all rays by relaxed sphere tracing in numpy@>
 
 
-@<The relaxation factor for the slope of the distance, in numpy@>
+@<Relax a step for the slope of the distance, in numpy@>
 
 
 @<Shade the hits in numpy@>
@@ -64,7 +64,7 @@ the rest. The arrays below are therefore indexed by ray, and
 @<Show the debug views in numpy@>
 
 
-@<Sky, fog and gamma in numpy@>
+@<Add sky, fog and gamma in numpy@>
 @}
 
 \section{A frame}
@@ -129,7 +129,7 @@ directions:
   d = \frac{f + \tan(\phi/2)(s_x r + s_y u)}{\lVert\cdot\rVert}.
 \]
 
-@d The primary rays of all pixels
+@d Find the primary rays of all pixels
 @{def primary_directions(camera, width, height):
     """Unit ray directions (H * W, 3), row-major from the top-left pixel."""
     x = np.arange(width) + 0.5
@@ -225,14 +225,14 @@ walking = unsafe.copy()
 walking[moving] = ~out
 active = active[walking]@}
 
-@d The relaxation factor for the slope of the distance, in numpy
+@d Relax a step for the slope of the distance, in numpy
 @{OVERLAP_SHARE = @<Overlap consecutive spheres by this share@>
 
 
 def relaxation(slope, omega):
     """The factor of each step for the slopes (N,) of the distance along the rays."""
     share = 2.0 * OVERLAP_SHARE
-    return np.maximum(1.0, share / np.maximum(1.0 - slope, share / omega))@| relaxation OVERLAP_SHARE @}
+    return np.maximum(1.0, share / np.maximum(1.0 - slope, share / omega))@| OVERLAP_SHARE @}
 
 @d Resolve the rays that ran out of steps by their candidates
 @{if options.best_candidate:
@@ -373,7 +373,7 @@ equation~\eqref{eq:fog}, $c' = \operatorname{mix}(\text{sky}(d), c, T(t))$ with
 $T(t) = \operatorname{clamp}((e^{-\beta t} - e^{-\beta t_{\max}})/(1 -
 e^{-\beta t_{\max}}), 0, 1)$, or $T = 1$ without fog, and the display encoding $\operatorname{clamp}(c', 0, 1)^{1/\gamma}$.
 
-@d Sky, fog and gamma in numpy
+@d Add sky, fog and gamma in numpy
 @{def sky(directions, shading):
     """The sky colour (N, 3) seen along `directions`."""
     horizon, zenith = np.asarray(shading.sky_horizon), np.asarray(shading.sky_zenith)
@@ -392,7 +392,7 @@ def fog(colour, directions, t, shading, max_distance):
 
 def encode(linear, shading):
     """Display encoding of linear colours."""
-    return np.clip(linear, 0.0, 1.0) ** (1.0 / shading.gamma)@| sky fog @}
+    return np.clip(linear, 0.0, 1.0) ** (1.0 / shading.gamma)@| fog @}
 
 The heat map $(x, 4x(1-x), 1-x)$ and the distance slice of
 Section~\ref{sec:debug-views}, the latter evaluated at the intersections
@@ -435,7 +435,7 @@ def shadow_factors(compiled, points, normals, footprint, tracing, shading):
         factors[lit, index] = soft_shadows(compiled.evaluate, origins[lit], towards[lit],
                                            far[lit], footprint[lit], tracing, shading,
                                            steps, np.flatnonzero(lit))
-    return factors, steps@| heat distance_slice shadow_factors @}
+    return factors, steps@| distance_slice shadow_factors @}
 
 \section{The tests of the reference renderer}
 \label{sec:reference-tests}

@@ -189,7 +189,7 @@ set by the caller through \texttt{Renderer.set\_scene}, as before.
 
 @o qde/render/progressive.py
 @{# Tangled from chapters/render-view.w: edit the chapter, not this file.
-@<Imports of the progressive module@>
+@<Import for the progressive module@>
 
 MAX_PREVIEW_DIVISOR = 16
 MIN_BAND_ROWS = 4
@@ -278,7 +278,7 @@ the picture fills in from the top, the way one reads.
     preview_rows = pixel_work.sum(axis=1)
     rows = np.minimum(np.arange(height) * size[1] // height, size[1] - 1)
     self._planner.start(preview_rows[rows] * (width / size[0]),
-                        self.preview_seconds / preview_rows.sum())@| start @}
+                        self.preview_seconds / preview_rows.sum())@}
 
 A band is the next rows that the planner allows, from the top: in GL's
 coordinates the rectangle from $y = H - r - n$ to $H - r$.  The scissor
@@ -304,7 +304,7 @@ clear and blit of whoever shares the context.
     self.rows_done = first + rows
     if self.finished:
         self._learn_pixel_cost(self.refinement_seconds, self.width * self.height)
-    return self.finished@| refine @}
+    return self.finished@}
 
 A draw is timed to the end of its work, not to the moment the commands
 were queued: \texttt{glFinish} waits until llvmpipe has traced the last
@@ -353,7 +353,7 @@ last \texttt{start}) gets the same picture scaled.
 def _blit(self, framebuffer, source, destination, filtering):
     GL.glReadBuffer(GL.GL_COLOR_ATTACHMENT0)
     GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, framebuffer)
-    GL.glBlitFramebuffer(*source, *destination, GL.GL_COLOR_BUFFER_BIT, filtering)@| present @}
+    GL.glBlitFramebuffer(*source, *destination, GL.GL_COLOR_BUFFER_BIT, filtering)@}
 
 A scene with post-processing effects (chapter~\ref{chap:post-processing})
 is traced in linear colour, preview and bands alike, and the chain runs when
@@ -392,7 +392,7 @@ def preview_colour(self):
 
 def colour(self):
     """The full-size image's colour, (H, W, 4) float32 (rows not refined yet: stale)."""
-    return self._full.read(0)@| finished preview_colour colour @}
+    return self._full.read(0)@| preview_colour @}
 
 
 \section{The editor camera}
@@ -448,7 +448,7 @@ projected into the horizontal plane (or of $z$, if $x$ is the up axis).
     across = across * math.cos(yaw) + np.cross(up, across) * math.sin(yaw)
     elevation = min(MAX_ELEVATION, max(-MAX_ELEVATION, elevation + pitch))
     eye = target + distance * (math.cos(elevation) * across + math.sin(elevation) * up)
-    return dataclasses.replace(camera, position=_tuple(eye))@| orbit MAX_ELEVATION @}
+    return dataclasses.replace(camera, position=_tuple(eye))@| MAX_ELEVATION @}
 
 @d Find the horizontal direction of an offset
 @{def _horizontal_direction(horizontal, up):
@@ -487,7 +487,7 @@ the mouse.
 def pixel_size(camera, height):
     """The width, at the target's distance, of one pixel of an image `height` high."""
     distance = np.linalg.norm(_vector(camera.target) - _vector(camera.position))
-    return 2.0 * distance * math.tan(math.radians(camera.fov_degrees) / 2.0) / height@| pan pixel_size @}
+    return 2.0 * distance * math.tan(math.radians(camera.fov_degrees) / 2.0) / height@| pixel_size @}
 
 Zooming moves the eye along the line of sight, $e' = t + f\,v$ for a
 factor $f > 0$: a \emph{dolly}, which keeps the field of view and
@@ -506,7 +506,7 @@ direction.
     target, eye = _vector(camera.target), _vector(camera.position)
     distance = np.linalg.norm(eye - target)
     eye = target + (eye - target) * (max(NEAREST, factor * distance) / distance)
-    return dataclasses.replace(camera, position=_tuple(eye))@| dolly NEAREST @}
+    return dataclasses.replace(camera, position=_tuple(eye))@| NEAREST @}
 
 @d Convert between vectors and the tuples of a camera
 @{def _vector(values):
@@ -524,7 +524,7 @@ The module gathers the four functions and their constants.
 
 @o qde/editor/orbit.py
 @{# Tangled from chapters/render-view.w: edit the chapter, not this file.
-@<Imports of the orbit module@>
+@<Import for the orbit module@>
 
 MAX_ELEVATION = math.radians(89.0)
 NEAREST = 1e-3
@@ -572,7 +572,7 @@ camera.
 
 @o qde/editor/render_view.py
 @{# Tangled from chapters/render-view.w: edit the chapter, not this file.
-@<Imports of the render view module@>
+@<Import for the render view module@>
 
 ORBIT_RADIANS_PER_PIXEL = math.radians(0.4)
 DOLLY_PER_NOTCH = 0.85
@@ -658,7 +658,7 @@ def set_editing(self, node_ids):
     editing them compiles nothing; all other values are constants of the program."""
     self._editing = frozenset(node_ids)
     if self._compiler is not None:
-        self._compiler.set_editing(self._editing)@| show_scene set_editing @}
+        self._compiler.set_editing(self._editing)@| show_scene @}
 
 A compiled scene is offered to the renderer, in the widget's context.
 Before that its frame is checked in Python (\texttt{frame\_uniforms} refuses
@@ -779,7 +779,7 @@ def is_refined(self):
 
 def grab_image(self):
     """What the view shows, as a QImage."""
-    return self.grabFramebuffer()@| set_view_kind set_view set_time set_options is_refined grab_image @}
+    return self.grabFramebuffer()@| set_view_kind set_view set_options is_refined grab_image @}
 
 The editor camera is \texttt{None} while the view follows the scene's
 own camera, so that a change of the camera node shows at once; the first
@@ -892,7 +892,7 @@ def paintGL(self):
                                 self._time)
         self._idle.start()
     self._progressive.present(framebuffer, width, height)
-    self._report_frame()@| resizeGL paintGL @}
+    self._report_frame()@| resizeGL @}
 
 The refinement runs from a timer of interval zero, which Qt fires
 whenever its event queue is empty: one band per call, about one budget of

@@ -54,7 +54,7 @@ raw EGL error.
 
 @o qde/render/context.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the context module@>
+@<Import for the context module@>
 
 # EGL_PLATFORM_SURFACELESS_MESA; PyOpenGL 3.1 has no name for it.
 SURFACELESS_PLATFORM = 0x31DD
@@ -192,7 +192,7 @@ attachment back into a numpy array.
 
 @o qde/render/target.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the target module@>
+@<Import for the target module@>
 
 
 class FloatTarget:
@@ -280,7 +280,7 @@ $(-1,3)$, one triangle that contains the whole square $[-1,1]^2$ of the
 screen. One triangle instead of two avoids the diagonal seam along which
 both triangles of a quad would shade the same pixels twice.
 
-@d The vertex shader that covers the screen
+@d Cover the screen with one triangle
 @{FULL_SCREEN_VERTEX_SHADER = """#version 330 core
 void main()
 {
@@ -322,7 +322,7 @@ def _shader_error(log, first_map_line, map_line_count, source_map):
     return ShaderError(f"{place} (map line {map_line}): {message}",
                        node_id=node, line=map_line)@}
 
-@d The error of a shader that did not build
+@d Name the node of a shader that did not build
 @{class ShaderError(Exception):
     """A shader did not compile or link. `node_id` names the scene node that the first
     error lies in, `line` the line within the compiler's GLSL (or the renderer's)."""
@@ -406,7 +406,7 @@ misspelling, or a uniform that a change took away, and setting it raises,
 so that no test passes with a value that goes nowhere.  The program knows
 its declarations from the text it was built from.
 
-@d A linked program that sets its uniforms by name
+@d Set a linked program's uniforms by name
 @{class ShaderProgram:
     """A linked GL program; sets uniforms by name and remembers their locations."""
 
@@ -449,7 +449,7 @@ if kind == "int":
 else:
     _FLOAT_SETTERS[width](location, array.size // width, array)@}
 
-@d The uniform setters by width
+@d Choose the uniform setter by width
 @{_UNIFORM_WIDTHS = {"int": 1, "float": 1, "vec2": 2, "vec3": 3, "vec4": 4}
 _FLOAT_SETTERS = {1: GL.glUniform1fv, 2: GL.glUniform2fv,
                   3: GL.glUniform3fv, 4: GL.glUniform4fv}@}
@@ -458,18 +458,18 @@ The module puts these pieces together.
 
 @o qde/render/program.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the program module@>
+@<Import for the program module@>
 
-@<The vertex shader that covers the screen@>
-
-
-@<The error of a shader that did not build@>
+@<Cover the screen with one triangle@>
 
 
-@<A linked program that sets its uniforms by name@>
+@<Name the node of a shader that did not build@>
 
 
-@<The uniform setters by width@>
+@<Set a linked program's uniforms by name@>
+
+
+@<Choose the uniform setter by width@>
 
 
 @<Find the node that a compile error comes from@>
@@ -497,7 +497,7 @@ target of the same layout, one fragment per point. The body of the
 program is short: fetch the point of this fragment's texel, call the map,
 write the result.
 
-@d The body of the point-sampling program
+@d Sample the map at points
 @{_SAMPLE_BODY = """
 uniform sampler2D sample_points;
 layout(location = 0) out vec4 sample_value;
@@ -520,11 +520,11 @@ other parameter values) only uploads.
 
 @o qde/render/sampling.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the sampling module@>
+@<Import for the sampling module@>
 
 _ROW = 1024
 
-@<The body of the point-sampling program@>
+@<Sample the map at points@>
 
 _sampler = {"key": None, "program": None, "points": None, "target": None, "vao": None}
 
@@ -607,7 +607,7 @@ with the field named. The defaults are not guesses: Chapter~\ref{chap:speed}
 measures speed against error over a grid of these options and chooses
 them there.
 
-@d The options of the sphere tracer
+@d Describe the options of the sphere tracer
 @{RELAXATIONS = ("adaptive", "fixed")
 
 
@@ -642,7 +642,7 @@ display gamma. A strength of zero turns ambient occlusion off, and the
 shader then does not evaluate it at all; zero shadow steps do the same for
 shadows. That is how the benchmark measures what each costs.
 
-@d The options of the lighting model
+@d Describe the options of the lighting model
 @{@@dataclasses.dataclass(frozen=True)
 class ShadingOptions:
     """Constants of the lighting model; colours are linear RGB."""
@@ -666,7 +666,7 @@ the shaded picture, a heat map of the primary step counts, the distance
 field on a slice plane $\{p : n\cdot p = c\}$ with contour lines
 \texttt{contour\_spacing} apart, the normals, or the shadow factors.
 
-@d The choice of what a pixel shows
+@d Choose what a pixel shows
 @{VIEW_KINDS = ("shaded", "steps", "slice", "normals", "shadows")
 
 
@@ -693,16 +693,16 @@ class View:
 
 @o qde/render/options.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the options module@>
+@<Import for the options module@>
 
 
-@<The options of the sphere tracer@>
+@<Describe the options of the sphere tracer@>
 
 
-@<The options of the lighting model@>
+@<Describe the options of the lighting model@>
 
 
-@<The choice of what a pixel shows@>
+@<Choose what a pixel shows@>
 
 
 @<Refuse an option outside its range, naming the field@>
@@ -770,7 +770,7 @@ def camera_frame(camera, height):
 
 @o qde/render/camera.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the camera module@>
+@<Import for the camera module@>
 
 
 @<Build the camera frame@>
@@ -799,27 +799,27 @@ pieces of this section:
 @o qde/render/tracer.glsl
 @{// QDE's sphere tracer, appended to the compiler's qde_map; generated from
 // chapters/rendering.w of QDE's literate program.
-@<Uniforms of the tracer@>
+@<Declare the uniforms of the tracer@>
 
 @<Evaluate the scene's distance@>
 
-@<The ray through a pixel@>
+@<Find the ray through a pixel@>
 
 @<Choose the relaxation factor for the slope of the distance@>
 
 @<Trace a ray by relaxed sphere tracing@>
 
-@<The normal by the tetrahedron technique@>
+@<Estimate the normal by the tetrahedron technique@>
 
-@<The soft shadow towards a light@>
+@<Trace the soft shadow towards a light@>
 
 @<Ambient occlusion from five samples along the normal@>
 
-@<The Phong sum over all lights@>
+@<Sum the Phong terms over all lights@>
 
-@<The sky, fog and gamma@>
+@<Add the sky, fog and gamma@>
 
-@<The debug views@>
+@<Draw the debug views@>
 
 @<Shade one pixel@>
 @}
@@ -845,15 +845,15 @@ The count of materials includes the default material of index 0.
 @d Allow this many materials
 @{64@}
 
-@d Uniforms of the tracer
+@d Declare the uniforms of the tracer
 @{const int RENDER_MAX_LIGHTS = @<Allow this many lights@>;
 const int RENDER_MAX_MATERIALS = @<Allow this many materials@>;
 
-@<Uniforms of the camera and of the tracing options@>
+@<Declare the uniforms of the camera and of the tracing options@>
 
-@<Uniforms of the lights and of the materials@>
+@<Declare the uniforms of the lights and of the materials@>
 
-@<Uniforms of the shading and of the view@>
+@<Declare the uniforms of the shading and of the view@>
 
 layout(location = 0) out vec4 render_colour;
 layout(location = 1) out vec4 render_raw;@| RENDER_MAX_LIGHTS RENDER_MAX_MATERIALS @}
@@ -863,7 +863,7 @@ tangent of half the vertical field of view; the angle of one pixel sizes
 a pixel's cone, for the best-candidate rule and for a ray's footprint. The tracing options follow
 \texttt{TracingOptions} field by field.
 
-@d Uniforms of the camera and of the tracing options
+@d Declare the uniforms of the camera and of the tracing options
 @{uniform vec2 render_resolution;
 uniform vec3 render_eye;
 uniform vec3 render_right;
@@ -885,7 +885,7 @@ A light is a flag (point or directional), its vector and its radiance; a
 material is its colour and its highlight, the specular weight and the
 shininess.
 
-@d Uniforms of the lights and of the materials
+@d Declare the uniforms of the lights and of the materials
 @{uniform int render_light_count;
 uniform int render_light_is_point[RENDER_MAX_LIGHTS];
 uniform vec3 render_light_vector[RENDER_MAX_LIGHTS];
@@ -901,7 +901,7 @@ chapter~\ref{chap:post-processing}; the last three
 uniforms choose what the frame shows: the shaded scene or one of the
 diagnostic views (steps, a slice with contour lines, normals, shadows).
 
-@d Uniforms of the shading and of the view
+@d Declare the uniforms of the shading and of the view
 @{uniform float render_ambient;
 uniform float render_shadow_softness;
 uniform float render_occlusion_strength;
@@ -921,7 +921,7 @@ uniform float render_contour_spacing;@| render_ambient render_shadow_softness re
 \texttt{gl\_FragCoord.xy} is the centre of the pixel in window coordinates,
 $y$ upwards, exactly the $(x, y)$ of equation~\eqref{eq:camera-ray}.
 
-@d The ray through a pixel
+@d Find the ray through a pixel
 @{vec3 render_ray_direction(vec2 pixel_centre)
 {
     vec2 s = (2.0 * pixel_centre - render_resolution) / render_resolution.y;
@@ -1038,7 +1038,7 @@ marks that one as a step that failed the test.
 and with the adaptive relaxation, as chapter 'Rendering' shows it
 (by default build/figures/tracing.pdf)."""
 
-@<Imports of the tracing figure@>
+@<Import for the tracing figure@>
 
 ORIGIN, DIRECTION = np.array([-2.6, 0.0, 0.0]), np.array([1.0, 0.02, 0.0])
 RULES = [("plain", TracingOptions(omega=1.0, best_candidate=False)),
@@ -1279,7 +1279,7 @@ edges that a pixel does show. Where the gradient vanishes (inside a
 uniform region, at the eye in a solid) $g$ is zero and the normal would be
 NaN; the shader then uses $-d$, the direction back to the eye.
 
-@d The normal by the tetrahedron technique
+@d Estimate the normal by the tetrahedron technique
 @{vec3 render_normal(vec3 p, float h, vec3 direction)
 {
     const vec3 corners[4] = vec3[4](vec3(1.0, -1.0, -1.0), vec3(-1.0, -1.0, 1.0),
@@ -1317,7 +1317,7 @@ The material index comes from the map as a float and is rounded to the
 nearest material. (The 8 lights and 64 materials of the arrays are the
 uniforms' limits; Python refuses more, see Section~\ref{sec:uniforms}.)
 
-@d The Phong sum over all lights
+@d Sum the Phong terms over all lights
 @{vec3 render_shade(vec3 p, vec3 n, vec3 direction, float material, float footprint,
                   inout float shadow_steps)
 {
@@ -1380,7 +1380,7 @@ shadow, to display precision), when it reaches the light, or when the shadow bud
 is spent; a ray whose budget runs out keeps the estimate it has reached,
 as if nothing further along came near it.
 
-@d The soft shadow towards a light
+@d Trace the soft shadow towards a light
 @{float render_soft_shadow(vec3 origin, vec3 towards, float far, float footprint,
                          inout float steps)
 {
@@ -1459,7 +1459,7 @@ All of this happens in linear RGB; the stored colour is
 $\operatorname{clamp}(c', 0, 1)^{1/\gamma}$, the display encoding, or, when
 post-processing follows, $c'$ itself, unclamped.
 
-@d The sky, fog and gamma
+@d Add the sky, fog and gamma
 @{vec3 render_sky(vec3 direction)
 {
     return mix(render_sky_horizon, render_sky_zenith, max(direction.y, 0.0));
@@ -1504,7 +1504,7 @@ test of shadow acne reads the shadows themselves rather than guessing
 them from colours (Chapter~\ref{chap:hard-cases}). None of the views is
 gamma-encoded: they are data, not pictures.
 
-@d The debug views
+@d Draw the debug views
 @{vec3 render_heat(float x)
 {
     return vec3(x, 4.0 * x * (1.0 - x), 1.0 - x);
@@ -1666,10 +1666,10 @@ and~\ref{sec:constant-options}).
 
 @o qde/render/renderer.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the renderer module@>
+@<Import for the renderer module@>
 
 TRACER_BODY = (Path(__file__).parent / "tracer.glsl").read_text()
-@<The prelude that the renderer gives the map@>
+@<Give the map its prelude@>
 
 
 @<Build the tracing program for a compiled scene@>
@@ -1800,7 +1800,7 @@ as \texttt{gl\_compile\_ms}. The prelude gives the map one uniform of its
 own, the scene time in seconds (\texttt{--time} of the command line),
 which animated nodes may read.
 
-@d The prelude that the renderer gives the map
+@d Give the map its prelude
 @{TRACER_PRELUDE = "uniform float render_time;"@| TRACER_PRELUDE @}
 
 @d Build the tracing program for a compiled scene
@@ -2474,7 +2474,7 @@ def material_table(materials):
 
 @o qde/render/lighting.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the lighting module@>
+@<Import for the lighting module@>
 
 
 @<Convert lights and materials to the shader's terms@>
@@ -2492,7 +2492,7 @@ so tests compare like with like. Writing a PNG rounds the colour to 8 bits;
 the file is written under a temporary name and renamed into place, so that
 a failed write never leaves half a picture behind.
 
-@d A rendered frame with its raw per-pixel data
+@d Keep a rendered frame with its raw per-pixel data
 @{@@dataclasses.dataclass(frozen=True)
 class Frame:
     """A rendered image: colour (H, W, 4) display RGBA in [0, 1] and raw (H, W, 4)
@@ -2533,10 +2533,10 @@ class Frame:
 
 @o qde/render/frame.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the frame module@>
+@<Import for the frame module@>
 
 
-@<A rendered frame with its raw per-pixel data@>
+@<Keep a rendered frame with its raw per-pixel data@>
 @}
 
 \section{The command line}
@@ -2566,7 +2566,7 @@ itself may not).
 
 @o qde/render/__main__.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the rendering command@>
+@<Import for the rendering command@>
 
 
 @<Parse the rendering command's arguments@>
@@ -2818,7 +2818,7 @@ def _measurement(configuration, seconds):
     rates = 1.0 / np.array(seconds)
     return Measurement(float(np.median(rates)), float(rates.min()),
                        float(frame.steps.mean()), float(np.percentile(frame.steps, 99)),
-                       float(frame.shadow_steps.mean()), float(frame.hit.mean()))@| measure measure_together Measurement @}
+                       float(frame.shadow_steps.mean()), float(frame.hit.mean()))@| measure_together Measurement @}
 
 The demo is measured twice at each of the three sizes: with uniform
 parameters, as the editor drew it before section~\ref{sec:specialise}
@@ -2832,7 +2832,7 @@ only), and with plain sphere tracing ($\omega = 1$, no candidates). These
 rows carry the variant in the \texttt{scene} column, as in
 \texttt{demo/constant/no-shadows}.
 
-@d The configurations of the render benchmark
+@d List the configurations of the render benchmark
 @{SIZES = ((320, 180), (640, 360), (1280, 720))
 RUNS = 7
 VARIANTS = {
@@ -2932,8 +2932,7 @@ def write_numbers(rows, machine, path):
     write_file(path, "\n".join(lines) + "\n")
 
 
-@<Say whether the demo reaches the target frame rate@>@|
-write_numbers @}
+@<Say whether the demo reaches the target frame rate@>@}
 
 Two verdicts are sentences, so that the text never claims what the
 machine did not do: whether the demo at $640\times360$ reaches the target
@@ -2977,16 +2976,16 @@ def processor():
     for line in cpuinfo.read_text().splitlines() if cpuinfo.exists() else ():
         if line.startswith("model name"):
             return line.split(":", 1)[1].strip()
-    return platform.processor() or platform.machine()@| processor @}
+    return platform.processor() or platform.machine()@}
 
 @o qde/bench/render.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the render benchmark@>
+@<Import for the render benchmark@>
 
 DEMO_PROJECT = Path(qde.__file__).parent / "projects" / "demo.json"
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "render.csv"
 TARGET_FPS = 25.0
-@<The configurations of the render benchmark@>
+@<List the configurations of the render benchmark@>
 
 
 @<Time the frames of one configuration@>
@@ -3125,7 +3124,7 @@ looked at costs nothing.
 
 @o qde/bench/specialise.py
 @{# Tangled from chapters/rendering.w: edit the chapter, not this file.
-@<Imports of the specialisation benchmark@>
+@<Import for the specialisation benchmark@>
 
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench" / "specialise.csv"
 BOARD_PROJECT = Path(qde.__file__).parent / "projects" / "many.json"
@@ -3157,7 +3156,7 @@ MATERIALS = frozenset(("render_material_count", "render_material_colour",
 
 if __name__ == "__main__":
     main()
-@| OUTPUT @}
+@}
 
 Each path is a function that draws one frame into the bound target; the
 editor's changes the radius of the blend node first.  The board of 65
@@ -3278,7 +3277,7 @@ benchmark does: \verb|\specialiseAt{path}{field}| with the fields
     write_csv(OUTPUT, [("path", "width", "height", "fps_median", "programs"),
                        *((name, width, height, f"{value:.2f}", programs)
                          for name, width, height, value, programs in rows)])
-    print(f"wrote {OUTPUT}")@| main @}
+    print(f"wrote {OUTPUT}")@}
 
 @d Write the numbers of the specialisation benchmark for the text
 @{special = {c: "\\" + c for c in "&%$#_{}"}

@@ -21,14 +21,14 @@ announces it on its \texttt{changed} signal.
 @{# Tangled from chapters/scenes.w: edit the chapter, not this file.
 """Scenes and the scene graph: a project's tree of scenes, each with a node graph."""
 
-@<Imports of the scenes module@>
+@<Import for the scenes module@>
 
 
 class SceneError(ValueError):
     """A change of the scene graph that is refused; nothing was changed."""
 
 
-@<The scene@>
+@<Hold a scene and its graph@>
 
 
 @@dataclass(frozen=True)
@@ -39,7 +39,7 @@ class SceneChange:
     scene: Scene
 
 
-@<The scene graph@>
+@<Hold the tree of scenes@>
 
 
 @<Check the name of a scene@>@| SceneError SceneChange @}
@@ -47,7 +47,7 @@ class SceneChange:
 The scene graph holds the root and the \texttt{changed} signal; each of its
 changes is a method of its own, shown after the scene itself.
 
-@d The scene graph
+@d Hold the tree of scenes
 @{class SceneGraph:
     """The tree of a project's scenes; its root stays, every change is announced."""
 
@@ -70,7 +70,7 @@ changes is a method of its own, shown after the scene itself.
 
     @<Check that a scene belongs to this scene graph@>@| SceneGraph @}
 
-@d The scene
+@d Hold a scene and its graph
 @{class Scene:
     """A named node graph with a place in the scene tree."""
 
@@ -148,7 +148,7 @@ def _free_name(self, name, scene=None):
         del self._named[scene._name]
         scene._name = name
         self._named[name] = scene
-        self.changed.emit(SceneChange("renamed", scene))@| rename @}
+        self.changed.emit(SceneChange("renamed", scene))@}
 
 Deleting a scene deletes the scenes below it as well: they belong to it, as
 the rooms of a level belong to the level.  The root is the one scene that
@@ -189,7 +189,7 @@ made since may have taken it).
     scene._parent = parent
     parent._children.insert(index, scene)
     self._named.update((b.name, b) for b in self._scene_and_below(scene))
-    self.changed.emit(SceneChange("created", scene))@| restore @}
+    self.changed.emit(SceneChange("created", scene))@}
 
 @d Move a scene to another place in the tree
 @{def move(self, scene, index, parent=None):
@@ -255,7 +255,7 @@ with user folders added.
 @{# Tangled from chapters/scenes.w: edit the chapter, not this file.
 """Projects: the scenes and node library of one work, and the file that keeps them."""
 
-@<Imports of the project module@>
+@<Import for the project module@>
 
 
 class ProjectError(DocumentError):

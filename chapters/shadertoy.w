@@ -148,7 +148,7 @@ may do.  It calls no GL function; only its tests need a context.
 @{# Tangled from chapters/shadertoy.w: edit the chapter, not this file.
 """A scene of QDE exported as one self-contained Shadertoy "Image" shader."""
 
-@<Imports of the Shadertoy export@>
+@<Import for the Shadertoy export@>
 
 WORLD_ORIGIN = (0.0, 0.0, 0.0)
 
@@ -848,9 +848,9 @@ extrapolations are there, and every kind of derived slot.
   "scenes": [
     {"name": "Sampler", "parent": null,
      "nodes": [
-       @<Nodes of the sampler's ground and ball@>,
-       @<Nodes of the sampler's twisted bar and their blend@>,
-       @<Nodes of the sampler's camera and lights@>,
+       @<Add the sampler's ground and ball@>,
+       @<Add the sampler's twisted bar and their blend@>,
+       @<Add the sampler's camera and lights@>,
        {"id": "out", "type": "output", "position": [800, 100], "inputs": {}}
      ],
      "connections": [
@@ -873,7 +873,7 @@ extrapolations are there, and every kind of derived slot.
 The ground and the ball carry the smooth and the Bezier keys, the bar the
 linear twist, and the camera and the lights the rest.
 
-@d Nodes of the sampler's ground and ball
+@d Add the sampler's ground and ball
 @{{"id": "ground", "type": "plane", "position": [0, 0],
  "inputs": {"normal": [0.0, 1.0, 0.0], "offset": 0.0}},
 {"id": "ground_look", "type": "material", "position": [150, 0],
@@ -901,7 +901,7 @@ linear twist, and the camera and the lights the rest.
              {"time": 6, "value": -1.2}], "after": "cycle"},
    null, null]}}@}
 
-@d Nodes of the sampler's twisted bar and their blend
+@d Add the sampler's twisted bar and their blend
 @{{"id": "bar", "type": "twisted_box", "position": [0, 200],
  "inputs": {"half_size": [0.3, 0.7, 0.3], "twist": 1.0},
  "animation": {"twist": [
@@ -915,7 +915,7 @@ linear twist, and the camera and the lights the rest.
  "inputs": {"colour": [0.78, 0.3, 0.16], "specular": 0.45, "shininess": 40.0}},
 {"id": "join", "type": "union", "position": [600, 100], "inputs": {}}@}
 
-@d Nodes of the sampler's camera and lights
+@d Add the sampler's camera and lights
 @{{"id": "camera", "type": "camera", "position": [600, 0],
  "inputs": {"position": [0.0, 1.8, 4.5], "target": [0.0, 0.6, 0.0],
             "up": [0.0, 1.0, 0.0], "fov_degrees": 45.0},
@@ -955,7 +955,7 @@ would be pasted into Shadertoy.
 """python -m qde.bench.shadertoy_listing OUT.tex: the Sampler scene exported as a
 Shadertoy shader, as OUT.glsl and wrapped in a verbatim environment as OUT.tex."""
 
-@<Imports of the Shadertoy listing@>
+@<Import for the Shadertoy listing@>
 
 SAMPLER = Path(qde.__file__).parent / "projects" / "shadertoy.json"
 
@@ -998,7 +998,7 @@ which lives in the benchmark's module.
 runs them, against QDE's renderer: agreement and time per frame
 (build/bench/shadertoy.csv, shadertoy_numbers.tex)."""
 
-@<Imports of the Shadertoy benchmark@>
+@<Import for the Shadertoy benchmark@>
 
 OUTPUT = Path("build") / "bench" / "shadertoy.csv"
 DEMO = Path(qde.__file__).parent / "projects" / "demo.json"
@@ -1175,7 +1175,7 @@ medians and their ratio are reported.
         GL.glDeleteProgram(program)
     share = float(numpy.mean(difference <= 2.0 / 255.0))
     return (share, 255.0 * float(difference.max()),
-            statistics.median(times["export"]), statistics.median(times["qde"]))@| measure @}
+            statistics.median(times["export"]), statistics.median(times["qde"]))@}
 
 @d Run the Shadertoy benchmark
 @{def main():
@@ -1265,7 +1265,7 @@ where they should subtract.
 """The Shadertoy export: compiled as Shadertoy compiles it, drawn as QDE draws
 it."""
 
-@<Imports of the tests of the Shadertoy export@>
+@<Import for the tests of the Shadertoy export@>
 
 PROJECTS = Path(qde.__file__).parent / "projects"
 DEMO, SAMPLER = PROJECTS / "demo.json", PROJECTS / "shadertoy.json"

@@ -113,7 +113,7 @@ flags, the PSNR of the reference against the refined image, and the most
 steps any primary ray of the reference took (which shows how far the budget
 of 4000 is from being spent).
 
-@d The reference and its convergence check
+@d Render the reference and check its convergence
 @{REFERENCE = TracingOptions(max_steps=4000, epsilon=1e-6, omega=1.0,
                            best_candidate=False, shadow_steps=2000)
 REFINED = dataclasses.replace(REFERENCE, max_steps=8000, epsilon=5e-7,
@@ -226,26 +226,26 @@ as in the demo, give each piece two shadows.
   "scenes": [
     {"name": "Main", "parent": null,
      "nodes": [
-       @<Nodes of the board's ground, joins, camera and lights@>,
-       @<Nodes of row 0 of the board@>,
-       @<Nodes of row 1 of the board@>,
-       @<Nodes of row 2 of the board@>,
-       @<Nodes of row 3 of the board@>,
-       @<Nodes of row 4 of the board@>,
-       @<Nodes of row 5 of the board@>,
-       @<Nodes of row 6 of the board@>,
-       @<Nodes of row 7 of the board@>
+       @<Add the board's ground, joins, camera and lights@>,
+       @<Add the nodes of row 0 of the board@>,
+       @<Add the nodes of row 1 of the board@>,
+       @<Add the nodes of row 2 of the board@>,
+       @<Add the nodes of row 3 of the board@>,
+       @<Add the nodes of row 4 of the board@>,
+       @<Add the nodes of row 5 of the board@>,
+       @<Add the nodes of row 6 of the board@>,
+       @<Add the nodes of row 7 of the board@>
      ],
      "connections": [
-       @<Connections of the board's ground, joins, camera and lights@>,
-       @<Connections of row 0 of the board@>,
-       @<Connections of row 1 of the board@>,
-       @<Connections of row 2 of the board@>,
-       @<Connections of row 3 of the board@>,
-       @<Connections of row 4 of the board@>,
-       @<Connections of row 5 of the board@>,
-       @<Connections of row 6 of the board@>,
-       @<Connections of row 7 of the board@>
+       @<Connect the board's ground, joins, camera and lights@>,
+       @<Connect row 0 of the board@>,
+       @<Connect row 1 of the board@>,
+       @<Connect row 2 of the board@>,
+       @<Connect row 3 of the board@>,
+       @<Connect row 4 of the board@>,
+       @<Connect row 5 of the board@>,
+       @<Connect row 6 of the board@>,
+       @<Connect row 7 of the board@>
      ]}
   ]
 }
@@ -254,7 +254,7 @@ as in the demo, give each piece two shadows.
 The ground, the joins of the rows, the camera and the lights come first.
 \texttt{join\_$i$} adds row $i$ to everything before it.
 
-@d Nodes of the board's ground, joins, camera and lights
+@d Add the board's ground, joins, camera and lights
 @{{"id": "ground", "type": "plane",
  "inputs": {"normal": [0.0, 1.0, 0.0], "offset": 0.0}},
 {"id": "ground_look", "type": "material",
@@ -274,7 +274,7 @@ The ground, the joins of the rows, the camera and the lights come first.
             "intensity": 0.4}},
 {"id": "out", "type": "output", "inputs": {}}@}
 
-@d Connections of the board's ground, joins, camera and lights
+@d Connect the board's ground, joins, camera and lights
 @{{"from": "ground", "to": "ground_look", "input": "shape"},
 {"from": "ground_look", "to": "join_0", "input": "a"},
 {"from": "join_0", "to": "join_1", "input": "a"},
@@ -304,7 +304,7 @@ Row 0 is the row furthest from the camera. Its pieces are \texttt{r0c0} to
 same way; their nodes and connections are listed in
 Appendix~\ref{sec:board-rows}.
 
-@d Nodes of row 0 of the board
+@d Add the nodes of row 0 of the board
 @{{"id": "r0c0", "type": "cylinder", "inputs": {"radius": 0.22, "half_height": 0.24}},
 {"id": "r0c0_at", "type": "translate", "inputs": {"offset": [-3.15, 0.24, -3.15]}},
 {"id": "r0c1", "type": "sphere", "inputs": {"radius": 0.318}},
@@ -330,7 +330,7 @@ Appendix~\ref{sec:board-rows}.
 {"id": "r0_look", "type": "material",
  "inputs": {"colour": [0.78, 0.3, 0.16], "specular": 0.45, "shininess": 40.0}}@}
 
-@d Connections of row 0 of the board
+@d Connect row 0 of the board
 @{{"from": "r0c0", "to": "r0c0_at", "input": "shape"},
 {"from": "r0c1", "to": "r0c1_at", "input": "shape"},
 {"from": "r0c2", "to": "r0c2_at", "input": "shape"},
@@ -385,18 +385,18 @@ warm directional light from the front right give long shadows.
   "scenes": [
     {"name": "Main", "parent": null,
      "nodes": [
-       @<Nodes of the thin scene's ground and rails@>,
-       @<Nodes of the thin scene's fence@>,
-       @<Nodes of the thin scene's sheet and hoop@>,
-       @<Nodes of the thin scene's disc and needles@>,
-       @<Nodes of the thin scene's joins, camera and lights@>
+       @<Add the nodes of the thin scene's ground and rails@>,
+       @<Add the nodes of the thin scene's fence@>,
+       @<Add the nodes of the thin scene's sheet and hoop@>,
+       @<Add the nodes of the thin scene's disc and needles@>,
+       @<Add the nodes of the thin scene's joins, camera and lights@>
      ],
      "connections": [
-       @<Connections of the thin scene's ground and rails@>,
-       @<Connections of the thin scene's fence@>,
-       @<Connections of the thin scene's sheet and hoop@>,
-       @<Connections of the thin scene's disc and needles@>,
-       @<Connections of the thin scene's joins, camera and lights@>
+       @<Connect the thin scene's ground and rails@>,
+       @<Connect the thin scene's fence@>,
+       @<Connect the thin scene's sheet and hoop@>,
+       @<Connect the thin scene's disc and needles@>,
+       @<Connect the thin scene's joins, camera and lights@>
      ]}
   ]
 }
@@ -404,7 +404,7 @@ warm directional light from the front right give long shadows.
 
 The ground is the demo's. A rail is a box $60$ long that reaches from under the camera to $56$ units behind the scene's centre; a mirror across the plane $x = 0$ makes the second rail.
 
-@d Nodes of the thin scene's ground and rails
+@d Add the nodes of the thin scene's ground and rails
 @{{"id": "ground", "type": "plane",
  "inputs": {"normal": [0.0, 1.0, 0.0], "offset": 0.0}},
 {"id": "ground_look", "type": "material",
@@ -416,7 +416,7 @@ The ground is the demo's. A rail is a box $60$ long that reaches from under the 
 {"id": "rails_look", "type": "material",
  "inputs": {"colour": [0.3, 0.3, 0.33], "specular": 0.8, "shininess": 60.0}}@}
 
-@d Connections of the thin scene's ground and rails
+@d Connect the thin scene's ground and rails
 @{{"from": "ground", "to": "ground_look", "input": "shape"},
 {"from": "rail", "to": "rail_at", "input": "shape"},
 {"from": "rail_at", "to": "rails", "input": "shape"},
@@ -424,7 +424,7 @@ The ground is the demo's. A rail is a box $60$ long that reaches from under the 
 
 One post, repeated seven times $0.8$ apart along $x$, and one wire, turned to lie along $x$ and repeated three times $0.22$ apart in height, make the fence.
 
-@d Nodes of the thin scene's fence
+@d Add the nodes of the thin scene's fence
 @{{"id": "post", "type": "cylinder", "inputs": {"radius": 0.012, "half_height": 0.4}},
 {"id": "posts", "type": "limited_repetition",
  "inputs": {"spacing": [0.8, 1.0, 1.0], "limit": [3.0, 0.0, 0.0]}},
@@ -439,7 +439,7 @@ One post, repeated seven times $0.8$ apart along $x$, and one wire, turned to li
 {"id": "fence_look", "type": "material",
  "inputs": {"colour": [0.8, 0.8, 0.78], "specular": 0.6, "shininess": 50.0}}@}
 
-@d Connections of the thin scene's fence
+@d Connect the thin scene's fence
 @{{"from": "post", "to": "posts", "input": "shape"},
 {"from": "posts", "to": "posts_at", "input": "shape"},
 {"from": "wire", "to": "wire_turn", "input": "shape"},
@@ -451,7 +451,7 @@ One post, repeated seven times $0.8$ apart along $x$, and one wire, turned to li
 
 The sheet is a box $6$~mm thick, turned by $105^\circ$ about the vertical so that its face is seen at a grazing angle; the hoop is a torus turned to stand upright.
 
-@d Nodes of the thin scene's sheet and hoop
+@d Add the nodes of the thin scene's sheet and hoop
 @{{"id": "sheet", "type": "box", "inputs": {"half_size": [0.7, 0.45, 0.003]}},
 {"id": "sheet_turn", "type": "rotate",
  "inputs": {"axis": [0.0, 1.0, 0.0], "angle": 105.0}},
@@ -466,7 +466,7 @@ The sheet is a box $6$~mm thick, turned by $105^\circ$ about the vertical so tha
 {"id": "hoop_look", "type": "material",
  "inputs": {"colour": [0.9, 0.68, 0.2], "specular": 0.7, "shininess": 80.0}}@}
 
-@d Connections of the thin scene's sheet and hoop
+@d Connect the thin scene's sheet and hoop
 @{{"from": "sheet", "to": "sheet_turn", "input": "shape"},
 {"from": "sheet_turn", "to": "sheet_at", "input": "shape"},
 {"from": "sheet_at", "to": "sheet_look", "input": "shape"},
@@ -476,7 +476,7 @@ The sheet is a box $6$~mm thick, turned by $105^\circ$ about the vertical so tha
 
 The disc is a cylinder $8$~mm thick, tilted by $6^\circ$ about $x$; the needles are one cone, repeated in a $3\times3$ grid $12$~cm apart.
 
-@d Nodes of the thin scene's disc and needles
+@d Add the nodes of the thin scene's disc and needles
 @{{"id": "disc", "type": "cylinder", "inputs": {"radius": 0.55, "half_height": 0.004}},
 {"id": "disc_turn", "type": "rotate",
  "inputs": {"axis": [1.0, 0.0, 0.0], "angle": 6.0}},
@@ -490,7 +490,7 @@ The disc is a cylinder $8$~mm thick, tilted by $6^\circ$ about $x$; the needles 
 {"id": "needles_look", "type": "material",
  "inputs": {"colour": [0.78, 0.3, 0.16], "specular": 0.45, "shininess": 40.0}}@}
 
-@d Connections of the thin scene's disc and needles
+@d Connect the thin scene's disc and needles
 @{{"from": "disc", "to": "disc_turn", "input": "shape"},
 {"from": "disc_turn", "to": "disc_at", "input": "shape"},
 {"from": "disc_at", "to": "disc_look", "input": "shape"},
@@ -500,7 +500,7 @@ The disc is a cylinder $8$~mm thick, tilted by $6^\circ$ about $x$; the needles 
 
 Six unions join the parts; the camera stands between the rails.
 
-@d Nodes of the thin scene's joins, camera and lights
+@d Add the nodes of the thin scene's joins, camera and lights
 @{{"id": "join_1", "type": "union"}, {"id": "join_2", "type": "union"},
 {"id": "join_3", "type": "union"}, {"id": "join_4", "type": "union"},
 {"id": "join_5", "type": "union"}, {"id": "join_6", "type": "union"},
@@ -515,7 +515,7 @@ Six unions join the parts; the camera stands between the rails.
             "intensity": 0.5}},
 {"id": "out", "type": "output", "inputs": {}}@}
 
-@d Connections of the thin scene's joins, camera and lights
+@d Connect the thin scene's joins, camera and lights
 @{{"from": "ground_look", "to": "join_1", "input": "a"},
 {"from": "rails_look", "to": "join_1", "input": "b"},
 {"from": "join_1", "to": "join_2", "input": "a"},
@@ -549,7 +549,7 @@ and fixed, are measured at the grid's two factors above 1, beside plain
 tracing: five rows per scene that stay out of the table of the grid,
 whose columns name no rule.
 
-@d The scenes and the grid of the sweep
+@d List the scenes and the grid of the sweep
 @{SCENES = ("demo", "many", "thin")
 PROJECTS = Path(qde.__file__).parent / "projects"
 WIDTH, HEIGHT = 320, 180
@@ -568,14 +568,13 @@ def grid_configurations(grid=GRID, shadow_steps=REFERENCE.shadow_steps):
     """TracingOptions for every combination of the grid's values at one shadow
     budget."""
     return [TracingOptions(shadow_steps=shadow_steps, **dict(zip(grid, values)))
-            for values in itertools.product(*grid.values())]@| SCENES PROJECTS GRID SHADOW_STEPS
-RULES_COMPARED grid_configurations @}
+            for values in itertools.product(*grid.values())]@| GRID SHADOW_STEPS RULES_COMPARED grid_configurations @}
 
 Each configuration of a scene becomes one row of the table: the scene, the
 options, the costs, the errors, the frame rate, and whether the options are
 the renderer's defaults (\texttt{TracingOptions()}, all fields equal).
 
-@d One row of the table
+@d Write one row of the table
 @{COLUMNS = ("scene", "max_steps", "eps", "omega", "candidate", "shadow_steps",
            "mean_steps", "p99_steps", "mean_shadow_steps", "rmse", "psnr",
            "pct_off_2", "pct_off_16", "pct_mask", "fps_median", "is_default")
@@ -605,7 +604,7 @@ class Row:
     @@property
     def in_grid(self):
         """True for a row of the grid, at the reference's shadow budget."""
-        return self.tracing.shadow_steps == REFERENCE.shadow_steps@| COLUMNS Row @}
+        return self.tracing.shadow_steps == REFERENCE.shadow_steps@| Row @}
 
 A row is measured from one frame, whose raw data give the step counts and
 whose colours and hit flags are compared with the reference, and from the
@@ -664,8 +663,7 @@ def sweep_scene(scene, width, height, configurations, shadow_budgets, compared=(
     renderer.delete()
     count = len(rows) - len(compared)
     return SceneSweep(scene, tuple(rows[:count]), reference, default_frame, convergence,
-                      tuple(rows[count:]))@|
-SceneSweep sweep_scene @}
+                      tuple(rows[count:]))@| SceneSweep sweep_scene @}
 
 The table is written as the render benchmark writes its own: under a
 temporary name first, then renamed, so that an interrupted run leaves no
@@ -688,7 +686,7 @@ the switch as 0 or 1.
                       f"{row.pct_off_2:.4f}", f"{row.pct_off_16:.4f}",
                       f"{row.pct_mask:.4f}",
                       f"{row.fps_median:.2f}", int(row.is_default)))
-    write_csv(path, table)@| write_rows @}
+    write_csv(path, table)@}
 
 \section{The Pareto front}
 \label{sec:speed-front}
@@ -718,8 +716,7 @@ one before it, which one pass finds.
 def front_rows(rows):
     """The rows on the Pareto front of mean primary steps against PSNR."""
     points = [(row.mean_steps, row.psnr) for row in rows]
-    return [rows[i] for i in pareto_front(points)]@|
-pareto_front front_rows @}
+    return [rows[i] for i in pareto_front(points)]@| pareto_front front_rows @}
 
 Figures~\ref{fig:speed-demo} to~\ref{fig:speed-thin} plot, for each scene,
 the PSNR of every configuration of the grid against its mean primary steps,
@@ -810,8 +807,7 @@ def save_figure(figure, path, **layout):
 
 
 def _at_reference_shadows(tracing):
-    return dataclasses.replace(tracing, shadow_steps=REFERENCE.shadow_steps)@|
-plot_scene @}
+    return dataclasses.replace(tracing, shadow_steps=REFERENCE.shadow_steps)@| plot_scene @}
 
 @d Draw the grid of one scene with its front
 @{def _draw_grid(axes, grid):
@@ -920,8 +916,7 @@ def choose_defaults(rows):
     grid = [row for row in rows if row.in_grid]
     shadows = [row for row in rows if not row.in_grid]
     budget = choose(shadows, "mean_shadow_steps").shadow_steps
-    return dataclasses.replace(choose(grid, "mean_steps"), shadow_steps=budget)@|
-TOLERANCE_DB choose choose_defaults @}
+    return dataclasses.replace(choose(grid, "mean_steps"), shadow_steps=budget)@| TOLERANCE_DB choose_defaults @}
 
 The rule chooses \speedChosen. \speedDefaultsAgreement{}
 Table~\ref{tab:speed-defaults} gives what the defaults measure on each
@@ -971,7 +966,7 @@ class Assessment:
         return {"psnr": self.default.psnr >= TARGETS["psnr"],
                 "mask": self.default.pct_mask <= TARGETS["pct_mask"],
                 "saving": (self.saving >= TARGETS["saving"] and
-                           self.psnr_loss <= TARGETS["psnr_loss"])}@| TARGETS Assessment @}
+                           self.psnr_loss <= TARGETS["psnr_loss"])}@| Assessment @}
 
 @d Find the rows that assess one scene
 @{def assess(sweep):
@@ -1208,7 +1203,7 @@ and 2000 shadow steps, and a row that was not measured shows as
     for name, text in (("defaults", _defaults_table(assessments)),
                        ("convergence", _convergence_table(sweeps)),
                        ("relaxation", _relaxation_table(sweeps))):
-        _write_text(folder / f"speed_error_{name}.tex", text)@| write_numbers @}
+        _write_text(folder / f"speed_error_{name}.tex", text)@}
 
 Per scene, the commands carry the scene's name with a capital
 (\verb|\speedMaskDemo|). Besides the figures of the defaults' table, they
@@ -1218,7 +1213,7 @@ of its hit-mask mismatches they are, and the
 best PSNR of the grid at each threshold (\verb|\speedBestPsnrAtFourDemo| for
 $\varepsilon = 10^{-4}$).
 
-@d The numbers of one scene
+@d Sum up the numbers of one scene
 @{_EXPONENTS = {1: "One", 2: "Two", 3: "Three", 4: "Four", 5: "Five", 6: "Six"}
 
 
@@ -1579,10 +1574,10 @@ measurements, the pictures, the choice of the defaults, the text, and the
 run.
 
 @d Sweep the scenes and measure every configuration
-@{@<The reference and its convergence check@>
+@{@<Render the reference and check its convergence@>
 
 
-@<The scenes and the grid of the sweep@>
+@<List the scenes and the grid of the sweep@>
 
 
 @<Measure the error of an image against the reference@>
@@ -1591,7 +1586,7 @@ run.
 @<Check that a reference has converged@>
 
 
-@<One row of the table@>
+@<Write one row of the table@>
 
 
 @<Measure one configuration on one scene@>
@@ -1630,7 +1625,7 @@ run.
 @{@<Write the numbers of the text@>
 
 
-@<The numbers of one scene@>
+@<Sum up the numbers of one scene@>
 
 
 @<Quote any row of the table@>
@@ -1659,7 +1654,7 @@ folder chosen with \texttt{make pdf BUILD=\dots}, where that build's
 
 @o qde/bench/speed_error.py
 @{# Tangled from chapters/speed-and-error.w: edit the chapter, not this file.
-@<Imports of the speed-against-error benchmark@>
+@<Import for the speed-against-error benchmark@>
 
 OUTPUT = Path(qde.__file__).resolve().parent.parent / "bench"
 @<Sweep the scenes and measure every configuration@>

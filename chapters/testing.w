@@ -61,7 +61,7 @@ def moved_to(offset, shape):
 
 
 def ball(radius):
-    return ("sphere", {"radius": radius})@| truth_scene moved_to ball @}
+    return ("sphere", {"radius": radius})@| truth_scene moved_to @}
 
 A table is a list of points with the distance that the definition gives
 there. The numpy form computes in double precision and must meet each
@@ -127,7 +127,7 @@ PRIMITIVES = {
         ("plane", {"normal": (3.0, 4.0, 0.0), "offset": 1.0}),
         [((3, 4, 0), 4.0), ((0, 0, 0), -1.0), ((0.6, 0.8, 7), 0.0),
          ((-4, 3, 2), -1.0)]),
-}@| PRIMITIVES S2 S3 S5 @}
+}@| S2 S3 S5 @}
 
 The cylinder, the capsule and the cone stand along $y$.
 
@@ -249,7 +249,7 @@ def test_every_operation_passes_on_the_material_its_definition_names(type_id):
     points = [(-1.2, 0, 0), (3, 0, 0), (0.45, 0, 0)]
     for form, values in both_forms(compiled, points).items():
         colours = [compiled.materials[int(m)].colour for m in values[:, 1]]
-        assert np.allclose(colours, SURFACES[type_id]), (form, colours)@| coloured SURFACES @}
+        assert np.allclose(colours, SURFACES[type_id]), (form, colours)@| SURFACES @}
 
 \subsection{Transforms and their handedness}
 
@@ -282,7 +282,7 @@ def cube_at(centre):
     centre = np.array(centre, np.float64)
     beside = centre + ([0.0, 1.0, 0.0] if centre[1] == 0 else [1.0, 0.0, 0.0])
     return [(centre.tolist(), -0.25), ((-centre).tolist(), 3.75),
-            (beside.tolist(), 0.75)]@| CUBE turned cube_at @}
+            (beside.tolist(), 0.75)]@| CUBE cube_at @}
 
 @d Tabulate where the transforms put their shapes
 @{TRANSFORMS = {
@@ -436,7 +436,7 @@ def frames(gl, compiled, width, height, shading=NO_FOG, tracing=TracingOptions()
 
 
 def encoded(linear, shading=NO_FOG):
-    return np.clip(np.asarray(linear, np.float64), 0.0, 1.0) ** (1.0 / shading.gamma)@| gl frames encoded NO_FOG @}
+    return np.clip(np.asarray(linear, np.float64), 0.0, 1.0) ** (1.0 / shading.gamma)@| NO_FOG @}
 
 Ground that faces up, lit only by a light below it, shows its ambient
 term alone. The ground occludes nothing above itself, so the occlusion is
@@ -592,7 +592,7 @@ The tests of this chapter are one file.
 
 @o tests/test_truth.py
 @{# Tangled from chapters/testing.w: edit the chapter, not this file.
-@<Imports of the tests against the truth@>
+@<Import for the tests against the truth@>
 
 
 @<Build a compiled scene from a tree of nodes@>
@@ -634,9 +634,9 @@ OUTPUT = BUILD / "bench"
 
 
 class MutationError(Exception):
-    """A mutation that cannot be made, or tests that fail without one."""@| BUILD ROOT OUTPUT MutationError @}
+    """A mutation that cannot be made, or tests that fail without one."""@| ROOT MutationError @}
 
-@d The description of a mutation
+@d Describe a mutation
 @{@@dataclass(frozen=True)
 class Mutation:
     """A plausible bug: in each (file, text, replacement) of edits, file relative to
@@ -1142,7 +1142,7 @@ def family_tables(rows):
                   for m, result, s in rows if m.family == family]
         lines += ["\\bottomrule", "\\end{tabular}", "\\end{minipage}"]
         lines.append("\\hfill" if number % 2 == 0 else "\\par\\medskip")
-    return lines@| write_results family_tables @}
+    return lines@| family_tables @}
 
 @d Run the table of mutations from the command line
 @{MUTATIONS = (PRIMITIVE_BUGS + OPERATION_BUGS + TRANSFORM_BUGS + COMPILER_BUGS
@@ -1170,7 +1170,7 @@ def main(arguments=None):
     if not names:
         write_results(rows, seconds)
         print(f"mutate: wrote {OUTPUT / 'mutate.csv'} and {OUTPUT / 'mutate.tex'}")
-    return 1 if survivors else 0@| MUTATIONS main @}
+    return 1 if survivors else 0@| MUTATIONS @}
 
 The table is the bugs of every family, in the order of the chapters.
 
@@ -1215,13 +1215,13 @@ The table is the bugs of every family, in the order of the chapters.
 
 @o qde/bench/mutate.py
 @{# Tangled from chapters/testing.w: edit the chapter, not this file.
-@<Imports of the mutation runner@>
+@<Import for the mutation runner@>
 
 
 @<Name the runner's folders and its error@>
 
 
-@<The description of a mutation@>
+@<Describe a mutation@>
 
 
 @<Choose the tests that cover each family of mutations@>

@@ -40,7 +40,7 @@ the \emph{local time}
 @{# Tangled from chapters/timeline.w: edit the chapter, not this file.
 """The time line: clips that show scenes one after another, a tempo, a loop range."""
 
-@<Imports of the time line of a project@>
+@<Import for the time line of a project@>
 
 
 class TimelineError(ValueError):
@@ -53,7 +53,7 @@ class TimelineError(ValueError):
 @<A tempo counts time in bars and beats@>
 
 
-@<The time line of a project@>
+@<Hold the time line of a project@>
 
 
 @<Check that a number of the time line is finite@>@| TimelineError @}
@@ -144,7 +144,7 @@ gap between clips is allowed and shows black.  The time line also keeps the
 film's frame rate, its tempo, if it has one, and a loop range for playback,
 if one is set; each change is announced by the signal \texttt{changed}.
 
-@d The time line of a project
+@d Hold the time line of a project
 @{class Timeline:
     """The clips of a film on one track, in time order, with fps, tempo and loop."""
 
@@ -195,7 +195,7 @@ end; a bisection finds it.
     for other in self._clips:
         if other is not ignoring and clip.start < other.end and other.start < clip.end:
             return (f"{_named(clip)} would overlap {_named(other)}")
-    return None@| refusal @}
+    return None@}
 
 Every change goes through \texttt{refusal} first, so that a refused change
 leaves the time line as it was.  Deleting a scene takes its clips with it;
@@ -239,7 +239,7 @@ def _check(self, clip, ignoring=None):
 def _own(self, clip):
     if not any(clip is held for held in self._clips):
         raise TimelineError(f"{_named(clip)} is not on the time line")
-    return clip@| add remove replace without_scene @}
+    return clip@| without_scene @}
 
 @d Set the frame rate, the tempo and the loop range
 @{def set_fps(self, fps):
@@ -330,7 +330,7 @@ def value_at(self, name, time):
 
 def values_at(self, time):
     """Every parameter's value at scene time time, name -> value."""
-    return {name: self.value_at(name, time) for name in self._values}@| curves value_at values_at @}
+    return {name: self.value_at(name, time) for name in self._values}@| value_at values_at @}
 
 @d Keep an animated value in its parameter's range
 @{ANIMATABLE_TYPES = ("float", "int", "vec2", "vec3", "vec4", "colour")
@@ -586,7 +586,7 @@ that keeps the live slots as uniforms serves the whole film.
         if frames[unfolding.caller]:
             live.update(range(unfolding.slot, unfolding.slot + 3))
     @<Mark the boxes of skipped inputs live where they change@>
-    return tuple(sorted(live))@| live_slots @}
+    return tuple(sorted(live))@}
 
 The editor binds its scene at the playhead.  Its compiler keeps the time
 and binds again when it moves; what the renderer needs is then, as for any
@@ -597,7 +597,7 @@ change of a value, new uniforms.
     """Bind the scene at scene time time from now on."""
     if time != self._time:
         self._time = time
-        self._bind()@| set_time @}
+        self._bind()@}
 
 The editor edits values as the playhead animates them: while the user drags
 a slider of the selected node, its values change from frame to frame.  A
@@ -619,7 +619,7 @@ constant changes (sections~\ref{sec:renderer} and~\ref{sec:specialise}).
     editing = frozenset(node_ids)
     if editing != self._editing:
         self._editing = editing
-        self._bind()@| set_editing @}
+        self._bind()@}
 
 A player needs more than one scene.  \texttt{SceneAnimation} compiles a
 scene once and binds it at any of its times.  It fixes the origin of the
@@ -729,7 +729,7 @@ refused command changes nothing.
 """The undoable commands of animation: curves of node inputs and clips on the time
 line."""
 
-@<Imports of the animation commands@>
+@<Import for the animation commands@>
 
 
 @<Give channels of nodes new curves, undoably@>
@@ -927,7 +927,7 @@ changes nothing of the work.
     """Put the playhead at time (seconds of the film) and tell the views."""
     if time != self.time:
         self.time = float(time)
-        self.time_changed.emit(self.time)@| set_time @}
+        self.time_changed.emit(self.time)@}
 
 \section{How the time line and the animation are tested}
 \label{sec:timeline-tests}
