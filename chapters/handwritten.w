@@ -339,8 +339,8 @@ QDE's player path & \handAt{qde_player}{steps} & \handAt{qde_player}{psnr}
 \hline
 \end{tabular}
 \caption{The hand-written shader of the demo against QDE's player path, one
-interleaved run. The issue's target is a ratio of at least 1.0 at equal or
-better PSNR.}
+interleaved run. The target of Chapter~\ref{chap:interactive-speed} is a
+ratio of at least 1.0 at equal or better PSNR.}
 \label{tab:handwritten}
 \end{table}
 

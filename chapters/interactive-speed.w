@@ -47,6 +47,39 @@ not the frame.  The hand-written shader of
 Chapter~\ref{chap:handwritten} is the yardstick: what a skilled author gets
 for the same picture with none of QDE's generality.
 
+Table~\ref{tab:levers} puts the levers side by side, each as the ratio of
+two frame rates timed in turns within one run of its benchmark: the frame
+rate with the lever over the frame rate without it.  Above one the lever
+pays on this machine.
+
+\begin{table}[t]
+\centering
+\begin{tabular}{@@{}lllr@@{}}
+\toprule
+Lever & Scene & Benchmark & Ratio \\
+\midrule
+\input{bench/levers_table.tex}
+\bottomrule
+\end{tabular}
+\caption{What each lever buys: frame rate with it over frame rate without it,
+both timed in one run of the named benchmark on \targetsMachine{}.}
+\label{tab:levers}
+\end{table}
+
+Three findings shape QDE's defaults.  Compiling values in pays most, for
+the parameters and again for the options, which is why the player and the
+command line compile everything in and the editor everything but what the
+user is editing.  A repetition whose shape fits its cell costs an eighth of
+what it did.  And the bounding volumes of Chapter~\ref{chap:bounds} lower
+the frame rate on llvmpipe, whose vector lanes run both sides of a branch
+unless all of them agree; they stay off by default and are kept for the
+graphics cards on which a skipped branch is work not done.  What stays out
+of reach on this machine is said in the table of targets: the hand-written
+shader's frame rate, the wait after a topology edit, and a city of five
+hundred primitives at five frames per second.  Each needs a map that costs
+less per evaluation than QDE's general one, or a driver that compiles and
+branches as a graphics card's does.
+
 \section{The targets}
 
 Each target is read from the table of the benchmark that measures it, in
@@ -68,6 +101,9 @@ BENCH = Path(qde.__file__).resolve().parent.parent / "bench"
 
 
 @<Compute each target from the table that measures it@>
+
+
+@<Compute what each lever buys@>
 
 
 @<Write the targets as a table and for the text@>
@@ -149,6 +185,33 @@ def met(name, value, target, unit, accurate=True):
         return False
     return value <= target if unit == "ms" else value >= target@}
 
+Each lever is the quotient of two rows of one table.
+
+@d Compute what each lever buys
+@{LEVERS = (("parameters compiled in", "demo", "specialise", "constant", "uniform"),
+          ("options compiled in", "demo", "specialise", "player", "constant"),
+          ("options compiled in", "board", "specialise", "board/player",
+           "board/constant"),
+          ("editing values as uniforms", "demo", "specialise", "editor", "player"),
+          ("one cell, not eight", "demo", "handwritten", "qde_player",
+           "qde_player_eight_cells"),
+          ("bounds on unions", "board", "bounds", "board/1", "board/0"),
+          ("bounds on unions", "city", "bounds", "city/1", "city/0"),
+          ("no shadow rays", "demo", "handwritten", "qde_player_no_shadows",
+           "qde_player"),
+          ("no ambient occlusion", "demo", "handwritten", "qde_player_no_occlusion",
+           "qde_player"))
+
+
+def lever_rows():
+    """(lever, scene, benchmark, ratio of the frame rates with and without it)."""
+    tables = {"specialise": table("specialise"), "handwritten": table("handwritten"),
+              "bounds": table("bounds", key=lambda row: f"{row['scene']}/"
+                                                        f"{row['bounds']}")}
+    return [(lever, scene, name, float(tables[name][with_it]["fps_median"])
+             / float(tables[name][without]["fps_median"]))
+            for lever, scene, name, with_it, without in LEVERS]@| LEVERS lever_rows @}
+
 The table names each target by the name it has in
 \texttt{targets.csv}, says in a few words what it measures, and gives the
 value with as many digits as the noise of this machine allows.
@@ -164,13 +227,12 @@ value with as many digits as the noise of this machine allows.
 
 def main():
     try:
-        values, accurate = measured()
+        (values, accurate), levers = measured(), lever_rows()
     except MissingMeasurement as error:
         print(f"qde.bench.targets: {error}", file=sys.stderr)
         return 1
     rows, lines, commands = [["name", "value", "target", "unit"]], [], [
-        f"\\newcommand{{\\targetsMachine}}{{{processor()}, {os.cpu_count()} cores}}",
-        "\\newcommand{\\target}[2]{\\csname target:#1:#2\\endcsname}"]
+        f"\\newcommand{{\\targetsMachine}}{{{processor()}, {os.cpu_count()} cores}}"]
     for name, target, unit in TARGETS:
         value, digits = values[name], 0 if unit == "ms" else 2
         verdict = "yes" if met(name, value, target, unit, accurate) else "no"
@@ -185,6 +247,73 @@ def main():
     write_csv(BENCH / "targets.csv", rows)
     write_file(BENCH / "targets_table.tex", "\n".join(lines) + "\n")
     write_file(BENCH / "targets_numbers.tex", "\n".join(commands) + "\n")
+    write_file(BENCH / "levers_table.tex", "".join(
+        f"{lever} & {scene} & \\texttt{{{name}}} & {ratio:.2f} \\\\\n"
+        for lever, scene, name, ratio in levers))
     for name, value, target, unit in rows[1:]:
         print(f"{name:28} {value:>10} {unit:5} target {target}")
     return 0@| WHAT @}
+
+\section{The tests of the targets}
+
+The targets are arithmetic on tables, and the tests check the arithmetic
+on tables written for them: a target computed from the right rows, a time
+met when it is short enough and a rate when it is high enough, the ratio
+against the hand-written shader refused when QDE's picture is the less
+accurate, and a missing row named rather than guessed.
+
+@o tests/test_targets.py
+@{# Tangled from chapters/interactive-speed.w: edit the chapter, not this file.
+"""The targets of interactive speed, computed from tables written for the tests."""
+
+import pytest
+
+from qde.bench import targets
+
+TABLES = {
+    "handwritten": ["shader,fps_median,psnr_db", "handwritten,10,41", "qde_player,8,46",
+                    "qde_player_eight_cells,7,46", "qde_player_no_shadows,12,25",
+                    "qde_player_no_occlusion,9,38"],
+    "specialise": ["path,fps_median", "uniform,2", "constant,8", "player,10",
+                   "editor,9", "board/constant,3", "board/player,4"],
+    "bounds": ["scene,width,height,bounds,fps_median", "board,640,360,0,4",
+               "board,640,360,1,3", "city,320,180,0,2", "city,320,180,1,1"],
+    "compile_edit": ["name,value,unit", "topology_edit_demo_ms,140,ms",
+                     "compile_500_reachable_ms,2500,ms"]}
+
+
+@<Write the tables of the tests and compute their targets@>
+@}
+
+@d Write the tables of the tests and compute their targets
+@{@@pytest.fixture
+def tables(tmp_path, monkeypatch):
+    for name, lines in TABLES.items():
+        (tmp_path / f"{name}.csv").write_text("\n".join(lines) + "\n")
+    monkeypatch.setattr(targets, "BENCH", tmp_path)
+    return tmp_path
+
+
+def test_each_target_comes_from_its_rows(tables):
+    values, accurate = targets.measured()
+    assert values == {"player_vs_handwritten": 0.8, "editor_vs_player": 0.9,
+                      "board_speedup": 4 / 3, "big_scene_fps_320x180": 2.0,
+                      "topology_edit_demo_ms": 140.0,
+                      "compile_500_reachable_ms": 2500.0}
+    assert accurate
+    assert targets.met("topology_edit_demo_ms", 140.0, 150.0, "ms")
+    assert not targets.met("compile_500_reachable_ms", 2500.0, 2000.0, "ms")
+    assert targets.met("editor_vs_player", 0.9, 0.8, "ratio")
+    assert not targets.met("player_vs_handwritten", 1.2, 1.0, "ratio", accurate=False)
+    ratios = {lever + "/" + scene: ratio for lever, scene, _, ratio
+              in targets.lever_rows()}
+    assert ratios["one cell, not eight/demo"] == 8 / 7
+
+
+def test_a_run_writes_every_target_and_a_missing_row_is_named(tables, capsys):
+    assert targets.main() == 0
+    rows = (tables / "targets.csv").read_text().splitlines()
+    assert [row.split(",")[0] for row in rows[1:]] == [t[0] for t in targets.TARGETS]
+    (tables / "specialise.csv").write_text("path,fps_median\nplayer,10\n")
+    assert targets.main() == 1
+    assert "specialise.csv: no row 'editor'" in capsys.readouterr().err@}

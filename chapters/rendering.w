@@ -3095,7 +3095,7 @@ path & frames per second & against \texttt{player} & programs built \\
 
 On \specialiseMachine{}, the editor's path ran at
 \specialiseAt{editor}{ratio} times the player's frame rate (the target of
-the issue is $0.8$), where the uniform path of before ran at
+Chapter~\ref{chap:interactive-speed} is $0.8$), where the uniform path of before ran at
 \specialiseAt{uniform}{ratio}; the options alone, from \texttt{constant}
 to \texttt{player}, gave a factor of \specialiseOptionsGain. A change of
 the selection took \specialiseSelectionMs{}~ms to its first frame, and
@@ -3291,9 +3291,9 @@ lines = [f"\\newcommand{{\\specialiseMachine}}"
          f"\\newcommand{{\\specialiseOptionsGain}}"
          f"{{{player / rates['constant']:.2f}}}",
          "\\newcommand{\\specialiseSelectionVerdict}{"
-         + ("That is within the 150~ms the issue allows a topology edit."
+         + ("That is within the 150~ms that QDE allows a topology edit."
             if first_edit_ms <= 150.0 else "That is \\textbf{longer} than the "
-            "150~ms the issue allows a topology edit.") + "}",
+            "150~ms that QDE allows a topology edit.") + "}",
          "\\newcommand{\\specialiseAt}[2]{\\ifcsname specialise:#1:#2\\endcsname"
          "\\csname specialise:#1:#2\\endcsname\\else\\textbf{??}\\fi}"]
 lines += [f"\\newcommand{{\\specialise{word}Verdict}}{{{_verdict(rates, path)}}}"
@@ -3351,7 +3351,7 @@ not at all. The variants say what bounds the frame rate.
   add four evaluations for the normal and five for ambient occlusion:
   \renderAt{demo/constant}{640}{evaluations} evaluations per pixel in all,
   of a map with nine primitives, six materials, two rotations and a limited
-  repetition that evaluates its shape in 8 cells. Compiling the
+  repetition that evaluates one cell (Section~\ref{sec:one-cell}). Compiling the
   parameters in as constants is the largest single factor: with uniform
   parameters a frame runs at \renderAt{demo}{640}{ratio} times the rate,
   because the trigonometry of the rotations, the normalisation of the
@@ -3388,11 +3388,7 @@ not at all. The variants say what bounds the frame rate.
   \renderAt{demo/constant/plain-tracing}{640}{ratio} times the rate.
 \end{itemize}
 
-The levers left lie in the map and the compiler:
-per-node derived values (the cosine and sine of an angle, a normalised
-axis) computed once on the CPU rather than at every evaluation, which is
-what constant parameters achieve by folding and uniform ones cannot; and
-bounding volumes, though on llvmpipe a branch saves work only where all
-the vector lanes of a block agree. The chapter on speed against error
-chooses the tracing defaults, including the shadow budget, on
-measurements.
+The chapter on speed against error chooses the tracing defaults,
+including the shadow budget, on measurements; the levers that lower the
+cost of one evaluation, and what each of them buys, are measured side by
+side in Chapter~\ref{chap:interactive-speed}.
