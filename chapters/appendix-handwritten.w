@@ -6,7 +6,6 @@ import os
 import re
 import statistics
 import tempfile
-import time
 from pathlib import Path
 
 import qde
@@ -16,6 +15,7 @@ from qde.render.program import build_program
 from qde.render.target import FloatTarget
 from OpenGL import GL
 from qde.bench.hard_cases import altered_library
+from qde.bench.render import time_in_turns
 from qde.bench.machine import processor
 from qde.bench.speed_error import REFERENCE, psnr
 from qde.compiler import compile_scene

@@ -165,6 +165,7 @@ from qde.storage.files import write_file@}
 Writes build/bench/render.csv and the numbers of the thesis, render_numbers.tex."""
 
 import collections
+import functools
 import os
 import time
 from pathlib import Path
@@ -214,7 +215,7 @@ from OpenGL import GL
 
 import qde
 from qde.bench.machine import processor
-from qde.bench.render import DEMO_PROJECT
+from qde.bench.render import DEMO_PROJECT, time_in_turns
 from qde.compiler import SceneAnimation, SceneCompiler
 from qde.model import load_project
 from qde.render.renderer import CONSTANT_OPTIONS

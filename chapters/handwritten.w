@@ -462,15 +462,8 @@ falls on all of them alike.
     def frame(index):
         targets[index].bind(width, height)
         draws[index][0](width, height)
-        GL.glFinish()
-    for index in range(len(draws)):
-        frame(index)
-    seconds = [[] for _ in draws]
-    for _ in range(RUNS):
-        for index, times in enumerate(seconds):
-            start = time.perf_counter()
-            frame(index)
-            times.append(time.perf_counter() - start)
+    seconds = time_in_turns([functools.partial(frame, index)
+                             for index in range(len(draws))], RUNS)
     for target in targets:
         target.delete()
     return [1.0 / statistics.median(times) for times in seconds]@| frame_rates @}

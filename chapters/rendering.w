@@ -2781,26 +2781,36 @@ also pay for a normal and for ambient occlusion.
     "Measurement", "fps_median fps_min mean_steps p99_steps mean_shadow_steps hits")
 
 
+def time_in_turns(frames, runs=RUNS):
+    """[seconds of each timed frame] of each of frames (functions that draw one frame):
+    one untimed frame each, then runs rounds of one frame of each, in turn, each
+    finished (glFinish) before its clock stops."""
+    def finished(draw):
+        draw()
+        GL.glFinish()
+    for draw in frames:
+        finished(draw)
+    seconds = [[] for _ in frames]
+    for _ in range(runs):
+        for draw, times in zip(frames, seconds):
+            start = time.perf_counter()
+            finished(draw)
+            times.append(time.perf_counter() - start)
+    return seconds
+
+
 def measure_together(configurations):
-    """The Measurement of each (renderer, width, height, tracing, shading): a warm-up
-    frame each, then RUNS rounds of one timed frame each; from one more frame the
-    primary steps (mean, 99th percentile), the mean shadow steps and the share of
-    pixels that hit."""
+    """The Measurement of each (renderer, width, height, tracing, shading), timed in
+    turns; from one more frame the primary steps (mean, 99th percentile), the mean
+    shadow steps and the share of pixels that hit."""
     targets = [FloatTarget(2) for _ in configurations]
 
     def draw(index):
         renderer, width, height, tracing, shading = configurations[index]
         targets[index].bind(width, height)
         renderer.draw(width, height, tracing, shading)
-        GL.glFinish()
-    for index in range(len(configurations)):
-        draw(index)
-    seconds = [[] for _ in configurations]
-    for _ in range(RUNS):
-        for index, times in enumerate(seconds):
-            start = time.perf_counter()
-            draw(index)
-            times.append(time.perf_counter() - start)
+    seconds = time_in_turns([functools.partial(draw, index)
+                             for index in range(len(configurations))])
     for target in targets:
         target.delete()
     return [_measurement(configuration, times)
@@ -2818,7 +2828,7 @@ def _measurement(configuration, seconds):
     rates = 1.0 / np.array(seconds)
     return Measurement(float(np.median(rates)), float(rates.min()),
                        float(frame.steps.mean()), float(np.percentile(frame.steps, 99)),
-                       float(frame.shadow_steps.mean()), float(frame.hit.mean()))@| measure_together Measurement @}
+                       float(frame.shadow_steps.mean()), float(frame.hit.mean()))@| time_in_turns measure_together Measurement @}
 
 The demo is measured twice at each of the three sizes: with uniform
 parameters, as the editor drew it before section~\ref{sec:specialise}
@@ -3202,21 +3212,17 @@ def make_paths(scene):
 
 @d Time the paths of the specialisation benchmark together
 @{def median_rates(paths):
-    """{path: median frames per second} over RUNS rounds of one frame of each path,
-    after one frame each that is not timed."""
-    target, seconds = FloatTarget(2), {name: [] for name in paths}
-    for timed in [False] + [True] * RUNS:
-        for name, (_, draw) in paths.items():
-            target.bind(WIDTH, HEIGHT)
-            GL.glFinish()
-            start = time.perf_counter()
-            draw()
-            GL.glFinish()
-            if timed:
-                seconds[name].append(time.perf_counter() - start)
+    """{path: median frames per second} of the paths timed in turns (RUNS rounds)."""
+    target = FloatTarget(2)
+
+    def frame(draw):
+        target.bind(WIDTH, HEIGHT)
+        draw()
+    seconds = time_in_turns([functools.partial(frame, draw)
+                             for _, draw in paths.values()], RUNS)
     target.delete()
     return {name: float(np.median(1.0 / np.array(times)))
-            for name, times in seconds.items()}@| median_rates @}
+            for name, times in zip(paths, seconds)}@| median_rates @}
 
 @d Time a change of the selection to its first frame
 @{def selection_milliseconds(scene):
