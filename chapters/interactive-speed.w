@@ -16,7 +16,7 @@ targets that QDE sets itself, measures each of them in the run of
 \toprule
 Target & What it measures & Value & Target & Met \\
 \midrule
-\input{bench/targets_table.tex}
+\csname @@@@input\endcsname bench/targets_table.tex
 \bottomrule
 \end{tabular}
 \caption{The six targets of interactive speed, as \texttt{make bench} measured
@@ -42,8 +42,9 @@ values in (Section~\ref{sec:specialise}), evaluating one cell of a
 repetition where the shape fits (Section~\ref{sec:one-cell}) and skipping
 the children of a union by their boxes (Chapter~\ref{chap:bounds}) lower the
 cost of one evaluation; compiling the map into fewer places in the tracer
-(Section~\ref{sec:compile-once}) lowers the wait after a topology edit,
-not the frame.  The hand-written shader of
+would lower the wait after a topology edit, but costs the frame more than
+it saves the wait (Section~\ref{sec:compile-map-once}), and the tracer
+keeps its six copies.  The hand-written shader of
 Chapter~\ref{chap:handwritten} is the yardstick: what a skilled author gets
 for the same picture with none of QDE's generality.
 
@@ -58,7 +59,7 @@ pays on this machine.
 \toprule
 Lever & Scene & Benchmark & Ratio \\
 \midrule
-\input{bench/levers_table.tex}
+\csname @@@@input\endcsname bench/levers_table.tex
 \bottomrule
 \end{tabular}
 \caption{What each lever buys: frame rate with it over frame rate without it,
@@ -69,8 +70,9 @@ both timed in one run of the named benchmark on \targetsMachine{}.}
 Three findings shape QDE's defaults.  Compiling values in pays most, for
 the parameters and again for the options, which is why the player and the
 command line compile everything in and the editor everything but what the
-user is editing.  A repetition whose shape fits its cell costs an eighth of
-what it did.  And the bounding volumes of Chapter~\ref{chap:bounds} lower
+user is editing.  A repetition whose shape fits its cell evaluates one
+copy of it instead of eight; what that buys a frame depends on the
+repetition's share of the map, small in the demo.  And the bounding volumes of Chapter~\ref{chap:bounds} lower
 the frame rate on llvmpipe, whose vector lanes run both sides of a branch
 unless all of them agree; they stay off by default and are kept for the
 graphics cards on which a skipped branch is work not done.  What stays out
@@ -85,7 +87,10 @@ branches as a graphics card's does.
 Each target is read from the table of the benchmark that measures it, in
 the same run; \texttt{qde.bench.targets} runs last and gathers them.  A
 target is met when its value is at least its target, or, for a time, at
-most.
+most. The compile of 500 reachable nodes is the driver's time for the
+program with the values as constants, the program that the player and,
+since Section~\ref{sec:specialise}, the editor build; a program with
+uniform values takes several times as long (Section~\ref{sec:compile-benchmark}).
 
 @o qde/bench/targets.py
 @{# Tangled from chapters/interactive-speed.w: edit the chapter, not this file.
@@ -175,7 +180,7 @@ def measured():
         "big_scene_fps_320x180": fps(bounds, "city/0"),
         "topology_edit_demo_ms": float(compile_edit["topology_edit_demo_ms"]["value"]),
         "compile_500_reachable_ms":
-            float(compile_edit["compile_500_reachable_ms"]["value"]),
+            float(compile_edit["compile_500_reachable_constant_ms"]["value"]),
     }, accurate
 
 
@@ -222,7 +227,7 @@ value with as many digits as the noise of this machine allows.
         "board_speedup": "board: player against options as uniforms",
         "big_scene_fps_320x180": "city of 557 primitives, frames/s",
         "topology_edit_demo_ms": "demo: topology edit to first frame",
-        "compile_500_reachable_ms": "500 reachable nodes: driver's compile"}
+        "compile_500_reachable_ms": "500 reachable nodes: new program built"}
 
 
 def main():
@@ -279,7 +284,7 @@ TABLES = {
     "bounds": ["scene,width,height,bounds,fps_median", "board,640,360,0,4",
                "board,640,360,1,3", "city,320,180,0,2", "city,320,180,1,1"],
     "compile_edit": ["name,value,unit", "topology_edit_demo_ms,140,ms",
-                     "compile_500_reachable_ms,2500,ms"]}
+                     "compile_500_reachable_constant_ms,2500,ms"]}
 
 
 @<Write the tables of the tests and compute their targets@>
