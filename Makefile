@@ -74,6 +74,7 @@ THESIS_INPUTS := $(BUILD)/demo.png $(BUILD)/editor.png $(BUILD)/animation-editor
 	$(BUILD)/bench/post.csv $(BUILD)/figures/post.png \
 	$(BUILD)/figures/shadertoy.tex $(BUILD)/bench/shadertoy.csv $(BUILD)/bench/specialise.csv \
 	$(BUILD)/bench/handwritten.csv $(BUILD)/bench/bounds.csv $(BUILD)/figures/bounds.pdf \
+	$(BUILD)/figures/city.png \
 	$(BUILD)/bench/targets.csv
 
 # Weave and typeset until nuweb and LaTeX both stop asking for another run.
@@ -152,6 +153,11 @@ $(BUILD)/figures/tracing.pdf: $(PACKAGE_FILES)
 
 $(BUILD)/figures/layers.pdf: $(PACKAGE_FILES)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.layers $@
+
+# The chapter on bounding volumes shows the generated city as the command line renders it.
+$(BUILD)/figures/city.png: $(PACKAGE_FILES)
+	@mkdir -p $(BUILD)/figures
+	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.render $(BUILD)/qde/projects/city.json --size 640x360 -o $@
 
 $(BUILD)/figures/demo-graph.pdf: $(PACKAGE_FILES)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.graph_figure $@

@@ -297,6 +297,15 @@ second input's lines, which go into a list of their own, are complete.
 \section{A city of five hundred primitives}
 \label{sec:city}
 
+\begin{figure}[t]
+\centering
+\includegraphics[width=0.9\textwidth]{figures/city.png}
+\caption{The bundled city at $640\times360$, as \texttt{python -m qde.render}
+draws it with its defaults: 557 primitives in blocks of buildings and parks
+of trees, rendered by \texttt{make pdf} from the generated project.}
+\label{fig:city}
+\end{figure}
+
 A scene that bounds can help is one where most of the scene is far from most
 points: a city.  QDE bundles one, \texttt{qde/projects/city.json}, generated
 at build time by the module below (\texttt{make} runs it after tangling,
