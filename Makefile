@@ -143,40 +143,28 @@ $(BUILD)/bench/player.csv: $(PACKAGE_FILES)
 	@mkdir -p $(BUILD)/bench
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.benchmark
 
-# The figures of the chapters are drawn from the code they show; the contact sheet is
-# twelve frames of the demo film, exported by the player and tiled.
-$(BUILD)/figures/curves.pdf: $(PACKAGE_FILES)
-	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.curve_plots $@
+# The figures of the chapters are drawn from the code they show, each by its module: the
+# contact sheet is twelve frames of the demo film, exported by the player and tiled; the
+# post-processing chapter shows the demo before and after its chain of effects; the
+# Shadertoy chapter prints the shader that QDE exports of its small sampler scene.
+FIGURE_MODULE_curves.pdf := qde.bench.curve_plots
+FIGURE_MODULE_tracing.pdf := qde.bench.tracing_figure
+FIGURE_MODULE_layers.pdf := qde.bench.layers
+FIGURE_MODULE_demo-graph.pdf := qde.bench.graph_figure
+FIGURE_MODULE_cells.pdf := qde.bench.cells_figure
+FIGURE_MODULE_contact.png := qde.player.contact
+FIGURE_MODULE_post.png := qde.bench.post_figure
+FIGURE_MODULE_shadertoy.tex := qde.bench.shadertoy_listing
+FIGURES_FROM_CODE := $(patsubst FIGURE_MODULE_%,$(BUILD)/figures/%,$(filter FIGURE_MODULE_%,$(.VARIABLES)))
 
-$(BUILD)/figures/tracing.pdf: $(PACKAGE_FILES)
-	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.tracing_figure $@
-
-$(BUILD)/figures/layers.pdf: $(PACKAGE_FILES)
-	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.layers $@
+$(FIGURES_FROM_CODE): $(PACKAGE_FILES)
+	@mkdir -p $(@D)
+	PYTHONPATH=$(BUILD) $(PYTHON) -m $(FIGURE_MODULE_$(@F)) $@
 
 # The chapter on bounding volumes shows the generated city as the command line renders it.
 $(BUILD)/figures/city.png: $(PACKAGE_FILES)
-	@mkdir -p $(BUILD)/figures
+	@mkdir -p $(@D)
 	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.render $(BUILD)/qde/projects/city.json --size 640x360 -o $@
-
-$(BUILD)/figures/demo-graph.pdf: $(PACKAGE_FILES)
-	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.graph_figure $@
-
-$(BUILD)/figures/cells.pdf: $(PACKAGE_FILES)
-	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.cells_figure $@
-
-$(BUILD)/figures/contact.png: $(PACKAGE_FILES)
-	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.player.contact $@
-
-# The post-processing chapter shows the demo before and after its chain of effects.
-$(BUILD)/figures/post.png: $(PACKAGE_FILES)
-	@mkdir -p $(BUILD)/figures
-	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.post_figure $@
-
-# The Shadertoy chapter prints the shader that QDE exports of its small sampler scene.
-$(BUILD)/figures/shadertoy.tex: $(PACKAGE_FILES)
-	@mkdir -p $(BUILD)/figures
-	PYTHONPATH=$(BUILD) $(PYTHON) -m qde.bench.shadertoy_listing $@
 
 # The chapter on bounding volumes plots the frame rates that its benchmark measured.
 $(BUILD)/figures/bounds.pdf: $(BUILD)/bench/bounds.csv
